@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(mrcov VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every program (mrcov, tests, benchmarks) lands at the top of the build tree.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(MRCOV_NATIVE "Compile for the build machine's instruction set (-march=native)" ON)
+option(MRCOV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MRCOV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Results must not depend on the compiler fusing multiply-adds differently in the scalar
+# reference and the vectorised kernels: contraction off, never -ffast-math.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# GCC 12 reports false "may be used uninitialized" warnings inside its own AVX-512 intrinsic
+# headers when Eigen vectorises (GCC bug 105593); they say nothing about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
+if(MRCOV_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The git commit is provenance for every summary the engine writes.
+execute_process(
+  COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE MRCOV_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT MRCOV_GIT_COMMIT)
+  set(MRCOV_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(kernels)
+add_subdirectory(engine)
+
+if(MRCOV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(MRCOV_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

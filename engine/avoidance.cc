@@ -1,0 +1,79 @@
+// Stage 5: Velocity Obstacle avoidance (MODEL.md §4 step 5, Appendix D).
+
+#include <cmath>
+
+#include "engine/step.h"
+#include "kernels/polygon.h"
+#include "kernels/velocity_obstacle.h"
+
+namespace mrcov::engine {
+namespace {
+
+// Collects the threats of robot i within the safety margin into the scratch threat arrays;
+// returns how many.
+Eigen::Index GatherThreats(const Model& model, const State& state, Scratch& scratch,
+                           Eigen::Index i) {
+  const double margin2 = model.safety_margin * model.safety_margin;
+  Eigen::Index count = 0;
+  auto add = [&](double rx, double ry, double vx, double vy, double radius) {
+    if (rx * rx + ry * ry >= margin2) return;
+    scratch.threat_rel_x[count] = rx;
+    scratch.threat_rel_y[count] = ry;
+    scratch.threat_vel_x[count] = vx;
+    scratch.threat_vel_y[count] = vy;
+    scratch.threat_radius[count] = radius;
+    ++count;
+  };
+  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+    if (!state.obstacle_active[o]) continue;
+    add(state.observed_x[o] - state.x[i], state.observed_y[o] - state.y[i],
+        state.estimated_velocity_x[o], state.estimated_velocity_y[o],
+        model.robot_radius[i] + model.obstacle_radius[o] + model.clearance);
+  }
+  if (model.robots_are_threats) {
+    for (Eigen::Index j = 0; j < model.n_robots; ++j) {
+      if (j == i) continue;
+      add(state.x[j] - state.x[i], state.y[j] - state.y[i], state.velocity_x[j],
+          state.velocity_y[j], model.robot_radius[i] + model.robot_radius[j] + model.clearance);
+    }
+  }
+  return count;
+}
+
+}  // namespace
+
+void Avoid(const Model& model, State& state, Scratch& scratch) {
+  scratch.next_velocity_x = scratch.preferred_x;
+  scratch.next_velocity_y = scratch.preferred_y;
+  if (!model.avoidance_enabled) return;
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    const Eigen::Index n_threats = GatherThreats(model, state, scratch, i);
+    if (n_threats == 0) continue;
+    // Candidate 0 is u*, candidate 1 is standing still, the rest is the fixed polar set.
+    scratch.candidate_x[0] = scratch.preferred_x[i];
+    scratch.candidate_y[0] = scratch.preferred_y[i];
+    const kernels::ThreatsRef threats{
+        scratch.threat_rel_x.head(n_threats), scratch.threat_rel_y.head(n_threats),
+        scratch.threat_vel_x.head(n_threats), scratch.threat_vel_y.head(n_threats),
+        scratch.threat_radius.head(n_threats)};
+    kernels::CandidateScoresRef scores{scratch.candidate_free, scratch.candidate_gap,
+                                       scratch.candidate_first_contact};
+    kernels::ScoreCandidates(scratch.candidate_x, scratch.candidate_y, threats, model.horizon,
+                             scores);
+    // A candidate that leaves the bound within the step is not free.
+    for (Eigen::Index c = 0; c < scratch.candidate_x.size(); ++c) {
+      if (scores.free[c] &&
+          !kernels::Contains(model.bound, state.x[i] + scratch.candidate_x[c] * model.dt,
+                             state.y[i] + scratch.candidate_y[c] * model.dt)) {
+        scores.free[c] = false;
+      }
+    }
+    const Eigen::Index chosen =
+        kernels::ChooseCandidate(scratch.candidate_x, scratch.candidate_y, scratch.preferred_x[i],
+                                 scratch.preferred_y[i], scores);
+    scratch.next_velocity_x[i] = scratch.candidate_x[chosen];
+    scratch.next_velocity_y[i] = scratch.candidate_y[chosen];
+  }
+}
+
+}  // namespace mrcov::engine

@@ -1,0 +1,93 @@
+// `mrcov run`: one run of one scenario, with a human summary and optional trace and JSON.
+
+#include <cmath>
+#include <cstdio>
+
+#include "engine/cli/arguments.h"
+#include "engine/cli/commands.h"
+#include "engine/io/files.h"
+#include "engine/io/input_error.h"
+#include "engine/io/run_json.h"
+#include "engine/io/scenario_json.h"
+#include "engine/io/trace_csv.h"
+#include "engine/model.h"
+#include "engine/run.h"
+
+namespace mrcov::cli {
+namespace {
+
+void PrintSummary(const std::string& source, const engine::Model& model,
+                  const engine::RunSummary& s) {
+  std::printf("mrcov run: %s, algorithm %s, seed %llu\n", source.c_str(),
+              engine::AlgorithmName(model.algorithm), static_cast<unsigned long long>(s.seed));
+  std::printf("%-6s %11s %7s %15s %12s %15s\n", "robot", "collisions", "events", "min_separation",
+              "path_length", "robot_contacts");
+  for (size_t i = 0; i < s.collisions.size(); ++i) {
+    std::printf("%-6zu %11d %7d %15.4f %12.3f %15d\n", i + 1, s.collisions[i], s.events[i],
+                s.min_separation[i], s.path_length[i], s.robot_contacts[i]);
+  }
+  std::printf("total collisions %d, events %d, robots in collision %d\n", s.total_collisions,
+              s.total_events, s.robots_in_collision);
+  std::printf("final position error %.6g, objective %.6g\n", s.final_position_error,
+              s.final_objective);
+  if (s.coverage_complete) {
+    std::printf("coverage complete from iteration %d (epsilon %g)\n", s.completion_iteration,
+                model.epsilon);
+  } else {
+    std::printf("coverage incomplete after %d iterations (epsilon %g)\n", model.iterations,
+                model.epsilon);
+  }
+  if (s.obstacle_exit_iteration >= 0) {
+    std::printf("obstacles left the bound at iteration %d\n", s.obstacle_exit_iteration);
+  }
+  std::printf("compute time %.2f ms\n", s.compute_seconds * 1e3);
+}
+
+}  // namespace
+
+int RunCommand(const std::vector<std::string>& args) {
+  const Arguments a(args, {"--seed", "--algorithm", "--trace", "--json"}, {});
+  if (a.positional().size() > 1) {
+    throw io::InputError("command line: expected at most one scenario file, found " +
+                         std::to_string(a.positional().size()));
+  }
+  const std::string source =
+      a.positional().empty() ? std::string("reference scenario") : a.positional()[0];
+  const engine::Scenario scenario =
+      a.positional().empty() ? engine::Scenario{} : io::LoadScenario(a.positional()[0]);
+  engine::Algorithm algorithm = engine::Algorithm::kModified;
+  if (const auto name = a.Value("--algorithm"); name && !engine::ParseAlgorithm(*name, algorithm)) {
+    throw io::InputError(
+        "command line: --algorithm: expected \"existing\" or \"modified\", found \"" + *name +
+        "\"");
+  }
+  const uint64_t seed = a.Unsigned("--seed").value_or(0);
+  const std::optional<std::string> trace_path = a.Value("--trace");
+  const std::optional<std::string> json_path = a.Value("--json");
+
+  const engine::Model model = engine::Compile(scenario, algorithm);
+  engine::Trace trace;
+  const engine::RunSummary summary = engine::Run(model, seed, trace_path ? &trace : nullptr);
+
+  if (trace_path) io::WriteFileAtomically(*trace_path, io::TraceToCsv(trace));
+  if (json_path) {
+    nlohmann::json j = io::RunSummaryToJson(summary, true);
+    j["algorithm"] = engine::AlgorithmName(algorithm);
+    j["scenario"] = io::ScenarioToJson(scenario);
+    io::WriteFileAtomically(*json_path, j.dump(2) + "\n");
+  }
+  PrintSummary(source, model, summary);
+  return 0;
+}
+
+int ScenarioCommand(const std::vector<std::string>& args) {
+  const Arguments a(args, {}, {"--print-default"});
+  if (!a.Has("--print-default") || !a.positional().empty()) {
+    throw io::InputError("command line: scenario: expected --print-default, found " +
+                         (args.empty() ? std::string("nothing") : "\"" + args[0] + "\""));
+  }
+  std::printf("%s\n", io::ScenarioToJson(engine::Scenario{}).dump(2).c_str());
+  return 0;
+}
+
+}  // namespace mrcov::cli

@@ -1,0 +1,46 @@
+// mrcov: multi-robot coverage with dynamic-obstacle avoidance, simulated by the hundred
+// thousand.
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "engine/cli/commands.h"
+#include "engine/io/input_error.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: mrcov <command> [arguments]\n"
+    "\n"
+    "commands:\n"
+    "  run [scenario.json] [--seed N] [--algorithm existing|modified]\n"
+    "      [--trace trace.csv] [--json summary.json]\n"
+    "      one run of a scenario (the reference scenario without a file)\n"
+    "  scenario --print-default\n"
+    "      write the reference scenario as JSON, a complete file to start from\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "run") return mrcov::cli::RunCommand(args);
+    if (command == "scenario") return mrcov::cli::ScenarioCommand(args);
+    std::fprintf(stderr, "mrcov: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
+    return 2;
+  } catch (const mrcov::io::InputError& e) {
+    std::fprintf(stderr, "mrcov: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mrcov: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,18 @@
+#pragma once
+// File input and output. Outputs are written to a temporary file beside the target and renamed
+// over it only when complete, so a failed or interrupted write never leaves a partial file.
+
+#include <string>
+
+namespace mrcov::io {
+
+// The whole file; throws InputError naming the file when it cannot be read.
+std::string ReadFile(const std::string& path);
+
+// Writes `content` to `path` atomically; throws std::runtime_error on failure.
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+// Shortest decimal text that reads back as the same double ("inf", "-inf", "nan" otherwise).
+std::string FormatDouble(double value);
+
+}  // namespace mrcov::io

@@ -1,0 +1,20 @@
+#pragma once
+// Bad input: one error type, thrown at the boundary, turned into exit code 2 by main.
+
+#include <stdexcept>
+#include <string>
+
+namespace mrcov::io {
+
+class InputError : public std::runtime_error {
+ public:
+  // "<file>: <path>: expected <expected>, found <found>"
+  InputError(const std::string& file, const std::string& path, const std::string& expected,
+             const std::string& found)
+      : std::runtime_error(file + ": " + (path.empty() ? std::string("(top level)") : path) +
+                           ": expected " + expected + ", found " + found) {}
+  // A problem that is not about one field, e.g. a file that cannot be read.
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace mrcov::io

@@ -1,0 +1,203 @@
+#include "engine/io/json_reader.h"
+
+#include <cmath>
+#include <limits>
+
+#include "engine/io/input_error.h"
+
+namespace mrcov::io {
+
+std::string Describe(const nlohmann::json& value) {
+  switch (value.type()) {
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::boolean:
+      return value.get<bool>() ? "true" : "false";
+    case nlohmann::json::value_t::string: {
+      std::string text = value.dump();
+      if (text.size() > 40) text = text.substr(0, 37) + "...\"";
+      return "the string " + text;
+    }
+    case nlohmann::json::value_t::array:
+      return "an array of " + std::to_string(value.size()) + " elements";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    case nlohmann::json::value_t::number_float: {
+      const double v = value.get<double>();
+      if (!std::isfinite(v)) return "a non-finite number";
+      return value.dump();
+    }
+    default:
+      return value.dump();
+  }
+}
+
+nlohmann::json ParseJson(const std::string& text, const std::string& file) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(file + ": not valid JSON (at byte " + std::to_string(e.byte) + ")");
+  }
+}
+
+JsonReader::JsonReader(const nlohmann::json& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.is_object()) throw InputError(file_, path_, "an object", Describe(node_));
+}
+
+std::string JsonReader::PathOf(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void JsonReader::Fail(const std::string& key, const std::string& expected,
+                      const nlohmann::json& found) const {
+  throw InputError(file_, PathOf(key), expected, Describe(found));
+}
+
+bool JsonReader::Has(const char* key) const { return node_.contains(key); }
+
+const nlohmann::json* JsonReader::Find(const char* key) {
+  const auto it = node_.find(key);
+  if (it == node_.end()) return nullptr;
+  read_.insert(key);
+  return &*it;
+}
+
+const nlohmann::json& JsonReader::Raw(const char* key) {
+  const nlohmann::json* value = Find(key);
+  if (!value) throw InputError(file_, PathOf(key), "a value", "nothing (the key is missing)");
+  return *value;
+}
+
+namespace {
+
+bool IsFiniteNumber(const nlohmann::json& v) {
+  return v.is_number() && std::isfinite(v.get<double>());
+}
+
+bool IsInt(const nlohmann::json& v) {
+  if (v.is_number_integer()) {
+    return v.get<long long>() >= std::numeric_limits<int>::min() &&
+           v.get<long long>() <= std::numeric_limits<int>::max();
+  }
+  // 100.0 is accepted as an integer; 100.5 is not.
+  if (v.is_number_float()) {
+    const double d = v.get<double>();
+    return std::isfinite(d) && d == std::floor(d) && std::abs(d) < 2e9;
+  }
+  return false;
+}
+
+}  // namespace
+
+void JsonReader::Read(const char* key, double& out) {
+  const nlohmann::json* v = Find(key);
+  if (!v) return;
+  if (!IsFiniteNumber(*v)) Fail(key, "a finite number", *v);
+  out = v->get<double>();
+}
+
+void JsonReader::Read(const char* key, int& out) {
+  const nlohmann::json* v = Find(key);
+  if (!v) return;
+  if (!IsInt(*v)) Fail(key, "an integer", *v);
+  out = static_cast<int>(v->get<double>());
+}
+
+void JsonReader::Read(const char* key, bool& out) {
+  const nlohmann::json* v = Find(key);
+  if (!v) return;
+  if (!v->is_boolean()) Fail(key, "true or false", *v);
+  out = v->get<bool>();
+}
+
+void JsonReader::Read(const char* key, std::string& out) {
+  const nlohmann::json* v = Find(key);
+  if (!v) return;
+  if (!v->is_string()) Fail(key, "a string", *v);
+  out = v->get<std::string>();
+}
+
+void JsonReader::Read(const char* key, std::array<double, 2>& out) {
+  const nlohmann::json* v = Find(key);
+  if (!v) return;
+  if (!v->is_array() || v->size() != 2) Fail(key, "a point [x, y]", *v);
+  for (size_t i = 0; i < 2; ++i) {
+    if (!IsFiniteNumber((*v)[i])) {
+      Fail(std::string(key) + "[" + std::to_string(i) + "]", "a finite number", (*v)[i]);
+    }
+    out[i] = (*v)[i].get<double>();
+  }
+}
+
+void JsonReader::Read(const char* key, std::array<int, 2>& out) {
+  const nlohmann::json* v = Find(key);
+  if (!v) return;
+  if (!v->is_array() || v->size() != 2) Fail(key, "a pair of integers [a, b]", *v);
+  for (size_t i = 0; i < 2; ++i) {
+    if (!IsInt((*v)[i])) {
+      Fail(std::string(key) + "[" + std::to_string(i) + "]", "an integer", (*v)[i]);
+    }
+    out[i] = static_cast<int>((*v)[i].get<double>());
+  }
+}
+
+void JsonReader::Read(const char* key, std::vector<std::array<double, 2>>& out) {
+  const nlohmann::json* v = Find(key);
+  if (!v) return;
+  if (!v->is_array()) Fail(key, "an array of points [[x, y], ...]", *v);
+  std::vector<std::array<double, 2>> points;
+  for (size_t p = 0; p < v->size(); ++p) {
+    const nlohmann::json& point = (*v)[p];
+    const std::string at = std::string(key) + "[" + std::to_string(p) + "]";
+    if (!point.is_array() || point.size() != 2) Fail(at, "a point [x, y]", point);
+    for (size_t i = 0; i < 2; ++i) {
+      if (!IsFiniteNumber(point[i]))
+        Fail(at + "[" + std::to_string(i) + "]", "a finite number", point[i]);
+    }
+    points.push_back({point[0].get<double>(), point[1].get<double>()});
+  }
+  out = std::move(points);
+}
+
+int JsonReader::ReadChoice(const char* key, const std::vector<std::string>& choices) {
+  const nlohmann::json* v = Find(key);
+  if (!v) return -1;
+  std::string expected = "one of";
+  for (size_t c = 0; c < choices.size(); ++c) {
+    expected += (c ? ", \"" : " \"") + choices[c] + "\"";
+    if (v->is_string() && v->get<std::string>() == choices[c]) return static_cast<int>(c);
+  }
+  Fail(key, expected, *v);
+}
+
+JsonReader JsonReader::Object(const char* key) {
+  static const nlohmann::json kEmpty = nlohmann::json::object();
+  const nlohmann::json* v = Find(key);
+  if (!v) return JsonReader(kEmpty, file_, PathOf(key));
+  if (!v->is_object()) Fail(key, "an object", *v);
+  return JsonReader(*v, file_, PathOf(key));
+}
+
+std::vector<JsonReader> JsonReader::Objects(const char* key) {
+  std::vector<JsonReader> elements;
+  const nlohmann::json* v = Find(key);
+  if (!v) return elements;
+  if (!v->is_array()) Fail(key, "an array of objects", *v);
+  for (size_t i = 0; i < v->size(); ++i) {
+    const std::string at = PathOf(key) + "[" + std::to_string(i) + "]";
+    if (!(*v)[i].is_object()) throw InputError(file_, at, "an object", Describe((*v)[i]));
+    elements.emplace_back((*v)[i], file_, at);
+  }
+  return elements;
+}
+
+void JsonReader::Finish() const {
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (!read_.count(it.key())) {
+      throw InputError(file_, PathOf(it.key()), "a known key", "an unknown key");
+    }
+  }
+}
+
+}  // namespace mrcov::io

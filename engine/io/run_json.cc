@@ -1,0 +1,34 @@
+#include "engine/io/run_json.h"
+
+#include <cmath>
+
+namespace mrcov::io {
+namespace {
+
+// JSON has no infinity: a separation never measured (no obstacle in range) is null.
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing) {
+  nlohmann::json min_separation = nlohmann::json::array();
+  for (double v : s.min_separation) min_separation.push_back(Finite(v));
+  nlohmann::json j = {{"seed", s.seed},
+                      {"collisions", s.collisions},
+                      {"events", s.events},
+                      {"robot_contacts", s.robot_contacts},
+                      {"min_separation", min_separation},
+                      {"path_length", s.path_length},
+                      {"total_collisions", s.total_collisions},
+                      {"total_events", s.total_events},
+                      {"robots_in_collision", s.robots_in_collision},
+                      {"final_position_error", s.final_position_error},
+                      {"final_objective", s.final_objective},
+                      {"coverage_complete", s.coverage_complete},
+                      {"completion_iteration", s.completion_iteration},
+                      {"obstacle_exit_iteration", s.obstacle_exit_iteration}};
+  if (include_timing) j["compute_seconds"] = s.compute_seconds;
+  return j;
+}
+
+}  // namespace mrcov::io

@@ -1,0 +1,170 @@
+#include "engine/io/scenario_json.h"
+
+#include "engine/io/files.h"
+#include "engine/io/input_error.h"
+#include "engine/io/json_reader.h"
+#include "engine/validate.h"
+
+namespace mrcov::io {
+namespace {
+
+using engine::AvoidanceMethod;
+using engine::SampleKind;
+using engine::VelocityEstimator;
+using nlohmann::json;
+
+const std::vector<std::string> kSampleKinds = {"grid", "uniform"};
+const std::vector<std::string> kEstimators = {"finite_difference", "least_squares"};
+const std::vector<std::string> kAvoidanceMethods = {"velocity_obstacle"};
+
+engine::DensityComponent ReadComponent(JsonReader r) {
+  engine::DensityComponent d;
+  r.Read("weight", d.weight);
+  r.Read("mean", d.mean);
+  r.Read("sigma", d.sigma);
+  r.Read("rho", d.rho);
+  r.Read("mean_velocity", d.mean_velocity);
+  r.Finish();
+  return d;
+}
+
+engine::ObstacleDef ReadObstacle(JsonReader r) {
+  engine::ObstacleDef o;
+  r.Read("radius", o.radius);
+  r.Read("start", o.start);
+  r.Read("velocity", o.velocity);
+  r.Read("aggressiveness", o.aggressiveness);
+  r.Read("noise_per_aggressiveness", o.noise_per_aggressiveness);
+  r.Read("collides_after_exit", o.collides_after_exit);
+  r.Finish();
+  return o;
+}
+
+}  // namespace
+
+engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
+                                  const std::string& path) {
+  engine::Scenario s;
+  JsonReader r(node, file, path);
+  r.Read("bound", s.bound);
+  r.Read("dt", s.dt);
+  r.Read("iterations", s.iterations);
+  if (r.Has("density")) {
+    s.density.clear();
+    for (JsonReader& c : r.Objects("density")) s.density.push_back(ReadComponent(c));
+  }
+  {
+    JsonReader samples = r.Object("samples");
+    if (const int kind = samples.ReadChoice("kind", kSampleKinds); kind >= 0) {
+      s.samples.kind = static_cast<SampleKind>(kind);
+    }
+    samples.Read("grid_cells", s.samples.grid_cells);
+    samples.Read("uniform_count", s.samples.uniform_count);
+    samples.Finish();
+  }
+  {
+    JsonReader robots = r.Object("robots");
+    robots.Read("radius", s.robots.radius);
+    robots.Read("speed_max", s.robots.speed_max);
+    robots.Read("gain", s.robots.gain);
+    robots.Read("starts", s.robots.starts);
+    robots.Finish();
+  }
+  if (r.Has("obstacles")) {
+    s.obstacles.clear();
+    for (JsonReader& o : r.Objects("obstacles")) s.obstacles.push_back(ReadObstacle(o));
+  }
+  {
+    JsonReader sensing = r.Object("sensing");
+    sensing.Read("position_noise", s.sensing.position_noise);
+    if (const int e = sensing.ReadChoice("velocity_estimator", kEstimators); e >= 0) {
+      s.sensing.velocity_estimator = static_cast<VelocityEstimator>(e);
+    }
+    sensing.Read("window", s.sensing.window);
+    sensing.Finish();
+  }
+  {
+    JsonReader patrol = r.Object("patrol");
+    patrol.Read("radius", s.patrol.radius);
+    patrol.Read("speed", s.patrol.speed);
+    patrol.Read("settle_fraction", s.patrol.settle_fraction);
+    patrol.Finish();
+  }
+  {
+    JsonReader a = r.Object("avoidance");
+    if (const int m = a.ReadChoice("method", kAvoidanceMethods); m >= 0) {
+      s.avoidance.method = static_cast<AvoidanceMethod>(m);
+    }
+    a.Read("safety_margin", s.avoidance.safety_margin);
+    a.Read("clearance", s.avoidance.clearance);
+    a.Read("horizon", s.avoidance.horizon);
+    a.Read("speeds", s.avoidance.speeds);
+    a.Read("headings", s.avoidance.headings);
+    a.Read("robots_are_threats", s.avoidance.robots_are_threats);
+    a.Finish();
+  }
+  {
+    JsonReader coverage = r.Object("coverage");
+    coverage.Read("epsilon", s.coverage.epsilon);
+    coverage.Finish();
+  }
+  r.Finish();
+  if (std::optional<engine::Problem> problem = engine::Validate(s)) {
+    const std::string full = path.empty() ? problem->path : path + "." + problem->path;
+    throw InputError(file, full, problem->expected, problem->found);
+  }
+  return s;
+}
+
+json ScenarioToJson(const engine::Scenario& s) {
+  json j;
+  j["bound"] = s.bound;
+  j["dt"] = s.dt;
+  j["iterations"] = s.iterations;
+  j["density"] = json::array();
+  for (const engine::DensityComponent& d : s.density) {
+    j["density"].push_back({{"weight", d.weight},
+                            {"mean", d.mean},
+                            {"sigma", d.sigma},
+                            {"rho", d.rho},
+                            {"mean_velocity", d.mean_velocity}});
+  }
+  j["samples"] = {{"kind", kSampleKinds[static_cast<size_t>(s.samples.kind)]},
+                  {"grid_cells", s.samples.grid_cells},
+                  {"uniform_count", s.samples.uniform_count}};
+  j["robots"] = {{"radius", s.robots.radius},
+                 {"speed_max", s.robots.speed_max},
+                 {"gain", s.robots.gain},
+                 {"starts", s.robots.starts}};
+  j["obstacles"] = json::array();
+  for (const engine::ObstacleDef& o : s.obstacles) {
+    j["obstacles"].push_back({{"radius", o.radius},
+                              {"start", o.start},
+                              {"velocity", o.velocity},
+                              {"aggressiveness", o.aggressiveness},
+                              {"noise_per_aggressiveness", o.noise_per_aggressiveness},
+                              {"collides_after_exit", o.collides_after_exit}});
+  }
+  j["sensing"] = {
+      {"position_noise", s.sensing.position_noise},
+      {"velocity_estimator", kEstimators[static_cast<size_t>(s.sensing.velocity_estimator)]},
+      {"window", s.sensing.window}};
+  j["patrol"] = {{"radius", s.patrol.radius},
+                 {"speed", s.patrol.speed},
+                 {"settle_fraction", s.patrol.settle_fraction}};
+  j["avoidance"] = {{"method", kAvoidanceMethods[static_cast<size_t>(s.avoidance.method)]},
+                    {"safety_margin", s.avoidance.safety_margin},
+                    {"clearance", s.avoidance.clearance},
+                    {"horizon", s.avoidance.horizon},
+                    {"speeds", s.avoidance.speeds},
+                    {"headings", s.avoidance.headings},
+                    {"robots_are_threats", s.avoidance.robots_are_threats}};
+  j["coverage"] = {{"epsilon", s.coverage.epsilon}};
+  return j;
+}
+
+engine::Scenario LoadScenario(const std::string& file) {
+  return ScenarioFromJson(ParseJson(ReadFile(file), file), file);
+}
+
+}  // namespace mrcov::io

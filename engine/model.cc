@@ -1,0 +1,161 @@
+#include "engine/model.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "engine/validate.h"
+#include "kernels/samples.h"
+
+namespace mrcov::engine {
+namespace {
+
+void CompileDensity(const Scenario& s, Model& m) {
+  const auto n = static_cast<Eigen::Index>(s.density.size());
+  kernels::GaussianMixture& g = m.density;
+  for (Eigen::ArrayXd* a : {&g.weight, &g.mean_x, &g.mean_y, &g.sigma_x, &g.sigma_y, &g.rho,
+                            &m.density_drift_x, &m.density_drift_y}) {
+    a->resize(n);
+  }
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const DensityComponent& d = s.density[static_cast<size_t>(c)];
+    g.weight[c] = d.weight;
+    g.mean_x[c] = d.mean[0];
+    g.mean_y[c] = d.mean[1];
+    g.sigma_x[c] = d.sigma[0];
+    g.sigma_y[c] = d.sigma[1];
+    g.rho[c] = d.rho;
+    m.density_drift_x[c] = d.mean_velocity[0];
+    m.density_drift_y[c] = d.mean_velocity[1];
+  }
+  m.density_varies = (m.density_drift_x != 0.0).any() || (m.density_drift_y != 0.0).any();
+}
+
+void CompileSamples(const Scenario& s, Model& m) {
+  m.sample_kind = s.samples.kind;
+  if (s.samples.kind == SampleKind::kUniform) {
+    m.n_samples = s.samples.uniform_count;
+    return;
+  }
+  kernels::SamplePoints grid =
+      kernels::GridSamples(m.bound, s.samples.grid_cells[0], s.samples.grid_cells[1]);
+  m.n_samples = grid.x.size();
+  if (m.n_samples == 0) {
+    throw std::invalid_argument("samples.grid_cells: no grid cell centre falls inside the bound");
+  }
+  m.sample_x = std::move(grid.x);
+  m.sample_y = std::move(grid.y);
+  m.sample_weight.resize(m.n_samples);
+  kernels::EvaluateDensity(m.density, m.sample_x, m.sample_y, m.sample_weight);
+  m.sample_weight *= m.bound_area / static_cast<double>(m.n_samples);
+}
+
+void CompileCandidates(const AvoidanceDef& a, double speed_max, Model& m) {
+  const Eigen::Index n = 2 + static_cast<Eigen::Index>(a.speeds) * a.headings;
+  m.candidate_x.setZero(n);
+  m.candidate_y.setZero(n);
+  Eigen::Index c = 2;
+  for (int speed = 1; speed <= a.speeds; ++speed) {
+    const double magnitude = speed_max * speed / a.speeds;
+    for (int heading = 0; heading < a.headings; ++heading) {
+      const double angle = 2.0 * std::numbers::pi * heading / a.headings;
+      m.candidate_x[c] = magnitude * std::cos(angle);
+      m.candidate_y[c] = magnitude * std::sin(angle);
+      ++c;
+    }
+  }
+}
+
+}  // namespace
+
+Model Compile(const Scenario& s, Algorithm algorithm) {
+  if (std::optional<Problem> problem = Validate(s)) {
+    throw std::invalid_argument(problem->path + ": expected " + problem->expected + ", found " +
+                                problem->found);
+  }
+  Model m;
+  m.scenario = s;
+  m.algorithm = algorithm;
+  m.dt = s.dt;
+  m.iterations = s.iterations;
+
+  Eigen::ArrayXd bx(s.bound.size());
+  Eigen::ArrayXd by(s.bound.size());
+  for (size_t v = 0; v < s.bound.size(); ++v) {
+    bx[static_cast<Eigen::Index>(v)] = s.bound[v][0];
+    by[static_cast<Eigen::Index>(v)] = s.bound[v][1];
+  }
+  m.bound = kernels::MakeConvexPolygon(bx, by);
+  m.bound_area = kernels::SignedArea(m.bound.x, m.bound.y);
+
+  CompileDensity(s, m);
+  CompileSamples(s, m);
+
+  m.n_robots = static_cast<Eigen::Index>(s.robots.starts.size());
+  m.robot_radius.setConstant(m.n_robots, s.robots.radius);
+  m.start_x.resize(m.n_robots);
+  m.start_y.resize(m.n_robots);
+  for (Eigen::Index i = 0; i < m.n_robots; ++i) {
+    m.start_x[i] = s.robots.starts[static_cast<size_t>(i)][0];
+    m.start_y[i] = s.robots.starts[static_cast<size_t>(i)][1];
+  }
+  m.speed_max = s.robots.speed_max;
+  m.gain = s.robots.gain;
+
+  m.n_obstacles = static_cast<Eigen::Index>(s.obstacles.size());
+  for (Eigen::ArrayXd* a : {&m.obstacle_radius, &m.obstacle_start_x, &m.obstacle_start_y,
+                            &m.obstacle_velocity_x, &m.obstacle_velocity_y, &m.obstacle_noise}) {
+    a->resize(m.n_obstacles);
+  }
+  m.obstacle_collides_after_exit.resize(m.n_obstacles);
+  for (Eigen::Index o = 0; o < m.n_obstacles; ++o) {
+    const ObstacleDef& d = s.obstacles[static_cast<size_t>(o)];
+    m.obstacle_radius[o] = d.radius;
+    m.obstacle_start_x[o] = d.start[0];
+    m.obstacle_start_y[o] = d.start[1];
+    m.obstacle_velocity_x[o] = d.velocity[0];
+    m.obstacle_velocity_y[o] = d.velocity[1];
+    m.obstacle_noise[o] = d.aggressiveness * d.noise_per_aggressiveness;
+    m.obstacle_collides_after_exit[o] = d.collides_after_exit;
+  }
+
+  m.observation_noise = s.sensing.position_noise;
+  m.velocity_estimator = s.sensing.velocity_estimator;
+  m.history_length =
+      s.sensing.velocity_estimator == VelocityEstimator::kLeastSquares ? s.sensing.window : 2;
+
+  const bool modified = algorithm == Algorithm::kModified;
+  m.patrol_enabled = modified;
+  m.patrol_radius = s.patrol.radius;
+  m.patrol_speed = s.patrol.speed;
+  m.patrol_until =
+      s.iterations - static_cast<int>(std::lround(s.patrol.settle_fraction * s.iterations));
+
+  m.avoidance_enabled = modified;
+  m.safety_margin = s.avoidance.safety_margin;
+  m.clearance = s.avoidance.clearance;
+  m.horizon = s.avoidance.horizon;
+  m.robots_are_threats = s.avoidance.robots_are_threats;
+  CompileCandidates(s.avoidance, s.robots.speed_max, m);
+
+  m.epsilon = s.coverage.epsilon;
+  return m;
+}
+
+const char* AlgorithmName(Algorithm algorithm) {
+  return algorithm == Algorithm::kExisting ? "existing" : "modified";
+}
+
+bool ParseAlgorithm(const std::string& name, Algorithm& algorithm) {
+  if (name == "existing") {
+    algorithm = Algorithm::kExisting;
+    return true;
+  }
+  if (name == "modified") {
+    algorithm = Algorithm::kModified;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace mrcov::engine

@@ -1,0 +1,76 @@
+#pragma once
+// The immutable model: a validated scenario compiled into flat arrays and derived constants,
+// shared const by every run of it.
+
+#include <Eigen/Core>
+
+#include "engine/scenario.h"
+#include "kernels/density.h"
+#include "kernels/polygon.h"
+
+namespace mrcov::engine {
+
+struct Model {
+  Scenario scenario;  // the source, kept for provenance and output
+  Algorithm algorithm = Algorithm::kModified;
+
+  double dt = 1.0;
+  int iterations = 0;  // K
+
+  kernels::ConvexPolygon bound;
+  double bound_area = 0.0;
+
+  kernels::GaussianMixture density;
+  Eigen::ArrayXd density_drift_x;  // (n_components) mean velocity
+  Eigen::ArrayXd density_drift_y;  // (n_components)
+  bool density_varies = false;     // any component drifts: weights are recomputed each step
+
+  SampleKind sample_kind = SampleKind::kGrid;
+  Eigen::Index n_samples = 0;
+  // Grid samples are identical for every run and computed here, with their weights when the
+  // density is static. Uniform samples are drawn per run and these stay empty.
+  Eigen::ArrayXd sample_x;       // (n_samples)
+  Eigen::ArrayXd sample_y;       // (n_samples)
+  Eigen::ArrayXd sample_weight;  // (n_samples) phi(q) A / S
+
+  Eigen::Index n_robots = 0;
+  Eigen::ArrayXd robot_radius;  // (n_robots)
+  Eigen::ArrayXd start_x;       // (n_robots)
+  Eigen::ArrayXd start_y;       // (n_robots)
+  double speed_max = 0.0;
+  double gain = 0.0;
+
+  Eigen::Index n_obstacles = 0;
+  Eigen::ArrayXd obstacle_radius;                                      // (n_obstacles)
+  Eigen::ArrayXd obstacle_start_x;                                     // (n_obstacles)
+  Eigen::ArrayXd obstacle_start_y;                                     // (n_obstacles)
+  Eigen::ArrayXd obstacle_velocity_x;                                  // (n_obstacles) nominal
+  Eigen::ArrayXd obstacle_velocity_y;                                  // (n_obstacles)
+  Eigen::ArrayXd obstacle_noise;                                       // (n_obstacles) a * sigma_a
+  Eigen::Array<bool, Eigen::Dynamic, 1> obstacle_collides_after_exit;  // (n_obstacles)
+
+  double observation_noise = 0.0;
+  VelocityEstimator velocity_estimator = VelocityEstimator::kFiniteDifference;
+  int history_length = 2;  // observations kept per obstacle
+
+  bool patrol_enabled = false;
+  double patrol_radius = 0.0;
+  double patrol_speed = 0.0;
+  int patrol_until = 0;  // patrol only while k < K - K_settle
+
+  bool avoidance_enabled = false;
+  double safety_margin = 0.0;
+  double clearance = 0.0;
+  double horizon = 0.0;
+  bool robots_are_threats = true;
+  // Candidate velocities: [u* (filled per decision), 0, polar set]. (n_candidates)
+  Eigen::ArrayXd candidate_x;
+  Eigen::ArrayXd candidate_y;
+
+  double epsilon = 0.0;
+};
+
+// Compiles a scenario that passed Validate(); throws std::invalid_argument otherwise.
+Model Compile(const Scenario& scenario, Algorithm algorithm);
+
+}  // namespace mrcov::engine

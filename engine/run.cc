@@ -1,0 +1,104 @@
+#include "engine/run.h"
+
+#include <chrono>
+
+#include "engine/state.h"
+
+namespace mrcov::engine {
+namespace {
+
+void Reserve(const Model& model, Trace& trace) {
+  const auto rows = static_cast<size_t>(model.iterations + 1);
+  const auto n = rows * static_cast<size_t>(model.n_robots);
+  const auto m = rows * static_cast<size_t>(model.n_obstacles);
+  trace = Trace{};
+  trace.n_robots = model.n_robots;
+  trace.n_obstacles = model.n_obstacles;
+  trace.iteration.reserve(rows);
+  for (auto* v : {&trace.robot_x, &trace.robot_y, &trace.goal_x, &trace.goal_y}) v->reserve(n);
+  trace.in_collision.reserve(n);
+  for (auto* v : {&trace.obstacle_x, &trace.obstacle_y, &trace.observed_x, &trace.observed_y}) {
+    v->reserve(m);
+  }
+  trace.obstacle_active.reserve(m);
+  trace.position_error.reserve(rows);
+  trace.objective.reserve(rows);
+}
+
+void Record(const Model& model, const State& state, Trace& trace) {
+  trace.iteration.push_back(state.k);
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    trace.robot_x.push_back(state.x[i]);
+    trace.robot_y.push_back(state.y[i]);
+    trace.goal_x.push_back(state.goal_x[i]);
+    trace.goal_y.push_back(state.goal_y[i]);
+    trace.in_collision.push_back(state.in_collision[i] ? 1 : 0);
+  }
+  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+    trace.obstacle_x.push_back(state.obstacle_x[o]);
+    trace.obstacle_y.push_back(state.obstacle_y[o]);
+    trace.observed_x.push_back(state.observed_x[o]);
+    trace.observed_y.push_back(state.observed_y[o]);
+    trace.obstacle_active.push_back(state.obstacle_active[o] ? 1 : 0);
+  }
+  trace.position_error.push_back(state.position_error);
+  trace.objective.push_back(state.objective);
+}
+
+RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
+  RunSummary s;
+  s.seed = seed;
+  const auto n = static_cast<size_t>(model.n_robots);
+  s.collisions.resize(n);
+  s.events.resize(n);
+  s.robot_contacts.resize(n);
+  s.min_separation.resize(n);
+  s.path_length.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    s.collisions[i] = state.collisions[e];
+    s.events[i] = state.events[e];
+    s.robot_contacts[i] = state.robot_contacts[e];
+    s.min_separation[i] = state.min_separation[e];
+    s.path_length[i] = state.path_length[e];
+    s.total_collisions += state.collisions[e];
+    s.total_events += state.events[e];
+    s.robots_in_collision += state.collisions[e] > 0 ? 1 : 0;
+  }
+  s.final_position_error = state.position_error;
+  s.final_objective = state.objective;
+  s.coverage_complete = state.last_iteration_above_epsilon < model.iterations;
+  s.completion_iteration = s.coverage_complete ? state.last_iteration_above_epsilon + 1 : -1;
+  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+    if (state.obstacle_exit_iteration[o] < 0) {
+      s.obstacle_exit_iteration = -1;
+      break;
+    }
+    s.obstacle_exit_iteration =
+        std::max(s.obstacle_exit_iteration, state.obstacle_exit_iteration[o]);
+  }
+  return s;
+}
+
+}  // namespace
+
+RunSummary Run(const Model& model, uint64_t seed, Trace* trace, StageProfile* profile) {
+  const auto start = std::chrono::steady_clock::now();
+  State state = MakeState(model, seed);
+  Scratch scratch = MakeScratch(model);
+  PartitionAndGoals(model, state, scratch);
+  if (trace) {
+    Reserve(model, *trace);
+    Record(model, state, *trace);
+  }
+  for (int k = 0; k < model.iterations; ++k) {
+    Step(model, state, scratch, profile);
+    if (trace) Record(model, state, *trace);
+  }
+  RunSummary summary = Summarise(model, state, seed);
+  summary.compute_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace mrcov::engine

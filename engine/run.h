@@ -1,0 +1,49 @@
+#pragma once
+// One run: a pure function of (model, seed), MODEL.md §4 from k = 0 to K.
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/model.h"
+#include "engine/step.h"
+
+namespace mrcov::engine {
+
+// Every metric of MODEL.md §4 step 8 and the run summary. Per-robot vectors have n_robots
+// entries, in the scenario's robot order.
+struct RunSummary {
+  uint64_t seed = 0;
+  std::vector<int> collisions;         // iterations in contact with an obstacle
+  std::vector<int> events;             // entries into contact with an obstacle
+  std::vector<int> robot_contacts;     // iterations overlapping another robot
+  std::vector<double> min_separation;  // smallest surface gap to an obstacle (< 0: overlap)
+  std::vector<double> path_length;
+  int total_collisions = 0;
+  int total_events = 0;
+  int robots_in_collision = 0;  // robots with at least one collision
+  double final_position_error = 0.0;
+  double final_objective = 0.0;
+  bool coverage_complete = false;
+  int completion_iteration = -1;     // first k after which the error stays < epsilon; -1: never
+  int obstacle_exit_iteration = -1;  // when the last obstacle left the bound; -1: never
+  double compute_seconds = 0.0;      // wall time of the run (not part of its results)
+};
+
+// Per-iteration record, rows k = 0..K, flattened row-major: entry (k, i) of a per-robot field
+// is at k * n_robots + i.
+struct Trace {
+  Eigen::Index n_robots = 0;
+  Eigen::Index n_obstacles = 0;
+  std::vector<int> iteration;
+  std::vector<double> robot_x, robot_y, goal_x, goal_y;  // (rows * n_robots)
+  std::vector<unsigned char> in_collision;               // (rows * n_robots)
+  std::vector<double> obstacle_x, obstacle_y;            // (rows * n_obstacles) true
+  std::vector<double> observed_x, observed_y;            // (rows * n_obstacles)
+  std::vector<unsigned char> obstacle_active;            // (rows * n_obstacles)
+  std::vector<double> position_error, objective;         // (rows)
+};
+
+RunSummary Run(const Model& model, uint64_t seed, Trace* trace = nullptr,
+               StageProfile* profile = nullptr);
+
+}  // namespace mrcov::engine

@@ -1,0 +1,102 @@
+#pragma once
+// The scenario: every parameter of the reference model (MODEL.md) with its default. A default
+// Scenario is the reference scenario of the report's Table 4.1. Plain aggregates; the JSON
+// form lives in engine/io.
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace mrcov::engine {
+
+using Vec2 = std::array<double, 2>;
+
+// One component of the Gaussian-mixture density (eq. 3.9).
+struct DensityComponent {
+  double weight = 1.0;
+  Vec2 mean = {5.0, 5.0};
+  Vec2 sigma = {2.0, 2.0};          // standard deviations along x and y, > 0
+  double rho = 0.0;                 // correlation, |rho| < 1
+  Vec2 mean_velocity = {0.0, 0.0};  // drift per time unit (the report's Appendix C)
+};
+
+enum class SampleKind { kGrid, kUniform };
+
+struct SamplesDef {
+  SampleKind kind = SampleKind::kGrid;
+  std::array<int, 2> grid_cells = {100, 100};  // grid: cells along x and y over the bounding box
+  int uniform_count = 10000;                   // uniform: points drawn once per run
+};
+
+struct RobotsDef {
+  double radius = 1.0;
+  double speed_max = 1.5;  // per time unit
+  double gain = 0.4;       // u* = gain (C_i - x_i) / dt (Table 4.1)
+  std::vector<Vec2> starts = {{0.2, 0.4}, {0.4, 0.5}, {0.8, 0.3}, {0.2, 0.6}, {0.7, 0.65}};
+};
+
+struct ObstacleDef {
+  double radius = 0.5;
+  Vec2 start = {1.0, 4.0};
+  Vec2 velocity = {0.05, 0.0};             // nominal, per time unit
+  double aggressiveness = 1.0;             // a: the noise is N(0, (a sigma_a)^2 I) each iteration
+  double noise_per_aggressiveness = 0.02;  // sigma_a
+  // Whether contact with the obstacle still counts after its nominal path has left the bound
+  // and it has stopped; MODEL.md calls it "no longer a threat", so by default it is gone.
+  bool collides_after_exit = false;
+};
+
+enum class VelocityEstimator { kFiniteDifference, kLeastSquares };
+
+struct SensingDef {
+  // Standard deviation of the Gaussian noise on each observed obstacle position (0: exact).
+  // One observation per obstacle and iteration, shared by all robots.
+  double position_noise = 0.0;
+  VelocityEstimator velocity_estimator = VelocityEstimator::kFiniteDifference;
+  int window = 5;  // least squares: number of most recent observations fitted
+};
+
+struct PatrolDef {
+  double radius = 0.5;           // r_patrol
+  double speed = 0.5;            // v_patrol, tangent speed
+  double settle_fraction = 0.1;  // K_settle = settle_fraction * K
+};
+
+enum class AvoidanceMethod { kVelocityObstacle };
+
+struct AvoidanceDef {
+  AvoidanceMethod method = AvoidanceMethod::kVelocityObstacle;
+  double safety_margin = 5.0;      // d_safe: a threat whose centre is nearer than this is avoided
+  double clearance = 0.25;         // c, added to the sum of radii
+  double horizon = 10.0;           // t_lim, time units
+  int speeds = 8;                  // candidate grid: speeds in (0, v_max] ...
+  int headings = 32;               // ... times headings
+  bool robots_are_threats = true;  // other robots count as moving obstacles too
+};
+
+struct CoverageDef {
+  double epsilon = 0.05;  // coverage is complete once the position error stays below this
+};
+
+struct Scenario {
+  std::vector<Vec2> bound = {{0.0, 0.0}, {0.0, 10.0}, {10.0, 10.0}, {10.0, 0.0}};
+  double dt = 1.0;
+  int iterations = 500;  // K
+  std::vector<DensityComponent> density = {DensityComponent{}};
+  SamplesDef samples;
+  RobotsDef robots;
+  std::vector<ObstacleDef> obstacles = {ObstacleDef{}};
+  SensingDef sensing;
+  PatrolDef patrol;
+  AvoidanceDef avoidance;
+  CoverageDef coverage;
+};
+
+// The two algorithms of the report (MODEL.md §4): `existing` is Lloyd's algorithm alone,
+// `modified` adds patrol and avoidance.
+enum class Algorithm { kExisting, kModified };
+
+const char* AlgorithmName(Algorithm algorithm);
+bool ParseAlgorithm(const std::string& name, Algorithm& algorithm);
+
+}  // namespace mrcov::engine

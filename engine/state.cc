@@ -1,0 +1,105 @@
+#include "engine/state.h"
+
+#include <limits>
+
+#include "engine/step.h"
+#include "kernels/samples.h"
+
+namespace mrcov::engine {
+namespace {
+
+// Uniform samples come from the run's own stream, drawn once, with their density weights.
+void DrawUniformSamples(const Model& model, uint64_t seed, State& state) {
+  const Eigen::Index n = model.n_samples;
+  Rng rng(seed, Stream::kSamples);
+  Eigen::ArrayXd u_triangle(n);
+  Eigen::ArrayXd u_a(n);
+  Eigen::ArrayXd u_b(n);
+  for (Eigen::Index s = 0; s < n; ++s) {
+    u_triangle[s] = rng.Uniform();
+    u_a[s] = rng.Uniform();
+    u_b[s] = rng.Uniform();
+  }
+  state.sample_x.resize(n);
+  state.sample_y.resize(n);
+  kernels::UniformSamples(model.bound, u_triangle, u_a, u_b, state.sample_x, state.sample_y);
+}
+
+}  // namespace
+
+SampleView Samples(const Model& model, const State& state) {
+  const bool own_points = model.sample_kind == SampleKind::kUniform;
+  const bool own_weights = own_points || model.density_varies;
+  return {own_points ? state.sample_x : model.sample_x,
+          own_points ? state.sample_y : model.sample_y,
+          own_weights ? state.sample_weight : model.sample_weight};
+}
+
+State MakeState(const Model& model, uint64_t seed) {
+  const Eigen::Index n = model.n_robots;
+  const Eigen::Index m = model.n_obstacles;
+  State state;
+  state.x = model.start_x;
+  state.y = model.start_y;
+  state.previous_x = model.start_x;
+  state.previous_y = model.start_y;
+  state.goal_x = model.start_x;
+  state.goal_y = model.start_y;
+  state.velocity_x.setZero(n);
+  state.velocity_y.setZero(n);
+
+  state.obstacle_x = model.obstacle_start_x;
+  state.obstacle_y = model.obstacle_start_y;
+  state.obstacle_active.setConstant(m, true);
+  state.obstacle_exit_iteration.setConstant(m, -1);
+  state.history_x.setZero(model.history_length, m);
+  state.history_y.setZero(model.history_length, m);
+  state.observed_x = model.obstacle_start_x;
+  state.observed_y = model.obstacle_start_y;
+  state.estimated_velocity_x.setZero(m);
+  state.estimated_velocity_y.setZero(m);
+
+  state.obstacle_rng = Rng(seed, Stream::kObstacleMotion);
+  state.sensing_rng = Rng(seed, Stream::kSensing);
+
+  if (model.sample_kind == SampleKind::kUniform) DrawUniformSamples(model, seed, state);
+  if (model.sample_kind == SampleKind::kUniform || model.density_varies) {
+    state.sample_weight.resize(model.n_samples);
+    const SampleView samples = Samples(model, state);
+    kernels::EvaluateDensity(model.density, samples.x, samples.y, state.sample_weight);
+    state.sample_weight *= model.bound_area / static_cast<double>(model.n_samples);
+  }
+
+  state.collisions.setZero(n);
+  state.events.setZero(n);
+  state.robot_contacts.setZero(n);
+  state.in_collision.setConstant(n, false);
+  state.min_separation.setConstant(n, std::numeric_limits<double>::infinity());
+  state.path_length.setZero(n);
+  return state;
+}
+
+Scratch MakeScratch(const Model& model) {
+  const Eigen::Index n = model.n_robots;
+  const Eigen::Index c = model.candidate_x.size();
+  const Eigen::Index threats = n - 1 + model.n_obstacles;
+  Scratch scratch;
+  for (Eigen::ArrayXd* a :
+       {&scratch.mass, &scratch.moment_x, &scratch.moment_y, &scratch.preferred_x,
+        &scratch.preferred_y, &scratch.next_velocity_x, &scratch.next_velocity_y}) {
+    a->setZero(n);
+  }
+  scratch.candidate_x = model.candidate_x;
+  scratch.candidate_y = model.candidate_y;
+  scratch.candidate_free.setConstant(c, false);
+  scratch.candidate_gap.setZero(c);
+  scratch.candidate_first_contact.setZero(c);
+  for (Eigen::ArrayXd* a : {&scratch.threat_rel_x, &scratch.threat_rel_y, &scratch.threat_vel_x,
+                            &scratch.threat_vel_y, &scratch.threat_radius}) {
+    a->setZero(threats);
+  }
+  scratch.density_now = model.density;
+  return scratch;
+}
+
+}  // namespace mrcov::engine

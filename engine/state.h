@@ -1,0 +1,94 @@
+#pragma once
+// The mutable state of one run and its scratch buffers. Allocated once at the start of a run;
+// the step allocates nothing.
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "engine/model.h"
+#include "engine/rng.h"
+#include "kernels/density.h"
+
+namespace mrcov::engine {
+
+struct State {
+  int k = 0;  // iteration; time is k * dt
+
+  Eigen::ArrayXd x;             // (n_robots) positions x_i(k)
+  Eigen::ArrayXd y;             // (n_robots)
+  Eigen::ArrayXd previous_x;    // (n_robots) x_i(k - 1): robots estimate each other's velocity
+  Eigen::ArrayXd previous_y;    // (n_robots)
+  Eigen::ArrayXd goal_x;        // (n_robots) C_i of the partition of x(k)
+  Eigen::ArrayXd goal_y;        // (n_robots)
+  Eigen::ArrayXd velocity_x;    // (n_robots) the velocity applied in the last step
+  Eigen::ArrayXd velocity_y;    // (n_robots)
+  double position_error = 0.0;  // of x(k) against C(x(k))
+  double objective = 0.0;       // H(x(k)), eq. 3.10
+
+  Eigen::ArrayXd obstacle_x;                              // (n_obstacles) true position p(k)
+  Eigen::ArrayXd obstacle_y;                              // (n_obstacles)
+  Eigen::Array<bool, Eigen::Dynamic, 1> obstacle_active;  // (n_obstacles) nominal path in bound
+  Eigen::ArrayXi obstacle_exit_iteration;                 // (n_obstacles) -1 while active
+  // The last history_length observations per obstacle, newest at row (count - 1) % length.
+  Eigen::ArrayXXd history_x;  // (history_length, n_obstacles)
+  Eigen::ArrayXXd history_y;  // (history_length, n_obstacles)
+  int observation_count = 0;
+  Eigen::ArrayXd observed_x;            // (n_obstacles) newest observation
+  Eigen::ArrayXd observed_y;            // (n_obstacles)
+  Eigen::ArrayXd estimated_velocity_x;  // (n_obstacles) v-hat
+  Eigen::ArrayXd estimated_velocity_y;  // (n_obstacles)
+
+  // Samples drawn for this run (uniform kind) or weights of a drifting density; empty when the
+  // model's static samples are used.
+  Eigen::ArrayXd sample_x;       // (n_samples)
+  Eigen::ArrayXd sample_y;       // (n_samples)
+  Eigen::ArrayXd sample_weight;  // (n_samples)
+
+  Rng obstacle_rng;
+  Rng sensing_rng;
+
+  // Metrics accumulated over iterations 1..K (MODEL.md §4 step 8).
+  Eigen::ArrayXi collisions;      // (n_robots) iterations in contact with an obstacle
+  Eigen::ArrayXi events;          // (n_robots) entries into contact
+  Eigen::ArrayXi robot_contacts;  // (n_robots) iterations overlapping another robot
+  Eigen::Array<bool, Eigen::Dynamic, 1> in_collision;  // (n_robots) at the current iteration
+  Eigen::ArrayXd min_separation;  // (n_robots) smallest surface gap to an obstacle
+  Eigen::ArrayXd path_length;     // (n_robots)
+  int last_iteration_above_epsilon = -1;
+};
+
+// Buffers reused by every step.
+struct Scratch {
+  Eigen::ArrayXd mass;             // (n_robots)
+  Eigen::ArrayXd moment_x;         // (n_robots)
+  Eigen::ArrayXd moment_y;         // (n_robots)
+  Eigen::ArrayXd preferred_x;      // (n_robots) u*
+  Eigen::ArrayXd preferred_y;      // (n_robots)
+  Eigen::ArrayXd next_velocity_x;  // (n_robots) decided from the old state, committed together
+  Eigen::ArrayXd next_velocity_y;  // (n_robots)
+  Eigen::ArrayXd candidate_x;      // (n_candidates)
+  Eigen::ArrayXd candidate_y;      // (n_candidates)
+  Eigen::Array<bool, Eigen::Dynamic, 1> candidate_free;  // (n_candidates)
+  Eigen::ArrayXd candidate_gap;                          // (n_candidates)
+  Eigen::ArrayXd candidate_first_contact;                // (n_candidates)
+  Eigen::ArrayXd threat_rel_x;                           // (n_robots - 1 + n_obstacles) at most
+  Eigen::ArrayXd threat_rel_y;                           // same
+  Eigen::ArrayXd threat_vel_x;                           // same
+  Eigen::ArrayXd threat_vel_y;                           // same
+  Eigen::ArrayXd threat_radius;                          // same
+  kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
+};
+
+// The samples a run integrates over: the model's, or the run's own.
+struct SampleView {
+  const Eigen::ArrayXd& x;
+  const Eigen::ArrayXd& y;
+  const Eigen::ArrayXd& weight;
+};
+SampleView Samples(const Model& model, const State& state);
+
+// The state at k = 0 for a run seed, partitioned, with nothing measured yet.
+State MakeState(const Model& model, uint64_t seed);
+Scratch MakeScratch(const Model& model);
+
+}  // namespace mrcov::engine

@@ -1,0 +1,218 @@
+#include "engine/step.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "kernels/density.h"
+#include "kernels/partition.h"
+#include "kernels/polygon.h"
+
+namespace mrcov::engine {
+namespace {
+
+void ClipToSpeed(double speed_max, double& vx, double& vy) {
+  const double speed = std::hypot(vx, vy);
+  if (speed > speed_max) {
+    vx *= speed_max / speed;
+    vy *= speed_max / speed;
+  }
+}
+
+bool AnyObstacleActive(const State& state) { return state.obstacle_active.any(); }
+
+// Least-squares slope of the last `count` observations against time (one per dt).
+double FittedSlope(const Eigen::ArrayXXd& history, Eigen::Index obstacle, int newest, int count,
+                   double dt) {
+  const int length = static_cast<int>(history.rows());
+  const double mean_t = 0.5 * (count - 1);
+  double mean_p = 0.0;
+  for (int j = 0; j < count; ++j) mean_p += history((newest - j + length) % length, obstacle);
+  mean_p /= count;
+  double numerator = 0.0;
+  double denominator = 0.0;
+  for (int j = 0; j < count; ++j) {
+    const double t = (count - 1 - j) - mean_t;  // the newest observation is the latest time
+    numerator += t * (history((newest - j + length) % length, obstacle) - mean_p);
+    denominator += t * t;
+  }
+  return numerator / (denominator * dt);
+}
+
+}  // namespace
+
+void Sense(const Model& model, State& state) {
+  const int length = model.history_length;
+  const int newest = state.observation_count % length;
+  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+    double ox = state.obstacle_x[o];
+    double oy = state.obstacle_y[o];
+    if (model.observation_noise > 0.0) {
+      ox += model.observation_noise * state.sensing_rng.Normal();
+      oy += model.observation_noise * state.sensing_rng.Normal();
+    }
+    state.history_x(newest, o) = ox;
+    state.history_y(newest, o) = oy;
+    state.observed_x[o] = ox;
+    state.observed_y[o] = oy;
+  }
+  ++state.observation_count;
+  const int count = std::min(state.observation_count, length);
+  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+    if (count < 2) {
+      state.estimated_velocity_x[o] = 0.0;
+      state.estimated_velocity_y[o] = 0.0;
+    } else if (model.velocity_estimator == VelocityEstimator::kFiniteDifference) {
+      const int previous = (newest - 1 + length) % length;
+      state.estimated_velocity_x[o] =
+          (state.history_x(newest, o) - state.history_x(previous, o)) / model.dt;
+      state.estimated_velocity_y[o] =
+          (state.history_y(newest, o) - state.history_y(previous, o)) / model.dt;
+    } else {
+      state.estimated_velocity_x[o] = FittedSlope(state.history_x, o, newest, count, model.dt);
+      state.estimated_velocity_y[o] = FittedSlope(state.history_y, o, newest, count, model.dt);
+    }
+  }
+}
+
+void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
+  if (model.density_varies) {
+    // The mixture's means drift: phi(q, t) is re-evaluated on the samples at t = k dt.
+    const double t = state.k * model.dt;
+    kernels::GaussianMixture& now = scratch.density_now;
+    now.mean_x = model.density.mean_x + model.density_drift_x * t;
+    now.mean_y = model.density.mean_y + model.density_drift_y * t;
+    const SampleView samples = Samples(model, state);
+    kernels::EvaluateDensity(now, samples.x, samples.y, state.sample_weight);
+    state.sample_weight *= model.bound_area / static_cast<double>(model.n_samples);
+  }
+  const SampleView samples = Samples(model, state);
+  kernels::CellMomentsRef cells{scratch.mass, scratch.moment_x, scratch.moment_y};
+  state.objective =
+      kernels::AssignAndAccumulate(samples.x, samples.y, samples.weight, state.x, state.y, cells);
+  kernels::Centroids(cells, state.x, state.y, state.goal_x, state.goal_y);
+  state.position_error = kernels::PositionError(state.x, state.y, state.goal_x, state.goal_y);
+  if (state.position_error >= model.epsilon) state.last_iteration_above_epsilon = state.k;
+}
+
+void PreferredVelocity(const Model& model, State& state, Scratch& scratch) {
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    double vx = model.gain * (state.goal_x[i] - state.x[i]) / model.dt;
+    double vy = model.gain * (state.goal_y[i] - state.y[i]) / model.dt;
+    ClipToSpeed(model.speed_max, vx, vy);
+    scratch.preferred_x[i] = vx;
+    scratch.preferred_y[i] = vy;
+  }
+}
+
+void Patrol(const Model& model, State& state, Scratch& scratch) {
+  if (!model.patrol_enabled || state.k >= model.patrol_until || !AnyObstacleActive(state)) return;
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    const double ex = state.x[i] - state.goal_x[i];
+    const double ey = state.y[i] - state.goal_y[i];
+    const double distance = std::hypot(ex, ey);
+    if (distance > model.patrol_radius) continue;
+    // Unit radial direction; a robot exactly on its goal starts its circle along +x.
+    const double rx = distance > 0.0 ? ex / distance : 1.0;
+    const double ry = distance > 0.0 ? ey / distance : 0.0;
+    // Counter-clockwise tangent, plus the radial correction back onto the circle.
+    const double correction = model.gain * (model.patrol_radius - distance) / model.dt;
+    double vx = -ry * model.patrol_speed + rx * correction;
+    double vy = rx * model.patrol_speed + ry * correction;
+    ClipToSpeed(model.speed_max, vx, vy);
+    scratch.preferred_x[i] = vx;
+    scratch.preferred_y[i] = vy;
+  }
+}
+
+void Move(const Model& model, State& state, Scratch& scratch) {
+  state.previous_x = state.x;
+  state.previous_y = state.y;
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    double nx = state.x[i] + scratch.next_velocity_x[i] * model.dt;
+    double ny = state.y[i] + scratch.next_velocity_y[i] * model.dt;
+    kernels::ProjectInto(model.bound, nx, ny);
+    state.path_length[i] += std::hypot(nx - state.x[i], ny - state.y[i]);
+    state.x[i] = nx;
+    state.y[i] = ny;
+    state.velocity_x[i] = (nx - state.previous_x[i]) / model.dt;
+    state.velocity_y[i] = (ny - state.previous_y[i]) / model.dt;
+  }
+}
+
+void MoveObstacles(const Model& model, State& state) {
+  const double t = (state.k + 1) * model.dt;
+  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+    if (!state.obstacle_active[o]) continue;
+    const double nominal_x = model.obstacle_start_x[o] + model.obstacle_velocity_x[o] * t;
+    const double nominal_y = model.obstacle_start_y[o] + model.obstacle_velocity_y[o] * t;
+    if (!kernels::Contains(model.bound, nominal_x, nominal_y)) {
+      // The nominal path has left the bound: the obstacle stops where it is.
+      state.obstacle_active[o] = false;
+      state.obstacle_exit_iteration[o] = state.k + 1;
+      continue;
+    }
+    const double noise = model.obstacle_noise[o];
+    const double nx = noise > 0.0 ? noise * state.obstacle_rng.Normal() : 0.0;
+    const double ny = noise > 0.0 ? noise * state.obstacle_rng.Normal() : 0.0;
+    state.obstacle_x[o] = nominal_x + nx;
+    state.obstacle_y[o] = nominal_y + ny;
+  }
+}
+
+void Measure(const Model& model, State& state) {
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    bool in_collision = false;
+    for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+      if (!state.obstacle_active[o] && !model.obstacle_collides_after_exit[o]) continue;
+      const double gap =
+          std::hypot(state.x[i] - state.obstacle_x[o], state.y[i] - state.obstacle_y[o]) -
+          model.robot_radius[i] - model.obstacle_radius[o];
+      state.min_separation[i] = std::min(state.min_separation[i], gap);
+      in_collision = in_collision || gap < 0.0;
+    }
+    state.collisions[i] += in_collision ? 1 : 0;
+    state.events[i] += (in_collision && !state.in_collision[i]) ? 1 : 0;
+    state.in_collision[i] = in_collision;
+    bool touching_robot = false;
+    for (Eigen::Index j = 0; j < model.n_robots && !touching_robot; ++j) {
+      if (j == i) continue;
+      const double dx = state.x[i] - state.x[j];
+      const double dy = state.y[i] - state.y[j];
+      const double reach = model.robot_radius[i] + model.robot_radius[j];
+      touching_robot = dx * dx + dy * dy < reach * reach;
+    }
+    state.robot_contacts[i] += touching_robot ? 1 : 0;
+  }
+}
+
+void Step(const Model& model, State& state, Scratch& scratch, StageProfile* profile) {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point mark = profile ? Clock::now() : Clock::time_point{};
+  auto lap = [&](Stage stage) {
+    if (!profile) return;
+    const Clock::time_point now = Clock::now();
+    profile->seconds[static_cast<int>(stage)] += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
+  Sense(model, state);
+  lap(Stage::kSense);
+  // The goals of x(k) were computed by the previous step's partition (or at the start).
+  PreferredVelocity(model, state, scratch);
+  lap(Stage::kPreferred);
+  Patrol(model, state, scratch);
+  lap(Stage::kPatrol);
+  Avoid(model, state, scratch);
+  lap(Stage::kAvoid);
+  Move(model, state, scratch);
+  lap(Stage::kMove);
+  MoveObstacles(model, state);
+  lap(Stage::kObstacle);
+  ++state.k;
+  Measure(model, state);
+  lap(Stage::kMeasure);
+  PartitionAndGoals(model, state, scratch);
+  lap(Stage::kPartition);
+  if (profile) ++profile->steps;
+}
+
+}  // namespace mrcov::engine

@@ -1,0 +1,41 @@
+#pragma once
+// One iteration k -> k + 1 of MODEL.md §4, as its named stages.
+
+#include <array>
+
+#include "engine/model.h"
+#include "engine/state.h"
+
+namespace mrcov::engine {
+
+enum class Stage { kSense, kPartition, kPreferred, kPatrol, kAvoid, kMove, kObstacle, kMeasure };
+inline constexpr int kStageCount = 8;
+
+// Seconds spent in each stage, summed over the steps that were given this profile.
+struct StageProfile {
+  std::array<double, kStageCount> seconds{};
+  long steps = 0;
+};
+
+// 1. Robots observe each obstacle and estimate its velocity.
+void Sense(const Model& model, State& state);
+// 2. Voronoi partition of x(k) and the goals C_i (eqs. 3.2-3.4), with H and the position error.
+void PartitionAndGoals(const Model& model, State& state, Scratch& scratch);
+// 3. u* = gain (C_i - x_i) / dt, clipped to v_max.
+void PreferredVelocity(const Model& model, State& state, Scratch& scratch);
+// 4. Robots near their goals circle them while an obstacle is active (modified only).
+void Patrol(const Model& model, State& state, Scratch& scratch);
+// 5. Velocity Obstacle against threats within the safety margin (modified only).
+void Avoid(const Model& model, State& state, Scratch& scratch);
+// 6. x(k + 1) = x(k) + u dt, projected into the bound.
+void Move(const Model& model, State& state, Scratch& scratch);
+// 7. Obstacles follow their noisy nominal path until it leaves the bound (eqs. 3.22-3.24).
+void MoveObstacles(const Model& model, State& state);
+// 8. Collisions, separations and path lengths at k + 1.
+void Measure(const Model& model, State& state);
+
+// The whole iteration. The partition of x(k + 1), needed by the measurement at k + 1, is also
+// the partition the next step starts from, so each step computes exactly one.
+void Step(const Model& model, State& state, Scratch& scratch, StageProfile* profile = nullptr);
+
+}  // namespace mrcov::engine

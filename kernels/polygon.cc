@@ -1,0 +1,114 @@
+#include "kernels/polygon.h"
+
+#include <cmath>
+#include <limits>
+
+namespace mrcov::kernels {
+
+double SignedArea(const Eigen::Ref<const Eigen::ArrayXd>& x,
+                  const Eigen::Ref<const Eigen::ArrayXd>& y) {
+  const Eigen::Index n = x.size();
+  double twice_area = 0.0;
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const Eigen::Index next = (v + 1) % n;
+    twice_area += x[v] * y[next] - x[next] * y[v];
+  }
+  return 0.5 * twice_area;
+}
+
+bool IsStrictlyConvex(const Eigen::Ref<const Eigen::ArrayXd>& x,
+                      const Eigen::Ref<const Eigen::ArrayXd>& y) {
+  const Eigen::Index n = x.size();
+  if (n < 3) return false;
+  // Relative to the polygon's size, so that the test does not depend on units.
+  const double scale = std::max((x.maxCoeff() - x.minCoeff()), (y.maxCoeff() - y.minCoeff()));
+  if (!(scale > 0.0)) return false;
+  const double tolerance = 1e-12 * scale * scale;
+  int sign = 0;
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const Eigen::Index a = v;
+    const Eigen::Index b = (v + 1) % n;
+    const Eigen::Index c = (v + 2) % n;
+    const double cross = (x[b] - x[a]) * (y[c] - y[b]) - (y[b] - y[a]) * (x[c] - x[b]);
+    if (std::abs(cross) <= tolerance) return false;
+    const int s = cross > 0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  // Turning the same way at every corner is not enough: a star turns one way twice round.
+  double turning = 0.0;
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const Eigen::Index b = (v + 1) % n;
+    const Eigen::Index c = (v + 2) % n;
+    const double h1 = std::atan2(y[b] - y[v], x[b] - x[v]);
+    const double h2 = std::atan2(y[c] - y[b], x[c] - x[b]);
+    double d = h2 - h1;
+    while (d > M_PI) d -= 2 * M_PI;
+    while (d < -M_PI) d += 2 * M_PI;
+    turning += d;
+  }
+  return std::abs(std::abs(turning) - 2 * M_PI) < 1e-6;
+}
+
+ConvexPolygon MakeConvexPolygon(const Eigen::Ref<const Eigen::ArrayXd>& x,
+                                const Eigen::Ref<const Eigen::ArrayXd>& y) {
+  const Eigen::Index n = x.size();
+  ConvexPolygon polygon;
+  polygon.x.resize(n);
+  polygon.y.resize(n);
+  const bool counter_clockwise = SignedArea(x, y) > 0.0;
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const Eigen::Index source = counter_clockwise ? v : (n - 1 - v);
+    polygon.x[v] = x[source];
+    polygon.y[v] = y[source];
+  }
+  polygon.normal_x.resize(n);
+  polygon.normal_y.resize(n);
+  polygon.offset.resize(n);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const Eigen::Index next = (v + 1) % n;
+    const double ex = polygon.x[next] - polygon.x[v];
+    const double ey = polygon.y[next] - polygon.y[v];
+    const double length = std::hypot(ex, ey);
+    // Left of a counter-clockwise edge is inside.
+    polygon.normal_x[v] = -ey / length;
+    polygon.normal_y[v] = ex / length;
+    polygon.offset[v] = polygon.normal_x[v] * polygon.x[v] + polygon.normal_y[v] * polygon.y[v];
+  }
+  return polygon;
+}
+
+bool Contains(const ConvexPolygon& polygon, double qx, double qy) {
+  for (Eigen::Index v = 0; v < polygon.x.size(); ++v) {
+    if (polygon.normal_x[v] * qx + polygon.normal_y[v] * qy < polygon.offset[v]) return false;
+  }
+  return true;
+}
+
+void ProjectInto(const ConvexPolygon& polygon, double& qx, double& qy) {
+  if (Contains(polygon, qx, qy)) return;
+  // Outside a convex polygon the closest point lies on the boundary: the best edge projection.
+  double best_d2 = std::numeric_limits<double>::infinity();
+  double best_x = qx;
+  double best_y = qy;
+  const Eigen::Index n = polygon.x.size();
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const Eigen::Index next = (v + 1) % n;
+    const double ex = polygon.x[next] - polygon.x[v];
+    const double ey = polygon.y[next] - polygon.y[v];
+    double t = ((qx - polygon.x[v]) * ex + (qy - polygon.y[v]) * ey) / (ex * ex + ey * ey);
+    t = std::clamp(t, 0.0, 1.0);
+    const double px = polygon.x[v] + t * ex;
+    const double py = polygon.y[v] + t * ey;
+    const double d2 = (qx - px) * (qx - px) + (qy - py) * (qy - py);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best_x = px;
+      best_y = py;
+    }
+  }
+  qx = best_x;
+  qy = best_y;
+}
+
+}  // namespace mrcov::kernels

@@ -1,0 +1,36 @@
+#pragma once
+// Convex polygon geometry: the bound every robot, obstacle and sample lives in.
+
+#include <Eigen/Core>
+
+namespace mrcov::kernels {
+
+// A convex polygon with counter-clockwise vertices, with each edge's inward half-plane
+// precomputed: a point q is inside when normal_x*q.x + normal_y*q.y >= offset on every edge.
+struct ConvexPolygon {
+  Eigen::ArrayXd x;         // (n_vertices) counter-clockwise
+  Eigen::ArrayXd y;         // (n_vertices)
+  Eigen::ArrayXd normal_x;  // (n_vertices) inward unit normal of edge v -> v+1
+  Eigen::ArrayXd normal_y;  // (n_vertices)
+  Eigen::ArrayXd offset;    // (n_vertices)
+};
+
+// Signed area of a simple polygon (shoelace formula): positive when counter-clockwise.
+double SignedArea(const Eigen::Ref<const Eigen::ArrayXd>& x,
+                  const Eigen::Ref<const Eigen::ArrayXd>& y);
+
+// True when the vertices form a strictly convex polygon in either orientation, with no
+// repeated vertex and no zero-area corner.
+bool IsStrictlyConvex(const Eigen::Ref<const Eigen::ArrayXd>& x,
+                      const Eigen::Ref<const Eigen::ArrayXd>& y);
+
+// Builds the half-plane form from convex vertices in either orientation.
+ConvexPolygon MakeConvexPolygon(const Eigen::Ref<const Eigen::ArrayXd>& x,
+                                const Eigen::Ref<const Eigen::ArrayXd>& y);
+
+bool Contains(const ConvexPolygon& polygon, double qx, double qy);
+
+// The closest point of the polygon to q (q itself when inside).
+void ProjectInto(const ConvexPolygon& polygon, double& qx, double& qy);
+
+}  // namespace mrcov::kernels
