@@ -10,3 +10,8 @@ target_link_libraries(mrcov_io PUBLIC mrcov_engine nlohmann_json::nlohmann_json)
 
 add_executable(mrcov cli/main.cc cli/arguments.cc cli/command_run.cc)
 target_link_libraries(mrcov PRIVATE mrcov_io)
+
+# Figures (SVG), drawn from runs and sweeps; engine core only, no JSON.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
+  add_subdirectory(plot)
+endif()

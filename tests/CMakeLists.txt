@@ -1,0 +1,20 @@
+# GoogleTest suite, mirroring the source tree: one folder per layer, one test file per source.
+include(GoogleTest)
+
+# mrcov_test(name sources...): a test program linked against the whole engine, told where the
+# mrcov binary and the source tree are, registered test by test with CTest.
+function(mrcov_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE mrcov_io GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE MRCOV_BINARY="$<TARGET_FILE:mrcov>"
+                                             MRCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             MRCOV_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(${name} mrcov)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(layer kernels engine io cli plot studies stats bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
