@@ -16,9 +16,10 @@ option(MRCOV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # reference and the vectorised kernels: contraction off, never -ffast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 # GCC 12 reports false "may be used uninitialized" warnings inside its own AVX-512 intrinsic
-# headers when Eigen vectorises (GCC bug 105593); they say nothing about our code.
+# headers when Eigen vectorises (GCC bug 105593), and false -Wrestrict warnings on ordinary
+# std::string concatenation at -O3 (GCC bug 105329); neither says anything about our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-maybe-uninitialized)
+  add_compile_options(-Wno-maybe-uninitialized -Wno-restrict)
 endif()
 if(MRCOV_NATIVE)
   add_compile_options(-march=native)
@@ -28,15 +29,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# The git commit is provenance for every summary the engine writes.
-execute_process(
-  COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE MRCOV_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT MRCOV_GIT_COMMIT)
-  set(MRCOV_GIT_COMMIT "unknown")
-endif()
+# The git commit is provenance for every summary the engine writes; regenerated on each build.
+set(MRCOV_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(
+  mrcov_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${MRCOV_GENERATED_DIR}/mrcov/git_commit.h -P
+          ${PROJECT_SOURCE_DIR}/scripts/cmake/git_commit.cmake
+  BYPRODUCTS ${MRCOV_GENERATED_DIR}/mrcov/git_commit.h)
 
 add_subdirectory(kernels)
 add_subdirectory(engine)

@@ -9,5 +9,7 @@ namespace mrcov::cli {
 
 int RunCommand(const std::vector<std::string>& args);
 int ScenarioCommand(const std::vector<std::string>& args);
+int SweepCommand(const std::vector<std::string>& args);
+int ValidateCommand(const std::vector<std::string>& args);
 
 }  // namespace mrcov::cli

@@ -19,7 +19,12 @@ constexpr const char* kUsage =
     "      [--trace trace.csv] [--json summary.json]\n"
     "      one run of a scenario (the reference scenario without a file)\n"
     "  scenario --print-default\n"
-    "      write the reference scenario as JSON, a complete file to start from\n";
+    "      write the reference scenario as JSON, a complete file to start from\n"
+    "  sweep STUDY.json [--seeds N] [--threads T] [--out DIR] [PATH=VALUE | PATH=V1,V2 ...]\n"
+    "      run a study (or a suite of studies) in parallel; results in DIR/<study>/\n"
+    "      (DIR: results). PATH=VALUE overrides a base-scenario field, PATH=V1,V2 adds an axis\n"
+    "  validate STUDY.json [--seeds N] [PATH=VALUE ...]\n"
+    "      check a study file and print its job count without running anything\n";
 
 }  // namespace
 
@@ -34,6 +39,8 @@ int main(int argc, char** argv) {
   try {
     if (command == "run") return mrcov::cli::RunCommand(args);
     if (command == "scenario") return mrcov::cli::ScenarioCommand(args);
+    if (command == "sweep") return mrcov::cli::SweepCommand(args);
+    if (command == "validate") return mrcov::cli::ValidateCommand(args);
     std::fprintf(stderr, "mrcov: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const mrcov::io::InputError& e) {

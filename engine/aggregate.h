@@ -1,0 +1,41 @@
+#pragma once
+// The statistics of one (grid point, algorithm) cell of a sweep, streamed run by run.
+
+#include <string>
+#include <vector>
+
+#include "engine/run.h"
+#include "engine/statistics.h"
+
+namespace mrcov::engine {
+
+struct MetricStats {
+  std::string name;     // e.g. "collisions"
+  int robot = -1;       // 0-based robot, or -1 for a whole-run metric
+  bool counts = false;  // a count, for which the fraction of runs with any is reported
+  RunningStats stats;
+};
+
+class Aggregate {
+ public:
+  explicit Aggregate(int n_robots);
+
+  // Runs must be added in job order for results that do not depend on scheduling.
+  void Add(const RunSummary& run);
+
+  const std::vector<MetricStats>& metrics() const { return metrics_; }
+  const RunningStats& compute_seconds() const { return compute_seconds_; }
+  int64_t runs() const { return runs_; }
+  int n_robots() const { return n_robots_; }
+
+  // The metric `name` of `robot` (-1: whole run); nullptr when there is none.
+  const MetricStats* Find(const std::string& name, int robot = -1) const;
+
+ private:
+  int n_robots_;
+  int64_t runs_ = 0;
+  std::vector<MetricStats> metrics_;
+  RunningStats compute_seconds_;
+};
+
+}  // namespace mrcov::engine

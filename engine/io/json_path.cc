@@ -1,0 +1,66 @@
+#include "engine/io/json_path.h"
+
+#include <cctype>
+
+namespace mrcov::io {
+
+nlohmann::json* FindAtPath(nlohmann::json& root, const std::string& path) {
+  nlohmann::json* node = &root;
+  size_t at = 0;
+  if (path.empty()) return nullptr;
+  while (at < path.size()) {
+    if (path[at] == '[') {
+      const size_t close = path.find(']', at);
+      if (close == std::string::npos || close == at + 1) return nullptr;
+      size_t index = 0;
+      for (size_t c = at + 1; c < close; ++c) {
+        if (!std::isdigit(static_cast<unsigned char>(path[c]))) return nullptr;
+        index = index * 10 + static_cast<size_t>(path[c] - '0');
+      }
+      if (!node->is_array() || index >= node->size()) return nullptr;
+      node = &(*node)[index];
+      at = close + 1;
+      if (at < path.size() && path[at] == '.') ++at;
+      continue;
+    }
+    size_t end = at;
+    while (end < path.size() && path[end] != '.' && path[end] != '[') ++end;
+    const std::string key = path.substr(at, end - at);
+    if (key.empty() || !node->is_object() || !node->contains(key)) return nullptr;
+    node = &(*node)[key];
+    at = end;
+    if (at < path.size() && path[at] == '.') {
+      ++at;
+      if (at == path.size()) return nullptr;
+    }
+  }
+  return node;
+}
+
+nlohmann::json ParseValueText(const std::string& text) {
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (value.is_discarded()) return nlohmann::json(text);
+  return value;
+}
+
+std::vector<std::string> SplitTopLevel(const std::string& text) {
+  std::vector<std::string> parts;
+  int depth = 0;
+  bool quoted = false;
+  std::string current;
+  for (char c : text) {
+    if (c == '"') quoted = !quoted;
+    if (!quoted && (c == '[' || c == '{')) ++depth;
+    if (!quoted && (c == ']' || c == '}')) --depth;
+    if (!quoted && depth == 0 && c == ',') {
+      parts.push_back(current);
+      current.clear();
+      continue;
+    }
+    current += c;
+  }
+  parts.push_back(current);
+  return parts;
+}
+
+}  // namespace mrcov::io

@@ -1,0 +1,33 @@
+#include "engine/io/provenance.h"
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include "mrcov/git_commit.h"
+
+namespace mrcov::io {
+
+std::string MrcovVersion() { return MRCOV_VERSION; }
+
+std::string GitCommit() { return MRCOV_GIT_COMMIT; }
+
+std::string HostName() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+
+std::string CpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const size_t colon = line.find(':');
+      if (colon != std::string::npos && colon + 2 <= line.size()) return line.substr(colon + 2);
+    }
+  }
+  return "unknown";
+}
+
+}  // namespace mrcov::io

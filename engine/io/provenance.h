@@ -1,0 +1,13 @@
+#pragma once
+// Where a result came from: mrcov's version and commit, and the machine.
+
+#include <string>
+
+namespace mrcov::io {
+
+std::string MrcovVersion();
+std::string GitCommit();  // the commit the binary was built from ("-dirty": with changes)
+std::string HostName();
+std::string CpuModel();  // from /proc/cpuinfo, "unknown" elsewhere
+
+}  // namespace mrcov::io

@@ -1,0 +1,282 @@
+#include "engine/io/study_json.h"
+
+#include <cctype>
+#include <filesystem>
+
+#include "engine/io/files.h"
+#include "engine/io/input_error.h"
+#include "engine/io/json_path.h"
+#include "engine/io/json_reader.h"
+#include "engine/io/scenario_json.h"
+#include "engine/io/sha256.h"
+
+namespace mrcov::io {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kCommandLine = "command line";
+
+std::string Quoted(const std::string& key) { return "[\"" + key + "\"]"; }
+
+// Re-reads a scenario after a change, reporting a failure at `where` (the place in the study
+// that caused it) with the scenario field it broke.
+engine::Scenario Reparse(const json& scenario, const std::string& file, const std::string& where,
+                         const std::string& field) {
+  try {
+    return ScenarioFromJson(scenario, file);
+  } catch (const InputError& e) {
+    if (e.path().empty()) throw;
+    const std::string path =
+        e.path() == field ? where : where + " (scenario field " + e.path() + ")";
+    throw InputError(file, path, e.expected(), e.found());
+  }
+}
+
+json* FieldOrFail(json& scenario, const std::string& file, const std::string& where,
+                  const std::string& field) {
+  json* node = FindAtPath(scenario, field);
+  if (!node) {
+    throw InputError(file, where, "a path to a field of the scenario",
+                     "\"" + field + "\", which is not one");
+  }
+  return node;
+}
+
+engine::Scenario BaseScenario(JsonReader& r, const std::string& file) {
+  if (!r.Has("scenario")) return engine::Scenario{};
+  const json& node = r.Raw("scenario");
+  if (node.is_string()) {
+    const std::filesystem::path base =
+        std::filesystem::path(file).parent_path() / node.get<std::string>();
+    return LoadScenario(base.string());
+  }
+  if (node.is_object()) return ScenarioFromJson(node, file, "scenario");
+  r.Fail("scenario", "a file name or an inline scenario object", node);
+}
+
+struct Axis {
+  std::string path;
+  std::vector<json> values;
+  std::string where;  // for errors, e.g. grid["iterations"]
+  std::string file;
+};
+
+std::vector<std::vector<Axis>> ReadGrid(JsonReader& r, const std::string& file) {
+  std::vector<std::vector<Axis>> groups;
+  if (!r.Has("grid")) return groups;
+  const json& grid = r.Raw("grid");
+  auto read_group = [&](const json& group, const std::string& where) {
+    if (!group.is_object()) throw InputError(file, where, "an object of axes", Describe(group));
+    std::vector<Axis> axes;
+    for (auto it = group.begin(); it != group.end(); ++it) {
+      const std::string at = where + Quoted(it.key());
+      if (!it->is_array() || it->empty()) {
+        throw InputError(file, at, "a non-empty array of values", Describe(*it));
+      }
+      if (!axes.empty() && it->size() != axes.front().values.size()) {
+        throw InputError(file, at,
+                         std::to_string(axes.front().values.size()) +
+                             " values, as the other axes zipped with it",
+                         std::to_string(it->size()));
+      }
+      axes.push_back({it.key(), std::vector<json>(it->begin(), it->end()), at, file});
+    }
+    return axes;
+  };
+  if (grid.is_object()) {
+    // Each axis of a plain object is its own group: the product of all of them.
+    for (auto it = grid.begin(); it != grid.end(); ++it) {
+      json single = json::object();
+      single[it.key()] = *it;
+      for (Axis& a : read_group(single, "grid")) groups.push_back({std::move(a)});
+    }
+  } else if (grid.is_array()) {
+    for (size_t g = 0; g < grid.size(); ++g) {
+      std::vector<Axis> axes = read_group(grid[g], "grid[" + std::to_string(g) + "]");
+      if (!axes.empty()) groups.push_back(std::move(axes));
+    }
+  } else {
+    throw InputError(file, "grid", "an object of axes or an array of axis groups", Describe(grid));
+  }
+  return groups;
+}
+
+void ReadAlgorithms(JsonReader& r, const std::string& file, engine::Study& study) {
+  if (!r.Has("algorithms")) {
+    study.algorithms = {engine::Algorithm::kModified};
+    return;
+  }
+  const json& list = r.Raw("algorithms");
+  if (!list.is_array() || list.empty()) {
+    throw InputError(file, "algorithms", "a non-empty array of \"existing\" and \"modified\"",
+                     Describe(list));
+  }
+  for (size_t a = 0; a < list.size(); ++a) {
+    engine::Algorithm algorithm;
+    if (!list[a].is_string() || !engine::ParseAlgorithm(list[a].get<std::string>(), algorithm)) {
+      throw InputError(file, "algorithms[" + std::to_string(a) + "]",
+                       "\"existing\" or \"modified\"", Describe(list[a]));
+    }
+    for (engine::Algorithm seen : study.algorithms) {
+      if (seen == algorithm) {
+        throw InputError(file, "algorithms[" + std::to_string(a) + "]",
+                         "each algorithm at most once", Describe(list[a]));
+      }
+    }
+    study.algorithms.push_back(algorithm);
+  }
+}
+
+bool ValidName(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
+  const std::string text = ReadFile(file);
+  const json root = ParseJson(text, file);
+  JsonReader r(root, file, "");
+  if (r.Has("studies")) {
+    throw InputError(file, "studies", "a single study here (a suite lists studies)", "a suite");
+  }
+  engine::Study study;
+  study.file = file;
+  study.file_sha256 = Sha256Hex(text);
+  r.Read("name", study.name);
+  if (!ValidName(study.name)) {
+    throw InputError(file, "name", "a name of letters, digits, '_' or '-'",
+                     r.Has("name") ? Describe(root["name"]) : "nothing");
+  }
+  r.Read("description", study.description);
+
+  json scenario = ScenarioToJson(BaseScenario(r, file));
+  if (r.Has("overrides")) {
+    const json& overrides = r.Raw("overrides");
+    if (!overrides.is_object()) r.Fail("overrides", "an object of field paths", overrides);
+    for (auto it = overrides.begin(); it != overrides.end(); ++it) {
+      const std::string where = "overrides" + Quoted(it.key());
+      *FieldOrFail(scenario, file, where, it.key()) = *it;
+      Reparse(scenario, file, where, it.key());
+    }
+  }
+  std::vector<std::vector<Axis>> groups = ReadGrid(r, file);
+
+  // Command-line assignments: one value overrides, several add an axis.
+  for (const std::string& assignment : changes.assignments) {
+    const size_t eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError(kCommandLine, assignment, "PATH=VALUE or PATH=V1,V2,...", "no '='");
+    }
+    const std::string path = assignment.substr(0, eq);
+    std::vector<json> values;
+    for (const std::string& part : SplitTopLevel(assignment.substr(eq + 1))) {
+      values.push_back(ParseValueText(part));
+    }
+    if (values.size() == 1) {
+      *FieldOrFail(scenario, kCommandLine, path, path) = values[0];
+      Reparse(scenario, kCommandLine, path, path);
+    } else {
+      groups.push_back({Axis{path, values, path, kCommandLine}});
+    }
+  }
+
+  ReadAlgorithms(r, file, study);
+  {
+    JsonReader seeds = r.Object("seeds");
+    int count = 1000;
+    int base = 0;
+    seeds.Read("count", count);
+    seeds.Read("base", base);
+    seeds.Finish();
+    if (changes.seed_count) count = *changes.seed_count;
+    if (count < 1) {
+      throw InputError(changes.seed_count ? kCommandLine : file,
+                       changes.seed_count ? "--seeds" : "seeds.count", "an integer >= 1",
+                       std::to_string(count));
+    }
+    if (base < 0) throw InputError(file, "seeds.base", "an integer >= 0", std::to_string(base));
+    study.seed_count = count;
+    study.base_seed = static_cast<uint64_t>(base);
+  }
+  r.Finish();
+
+  // Every axis must name a field, and each of its values must make a valid scenario alone.
+  for (const std::vector<Axis>& group : groups) {
+    for (const Axis& axis : group) {
+      FieldOrFail(scenario, axis.file, axis.where, axis.path);
+      study.axes.push_back(axis.path);
+      for (size_t v = 0; v < axis.values.size(); ++v) {
+        json single = scenario;
+        *FindAtPath(single, axis.path) = axis.values[v];
+        Reparse(single, axis.file, axis.where + "[" + std::to_string(v) + "]", axis.path);
+      }
+    }
+  }
+
+  // The product of the groups, first group outermost; inside a group the axes are zipped.
+  std::vector<size_t> counter(groups.size(), 0);
+  for (bool done = false; !done;) {
+    json point = scenario;
+    engine::StudyPoint expanded;
+    std::string label;
+    for (size_t g = 0; g < groups.size(); ++g) {
+      for (const Axis& axis : groups[g]) {
+        *FindAtPath(point, axis.path) = axis.values[counter[g]];
+        expanded.axis_values.push_back(axis.values[counter[g]].dump());
+        label += (label.empty() ? "" : ", ") + axis.path + "=" + expanded.axis_values.back();
+      }
+    }
+    try {
+      expanded.scenario = ScenarioFromJson(point, file);
+    } catch (const InputError& e) {
+      // Values valid alone can still clash, e.g. a start outside a changed bound.
+      throw InputError(file,
+                       "grid point " + std::to_string(study.points.size()) + " (" + label +
+                           "), scenario field " + e.path(),
+                       e.expected(), e.found());
+    }
+    study.points.push_back(std::move(expanded));
+    done = true;
+    for (size_t g = groups.size(); g-- > 0;) {
+      if (++counter[g] < groups[g].front().values.size()) {
+        done = false;
+        break;
+      }
+      counter[g] = 0;
+    }
+  }
+  return study;
+}
+
+std::vector<std::string> StudyFilesOf(const std::string& file) {
+  const json root = ParseJson(ReadFile(file), file);
+  if (!root.is_object() || !root.contains("studies")) return {file};
+  JsonReader r(root, file, "");
+  std::string name;
+  std::string description;
+  r.Read("name", name);
+  r.Read("description", description);
+  const json& list = r.Raw("studies");
+  r.Finish();
+  if (!list.is_array() || list.empty()) {
+    throw InputError(file, "studies", "a non-empty array of study file names", Describe(list));
+  }
+  std::vector<std::string> files;
+  for (size_t s = 0; s < list.size(); ++s) {
+    if (!list[s].is_string()) {
+      throw InputError(file, "studies[" + std::to_string(s) + "]", "a file name",
+                       Describe(list[s]));
+    }
+    files.push_back(
+        (std::filesystem::path(file).parent_path() / list[s].get<std::string>()).string());
+  }
+  return files;
+}
+
+}  // namespace mrcov::io

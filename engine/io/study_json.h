@@ -1,0 +1,40 @@
+#pragma once
+// Study files (studies/*.json): loaded, validated and expanded into engine::Study.
+//
+//   {
+//     "name": "aggressiveness",              // [A-Za-z0-9_-]+, names the output folder
+//     "description": "...",
+//     "scenario": "base.json" | { ... },      // optional: a path relative to this file, or
+//                                             // inline; absent: the reference scenario
+//     "overrides": {"avoidance.safety_margin": 3},
+//     "algorithms": ["existing", "modified"],
+//     "seeds": {"count": 1000, "base": 0},
+//     "grid": {"obstacles[0].aggressiveness": [1, 5, 9]}    // product of the axes, or
+//     "grid": [{"a": [1, 2]}, {"b": [x, y], "c": [u, v]}]    // product of groups, each zipped
+//   }
+//
+// A suite file {"name": ..., "description": ..., "studies": ["a.json", ...]} lists studies to
+// run one after the other.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/study.h"
+
+namespace mrcov::io {
+
+// Changes from the command line: "PATH=VALUE" overrides a base-scenario field after the
+// file's overrides; "PATH=V1,V2,..." adds an axis after the file's grid.
+struct StudyChanges {
+  std::vector<std::string> assignments;
+  std::optional<int> seed_count;  // --seeds
+};
+
+engine::Study LoadStudy(const std::string& file, const StudyChanges& changes = {});
+
+// The study files a suite lists (paths resolved against the suite's folder), or just `file`
+// when it is a plain study.
+std::vector<std::string> StudyFilesOf(const std::string& file);
+
+}  // namespace mrcov::io

@@ -1,0 +1,322 @@
+#include "engine/io/sweep_output.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/io/files.h"
+#include "engine/io/provenance.h"
+#include "engine/io/scenario_json.h"
+
+namespace mrcov::io {
+namespace {
+
+constexpr double kConfidence = 0.95;
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+// The last component of a path: "obstacles[0].aggressiveness" -> "aggressiveness".
+std::string ShortName(const std::string& path) {
+  const size_t dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+std::string Fixed(double value, int decimals) {
+  if (!std::isfinite(value)) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+nlohmann::json NumberOrNull(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
+
+std::string ColumnLabel(const SweepReport& r, size_t point, size_t algorithm) {
+  const std::string name = engine::AlgorithmName(r.study.algorithms[algorithm]);
+  return r.study.axes.empty() ? name : PointLabel(r.study, point) + " " + name;
+}
+
+const engine::Aggregate& Cell(const SweepReport& r, size_t point, size_t algorithm) {
+  return r.cells[point * r.study.algorithms.size() + algorithm];
+}
+
+}  // namespace
+
+std::string PointLabel(const engine::Study& study, size_t point) {
+  if (study.axes.empty()) return "reference";
+  std::string label;
+  for (size_t a = 0; a < study.axes.size(); ++a) {
+    label += (a ? " " : "") + ShortName(study.axes[a]) + "=" + study.points[point].axis_values[a];
+  }
+  return label;
+}
+
+RunsWriter::RunsWriter(const std::string& folder, const engine::Study& study)
+    : folder_(folder), study_(study) {
+  for (const engine::StudyPoint& p : study.points) {
+    max_robots_ = std::max(max_robots_, p.scenario.robots.starts.size());
+  }
+  std::filesystem::create_directories(folder);
+  runs_.open(folder + "/runs.csv.partial", std::ios::trunc);
+  timing_.open(folder + "/timing.csv.partial", std::ios::trunc);
+  if (!runs_ || !timing_) throw std::runtime_error(folder + ": cannot write run files");
+  std::string header = "point";
+  for (const std::string& axis : study.axes) header += "," + CsvField(axis);
+  header += ",algorithm,seed,run_seed";
+  for (const char* field :
+       {"collisions", "events", "robot_contacts", "min_separation", "path_length"}) {
+    for (size_t i = 1; i <= max_robots_; ++i)
+      header += std::string(",") + field + "_" + std::to_string(i);
+  }
+  header +=
+      ",total_collisions,total_events,robots_in_collision,final_position_error,final_objective,"
+      "coverage_complete,completion_iteration,obstacle_exit_iteration\n";
+  runs_ << header;
+  timing_ << "point,algorithm,seed,compute_seconds\n";
+}
+
+void RunsWriter::Write(const engine::JobResult& r) {
+  const engine::RunSummary& s = r.summary;
+  std::string row = std::to_string(r.index.point);
+  for (const std::string& value : study_.points[r.index.point].axis_values)
+    row += "," + CsvField(value);
+  const char* algorithm = engine::AlgorithmName(study_.algorithms[r.index.algorithm]);
+  row += std::string(",") + algorithm + "," + std::to_string(r.index.seed_index) + "," +
+         std::to_string(r.run_seed);
+  auto per_robot = [&](const auto& values) {
+    for (size_t i = 0; i < max_robots_; ++i) {
+      row += ",";
+      if (i < values.size()) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(values[0])>, double>) {
+          row += FormatDouble(values[i]);
+        } else {
+          row += std::to_string(values[i]);
+        }
+      }
+    }
+  };
+  per_robot(s.collisions);
+  per_robot(s.events);
+  per_robot(s.robot_contacts);
+  per_robot(s.min_separation);
+  per_robot(s.path_length);
+  row += "," + std::to_string(s.total_collisions) + "," + std::to_string(s.total_events) + "," +
+         std::to_string(s.robots_in_collision) + "," + FormatDouble(s.final_position_error) + "," +
+         FormatDouble(s.final_objective) + "," + (s.coverage_complete ? "1" : "0") + "," +
+         std::to_string(s.completion_iteration) + "," + std::to_string(s.obstacle_exit_iteration) +
+         "\n";
+  runs_ << row;
+  timing_ << r.index.point << "," << algorithm << "," << r.index.seed_index << ","
+          << FormatDouble(s.compute_seconds) << "\n";
+}
+
+void RunsWriter::Finish() {
+  runs_.close();
+  timing_.close();
+  std::filesystem::rename(folder_ + "/runs.csv.partial", folder_ + "/runs.csv");
+  std::filesystem::rename(folder_ + "/timing.csv.partial", folder_ + "/timing.csv");
+}
+
+nlohmann::json SummaryJson(const SweepReport& r) {
+  const engine::Study& study = r.study;
+  nlohmann::json j;
+  j["complete"] = true;
+  j["mrcov"] = {{"version", MrcovVersion()}, {"commit", GitCommit()}};
+  j["study"] = {{"name", study.name},
+                {"description", study.description},
+                {"file", study.file},
+                {"sha256", study.file_sha256},
+                {"axes", study.axes}};
+  j["seeds"] = {{"count", study.seed_count}, {"base", study.base_seed}};
+  j["confidence"] = kConfidence;
+  j["algorithms"] = nlohmann::json::array();
+  for (engine::Algorithm a : study.algorithms) j["algorithms"].push_back(engine::AlgorithmName(a));
+  j["points"] = nlohmann::json::array();
+  for (size_t p = 0; p < study.points.size(); ++p) {
+    nlohmann::json values = nlohmann::json::object();
+    for (size_t a = 0; a < study.axes.size(); ++a) {
+      values[study.axes[a]] = nlohmann::json::parse(study.points[p].axis_values[a]);
+    }
+    j["points"].push_back({{"index", p},
+                           {"label", PointLabel(study, p)},
+                           {"values", values},
+                           {"scenario", ScenarioToJson(study.points[p].scenario)}});
+  }
+  j["results"] = nlohmann::json::array();
+  for (size_t p = 0; p < study.points.size(); ++p) {
+    for (size_t a = 0; a < study.algorithms.size(); ++a) {
+      const engine::Aggregate& cell = Cell(r, p, a);
+      nlohmann::json metrics = nlohmann::json::array();
+      for (const engine::MetricStats& m : cell.metrics()) {
+        const engine::RunningStats& s = m.stats;
+        const bool any = s.count() > 0;
+        const engine::Interval ci = engine::MeanInterval(s, kConfidence);
+        nlohmann::json entry = {
+            {"name", m.name},
+            {"robot", m.robot >= 0 ? nlohmann::json(m.robot + 1) : nlohmann::json()},
+            {"n", s.count()},
+            {"mean", any ? NumberOrNull(s.mean()) : nlohmann::json()},
+            {"sd", any ? NumberOrNull(s.standard_deviation()) : nlohmann::json()},
+            {"ci95", any ? nlohmann::json::array({NumberOrNull(ci.low), NumberOrNull(ci.high)})
+                         : nlohmann::json()},
+            {"min", any ? NumberOrNull(s.min()) : nlohmann::json()},
+            {"max", any ? NumberOrNull(s.max()) : nlohmann::json()}};
+        if (m.counts) {
+          const engine::Interval f = engine::ClopperPearson(s.nonzero(), s.count(), kConfidence);
+          entry["any_fraction"] = any ? s.nonzero() / static_cast<double>(s.count()) : 0.0;
+          entry["any_ci95"] = {f.low, f.high};
+        }
+        metrics.push_back(entry);
+      }
+      j["results"].push_back({{"point", p},
+                              {"algorithm", engine::AlgorithmName(study.algorithms[a])},
+                              {"runs", cell.runs()},
+                              {"metrics", metrics}});
+    }
+  }
+  // Everything below depends on the machine and the schedule, not on the results.
+  nlohmann::json compute = nlohmann::json::object();
+  double compute_total = 0.0;
+  for (const engine::Aggregate& cell : r.cells) {
+    compute_total += cell.compute_seconds().mean() * static_cast<double>(cell.runs());
+  }
+  j["run_info"] = {
+      {"threads", r.info.threads},
+      {"wall_seconds", r.info.wall_seconds},
+      {"runs", r.info.runs},
+      {"runs_per_second", r.info.wall_seconds > 0 ? r.info.runs / r.info.wall_seconds : 0.0},
+      {"compute_seconds_total", compute_total},
+      {"host", HostName()},
+      {"cpu", CpuModel()}};
+  return j;
+}
+
+std::string SummaryCsv(const SweepReport& r) {
+  std::string out =
+      "point,label,algorithm,metric,robot,n,mean,sd,ci_low,ci_high,min,max,any_fraction,"
+      "any_ci_low,any_ci_high\n";
+  for (size_t p = 0; p < r.study.points.size(); ++p) {
+    for (size_t a = 0; a < r.study.algorithms.size(); ++a) {
+      for (const engine::MetricStats& m : Cell(r, p, a).metrics()) {
+        const engine::RunningStats& s = m.stats;
+        const engine::Interval ci = engine::MeanInterval(s, kConfidence);
+        const bool any = s.count() > 0;
+        auto value = [&](double v) { return any ? FormatDouble(v) : std::string(); };
+        out += std::to_string(p) + "," + CsvField(PointLabel(r.study, p)) + "," +
+               engine::AlgorithmName(r.study.algorithms[a]) + "," + m.name + "," +
+               (m.robot >= 0 ? std::to_string(m.robot + 1) : std::string("total")) + "," +
+               std::to_string(s.count()) + "," + value(s.mean()) + "," +
+               value(s.standard_deviation()) + "," + value(ci.low) + "," + value(ci.high) + "," +
+               value(s.min()) + "," + value(s.max());
+        if (m.counts && any) {
+          const engine::Interval f = engine::ClopperPearson(s.nonzero(), s.count(), kConfidence);
+          out += "," + FormatDouble(s.nonzero() / static_cast<double>(s.count())) + "," +
+                 FormatDouble(f.low) + "," + FormatDouble(f.high);
+        } else {
+          out += ",,,";
+        }
+        out += "\n";
+      }
+    }
+  }
+  return out;
+}
+
+std::string SummaryMarkdown(const SweepReport& r) {
+  const engine::Study& study = r.study;
+  const size_t n_points = study.points.size();
+  const size_t n_algorithms = study.algorithms.size();
+  std::string out = "# " + study.name + "\n\n";
+  if (!study.description.empty()) out += study.description + "\n\n";
+  out += std::to_string(study.seed_count) + " seeds per column (base seed " +
+         std::to_string(study.base_seed) +
+         "). Means ± 95% confidence half-widths (Student t); fractions with 95% exact "
+         "(Clopper-Pearson) intervals.\n";
+  auto header = [&](const std::string& first) {
+    std::string h = "\n| " + first + " |";
+    std::string rule = "\n|---|";
+    for (size_t p = 0; p < n_points; ++p) {
+      for (size_t a = 0; a < n_algorithms; ++a) {
+        h += " " + ColumnLabel(r, p, a) + " |";
+        rule += "---:|";
+      }
+    }
+    return h + rule + "\n";
+  };
+  auto mean_cell = [](const engine::MetricStats* m, int decimals) {
+    if (!m || m->stats.count() == 0) return std::string("-");
+    const engine::Interval ci = engine::MeanInterval(m->stats, kConfidence);
+    return Fixed(m->stats.mean(), decimals) + " ± " + Fixed(0.5 * (ci.high - ci.low), decimals);
+  };
+  auto fraction_cell = [](const engine::MetricStats* m) {
+    if (!m || m->stats.count() == 0) return std::string("-");
+    const engine::Interval f =
+        engine::ClopperPearson(m->stats.nonzero(), m->stats.count(), kConfidence);
+    return Fixed(m->stats.nonzero() / static_cast<double>(m->stats.count()), 3) + " [" +
+           Fixed(f.low, 3) + ", " + Fixed(f.high, 3) + "]";
+  };
+  auto robot_table = [&](const std::string& title, auto cell) {
+    out += "\n## " + title + "\n" + header("Robot");
+    const int n_robots = Cell(r, 0, 0).n_robots();
+    for (int i = 0; i <= n_robots; ++i) {
+      const int robot = i < n_robots ? i : -1;  // robots first, the total last
+      out +=
+          "| " + (robot < 0 ? std::string("Total") : "Robot " + std::to_string(robot + 1)) + " |";
+      for (size_t p = 0; p < n_points; ++p) {
+        for (size_t a = 0; a < n_algorithms; ++a) {
+          const engine::Aggregate& c = Cell(r, p, a);
+          out += " " + cell(robot < 0 ? c.Find("total_collisions") : c.Find("collisions", robot)) +
+                 " |";
+        }
+      }
+      out += "\n";
+    }
+  };
+  robot_table("Collisions per robot (iterations in contact with an obstacle)",
+              [&](const engine::MetricStats* m) { return mean_cell(m, 2); });
+  robot_table("Runs with at least one collision (fraction)", fraction_cell);
+
+  out += "\n## Run metrics\n" + header("Metric");
+  const struct {
+    const char* label;
+    const char* name;
+    int decimals;
+  } rows[] = {{"collision events (total)", "total_events", 2},
+              {"robots in collision", "robots_in_collision", 2},
+              {"min separation to an obstacle (surface gap)", "min_separation", 3},
+              {"path length (all robots)", "path_length", 1},
+              {"final position error", "final_position_error", 4},
+              {"final objective H", "final_objective", 4},
+              {"coverage complete (fraction)", "coverage_complete", 3},
+              {"completion iteration (complete runs)", "completion_iteration", 1}};
+  for (const auto& row : rows) {
+    out += std::string("| ") + row.label + " |";
+    for (size_t p = 0; p < n_points; ++p) {
+      for (size_t a = 0; a < n_algorithms; ++a) {
+        out += " " + mean_cell(Cell(r, p, a).Find(row.name), row.decimals) + " |";
+      }
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void RemoveSummaries(const std::string& folder) {
+  for (const char* name : {"summary.json", "summary.csv", "summary.md"}) {
+    std::filesystem::remove(folder + "/" + name);
+  }
+}
+
+void WriteSummaries(const std::string& folder, const SweepReport& report) {
+  WriteFileAtomically(folder + "/summary.json", SummaryJson(report).dump(2) + "\n");
+  WriteFileAtomically(folder + "/summary.csv", SummaryCsv(report));
+  WriteFileAtomically(folder + "/summary.md", SummaryMarkdown(report));
+}
+
+}  // namespace mrcov::io

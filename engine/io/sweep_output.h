@@ -1,0 +1,62 @@
+#pragma once
+// What a sweep leaves under its output folder:
+//   runs.csv      one row per finished run, sorted by (point, algorithm, seed)
+//   timing.csv    the compute time of each run, same order (kept apart: it is not a result)
+//   summary.json  every statistic, with provenance
+//   summary.csv   the same statistics, one row per (point, algorithm, metric, robot)
+//   summary.md    report-shaped tables, readable in a terminal
+// runs.csv and timing.csv are written as they come to "<name>.partial" and renamed when the
+// sweep ends; the summaries are written only for a complete sweep.
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/aggregate.h"
+#include "engine/study.h"
+#include "engine/sweep.h"
+
+namespace mrcov::io {
+
+class RunsWriter {
+ public:
+  RunsWriter(const std::string& folder, const engine::Study& study);
+  void Write(const engine::JobResult& result);
+  // Renames the files into place.
+  void Finish();
+
+ private:
+  std::string folder_;
+  const engine::Study& study_;
+  size_t max_robots_ = 0;
+  std::ofstream runs_;
+  std::ofstream timing_;
+};
+
+// Facts about how the sweep ran; excluded from determinism comparisons.
+struct RunInfo {
+  int threads = 0;
+  double wall_seconds = 0.0;
+  size_t runs = 0;
+};
+
+struct SweepReport {
+  const engine::Study& study;
+  const std::vector<engine::Aggregate>& cells;  // (points * algorithms), point-major
+  RunInfo info;
+};
+
+// The label of a grid point, e.g. "aggressiveness=5" ("reference" without axes).
+std::string PointLabel(const engine::Study& study, size_t point);
+
+nlohmann::json SummaryJson(const SweepReport& report);
+std::string SummaryCsv(const SweepReport& report);
+std::string SummaryMarkdown(const SweepReport& report);
+
+// Removes stale summaries of an earlier sweep into the same folder.
+void RemoveSummaries(const std::string& folder);
+// Writes summary.json, summary.csv and summary.md atomically.
+void WriteSummaries(const std::string& folder, const SweepReport& report);
+
+}  // namespace mrcov::io

@@ -1,0 +1,47 @@
+#pragma once
+// A study: a base scenario, the algorithms to compare, a grid of scenario variations and a
+// number of seeds. Typed and expanded; the JSON form lives in engine/io/study_json.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/scenario.h"
+
+namespace mrcov::engine {
+
+struct StudyPoint {
+  std::vector<std::string> axis_values;  // (n_axes) the value of each axis, as JSON text
+  Scenario scenario;                     // the fully expanded scenario of this point
+};
+
+struct Study {
+  std::string name;
+  std::string description;
+  std::string file;         // where it was read from
+  std::string file_sha256;  // of the file's bytes
+  std::vector<Algorithm> algorithms;
+  uint64_t base_seed = 0;
+  int seed_count = 0;
+  std::vector<std::string> axes;   // (n_axes) scenario paths that vary, e.g. "iterations"
+  std::vector<StudyPoint> points;  // the product of the axis groups, first group outermost
+};
+
+// Jobs are numbered (point, algorithm, seed index) in that order: the order of runs.csv.
+struct JobIndex {
+  size_t point = 0;
+  size_t algorithm = 0;
+  int seed_index = 0;
+};
+
+inline size_t JobCount(const Study& study) {
+  return study.points.size() * study.algorithms.size() * static_cast<size_t>(study.seed_count);
+}
+
+inline JobIndex JobAt(const Study& study, size_t job) {
+  const auto seeds = static_cast<size_t>(study.seed_count);
+  const size_t per_point = study.algorithms.size() * seeds;
+  return {job / per_point, (job % per_point) / seeds, static_cast<int>(job % seeds)};
+}
+
+}  // namespace mrcov::engine

@@ -1,0 +1,88 @@
+#include "engine/sweep.h"
+
+#include <chrono>
+#include <mutex>
+#include <optional>
+
+#include "engine/batch.h"
+#include "engine/rng.h"
+
+namespace mrcov::engine {
+
+std::vector<Model> CompileStudy(const Study& study) {
+  std::vector<Model> models;
+  models.reserve(study.points.size() * study.algorithms.size());
+  for (const StudyPoint& point : study.points) {
+    for (Algorithm algorithm : study.algorithms)
+      models.push_back(Compile(point.scenario, algorithm));
+  }
+  return models;
+}
+
+uint64_t RunSeedOf(const Study& study, const JobIndex& index) {
+  return DeriveRunSeed(study.base_seed, index.point,
+                       static_cast<uint64_t>(study.algorithms[index.algorithm]),
+                       static_cast<uint64_t>(index.seed_index));
+}
+
+SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
+                      const SweepOptions& options) {
+  SweepOutcome outcome;
+  outcome.total = JobCount(study);
+  const size_t chunk = std::max<size_t>(options.chunk, 1);
+  std::vector<std::optional<JobResult>> slots(std::min(chunk, outcome.total));
+  std::atomic<size_t> done{0};
+  std::mutex progress_mutex;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last_progress = Clock::now();
+
+  for (size_t begin = 0; begin < outcome.total; begin += chunk) {
+    const size_t end = std::min(begin + chunk, outcome.total);
+    for (auto& slot : slots) slot.reset();
+    ParallelFor(begin, end, options.threads, options.stop, [&](size_t job) {
+      JobResult result;
+      result.job = job;
+      result.index = JobAt(study, job);
+      result.run_seed = RunSeedOf(study, result.index);
+      const Model& model =
+          models[result.index.point * study.algorithms.size() + result.index.algorithm];
+      result.summary = Run(model, result.run_seed);
+      slots[job - begin] = std::move(result);
+      const size_t finished = done.fetch_add(1) + 1;
+      if (options.on_progress && progress_mutex.try_lock()) {
+        const Clock::time_point now = Clock::now();
+        if (now - last_progress > std::chrono::milliseconds(200) || finished == outcome.total) {
+          last_progress = now;
+          options.on_progress(finished, outcome.total);
+        }
+        progress_mutex.unlock();
+      }
+    });
+    // Deliver in job order; note the jobs an interruption left out.
+    for (size_t job = begin; job < end; ++job) {
+      std::optional<JobResult>& slot = slots[job - begin];
+      if (slot) {
+        ++outcome.finished;
+        if (options.on_result) options.on_result(*slot);
+      } else if (!outcome.missing.empty() && outcome.missing.back().end == job) {
+        outcome.missing.back().end = job + 1;
+      } else {
+        outcome.missing.push_back({job, job + 1});
+      }
+    }
+    if (options.stop && options.stop->load()) {
+      if (end < outcome.total) {
+        if (!outcome.missing.empty() && outcome.missing.back().end == end) {
+          outcome.missing.back().end = outcome.total;
+        } else {
+          outcome.missing.push_back({end, outcome.total});
+        }
+      }
+      break;
+    }
+  }
+  if (options.on_progress) options.on_progress(outcome.finished, outcome.total);
+  return outcome;
+}
+
+}  // namespace mrcov::engine

@@ -1,0 +1,54 @@
+#pragma once
+// A study's runs, in parallel, delivered in job order. Every (grid point, algorithm, seed
+// index) is an independent job whose run seed is DeriveRunSeed(study seed, point, algorithm,
+// seed index): results do not depend on thread count, scheduling or which jobs run.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "engine/model.h"
+#include "engine/run.h"
+#include "engine/study.h"
+
+namespace mrcov::engine {
+
+struct JobResult {
+  size_t job = 0;
+  JobIndex index;
+  uint64_t run_seed = 0;
+  RunSummary summary;
+};
+
+// A half-open range of job numbers that did not run.
+struct JobRange {
+  size_t begin = 0;
+  size_t end = 0;
+};
+
+struct SweepOptions {
+  int threads = 0;                          // 0: all cores
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop starting runs
+  size_t chunk = 1024;                      // jobs in flight between two in-order deliveries
+  // Called on the calling thread, in job order, once per finished job.
+  std::function<void(const JobResult&)> on_result;
+  // Called from a worker now and then (at most every 0.2 s) with the finished count.
+  std::function<void(size_t done, size_t total)> on_progress;
+};
+
+struct SweepOutcome {
+  size_t total = 0;
+  size_t finished = 0;
+  std::vector<JobRange> missing;  // empty when the sweep completed
+};
+
+// `models` holds one compiled model per (point, algorithm), point-major.
+std::vector<Model> CompileStudy(const Study& study);
+
+uint64_t RunSeedOf(const Study& study, const JobIndex& index);
+
+SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
+                      const SweepOptions& options);
+
+}  // namespace mrcov::engine
