@@ -9,9 +9,14 @@
 namespace mrcov::engine {
 namespace {
 
-// Collects the threats of robot i within the safety margin into the scratch threat arrays;
-// returns how many.
-Eigen::Index GatherThreats(const Model& model, const State& state, Scratch& scratch,
+struct ThreatCounts {
+  Eigen::Index obstacles = 0;  // threats [0, obstacles) are obstacles
+  Eigen::Index robots = 0;     // threats [obstacles, obstacles + robots) are robots
+};
+
+// Collects the threats of robot i within the safety margin into the scratch threat arrays,
+// obstacles first.
+ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch,
                            Eigen::Index i) {
   const double margin2 = model.safety_margin * model.safety_margin;
   Eigen::Index count = 0;
@@ -30,6 +35,8 @@ Eigen::Index GatherThreats(const Model& model, const State& state, Scratch& scra
         state.estimated_velocity_x[o], state.estimated_velocity_y[o],
         model.robot_radius[i] + model.obstacle_radius[o] + model.clearance);
   }
+  ThreatCounts counts;
+  counts.obstacles = count;
   if (model.robots_are_threats) {
     for (Eigen::Index j = 0; j < model.n_robots; ++j) {
       if (j == i) continue;
@@ -37,7 +44,17 @@ Eigen::Index GatherThreats(const Model& model, const State& state, Scratch& scra
           state.velocity_y[j], model.robot_radius[i] + model.robot_radius[j] + model.clearance);
     }
   }
-  return count;
+  counts.robots = count - counts.obstacles;
+  return counts;
+}
+
+void Score(Scratch& scratch, Eigen::Index first, Eigen::Index count, double horizon,
+           kernels::CandidateScoresRef scores) {
+  const kernels::ThreatsRef threats{
+      scratch.threat_rel_x.segment(first, count), scratch.threat_rel_y.segment(first, count),
+      scratch.threat_vel_x.segment(first, count), scratch.threat_vel_y.segment(first, count),
+      scratch.threat_radius.segment(first, count)};
+  kernels::ScoreCandidates(scratch.candidate_x, scratch.candidate_y, threats, horizon, scores);
 }
 
 }  // namespace
@@ -47,19 +64,23 @@ void Avoid(const Model& model, State& state, Scratch& scratch) {
   scratch.next_velocity_y = scratch.preferred_y;
   if (!model.avoidance_enabled) return;
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
-    const Eigen::Index n_threats = GatherThreats(model, state, scratch, i);
-    if (n_threats == 0) continue;
+    const ThreatCounts threats = GatherThreats(model, state, scratch, i);
+    if (threats.obstacles + threats.robots == 0) continue;
     // Candidate 0 is u*, candidate 1 is standing still, the rest is the fixed polar set.
     scratch.candidate_x[0] = scratch.preferred_x[i];
     scratch.candidate_y[0] = scratch.preferred_y[i];
-    const kernels::ThreatsRef threats{
-        scratch.threat_rel_x.head(n_threats), scratch.threat_rel_y.head(n_threats),
-        scratch.threat_vel_x.head(n_threats), scratch.threat_vel_y.head(n_threats),
-        scratch.threat_radius.head(n_threats)};
     kernels::CandidateScoresRef scores{scratch.candidate_free, scratch.candidate_gap,
                                        scratch.candidate_first_contact};
-    kernels::ScoreCandidates(scratch.candidate_x, scratch.candidate_y, threats, model.horizon,
-                             scores);
+    // Obstacles and robots are scored with their own horizons, then merged: free of both,
+    // the smaller gap, the earlier contact.
+    Score(scratch, 0, threats.obstacles, model.horizon, scores);
+    if (threats.robots > 0) {
+      Score(scratch, threats.obstacles, threats.robots, model.robot_horizon,
+            {scratch.robot_free, scratch.robot_gap, scratch.robot_first_contact});
+      scores.free = scores.free && scratch.robot_free;
+      scores.gap = scores.gap.min(scratch.robot_gap);
+      scores.first_contact = scores.first_contact.min(scratch.robot_first_contact);
+    }
     // A candidate that leaves the bound within the step is not free.
     for (Eigen::Index c = 0; c < scratch.candidate_x.size(); ++c) {
       if (scores.free[c] &&

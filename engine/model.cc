@@ -135,6 +135,7 @@ Model Compile(const Scenario& s, Algorithm algorithm) {
   m.safety_margin = s.avoidance.safety_margin;
   m.clearance = s.avoidance.clearance;
   m.horizon = s.avoidance.horizon;
+  m.robot_horizon = s.avoidance.robot_horizon;
   m.robots_are_threats = s.avoidance.robots_are_threats;
   CompileCandidates(s.avoidance, s.robots.speed_max, m);
 

@@ -62,6 +62,7 @@ struct Model {
   double safety_margin = 0.0;
   double clearance = 0.0;
   double horizon = 0.0;
+  double robot_horizon = 0.0;
   bool robots_are_threats = true;
   // Candidate velocities: [u* (filled per decision), 0, polar set]. (n_candidates)
   Eigen::ArrayXd candidate_x;

@@ -66,9 +66,13 @@ enum class AvoidanceMethod { kVelocityObstacle };
 
 struct AvoidanceDef {
   AvoidanceMethod method = AvoidanceMethod::kVelocityObstacle;
-  double safety_margin = 5.0;      // d_safe: a threat whose centre is nearer than this is avoided
-  double clearance = 0.25;         // c, added to the sum of radii
-  double horizon = 10.0;           // t_lim, time units
+  double safety_margin = 5.0;  // d_safe: a threat whose centre is nearer than this is avoided
+  double clearance = 0.25;     // c, added to the sum of radii
+  double horizon = 10.0;       // t_lim against obstacles, time units
+  // t_lim against other robots. Extrapolating a slow robot's approach to its goal over the
+  // obstacle horizon carries it into its settled neighbours and deadlocks it short of the
+  // goal; robots re-plan every step, so a short look-ahead suffices between them.
+  double robot_horizon = 2.0;
   int speeds = 8;                  // candidate grid: speeds in (0, v_max] ...
   int headings = 32;               // ... times headings
   bool robots_are_threats = true;  // other robots count as moving obstacles too

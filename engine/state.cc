@@ -94,6 +94,9 @@ Scratch MakeScratch(const Model& model) {
   scratch.candidate_free.setConstant(c, false);
   scratch.candidate_gap.setZero(c);
   scratch.candidate_first_contact.setZero(c);
+  scratch.robot_free.setConstant(c, false);
+  scratch.robot_gap.setZero(c);
+  scratch.robot_first_contact.setZero(c);
   for (Eigen::ArrayXd* a : {&scratch.threat_rel_x, &scratch.threat_rel_y, &scratch.threat_vel_x,
                             &scratch.threat_vel_y, &scratch.threat_radius}) {
     a->setZero(threats);

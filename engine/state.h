@@ -71,11 +71,15 @@ struct Scratch {
   Eigen::Array<bool, Eigen::Dynamic, 1> candidate_free;  // (n_candidates)
   Eigen::ArrayXd candidate_gap;                          // (n_candidates)
   Eigen::ArrayXd candidate_first_contact;                // (n_candidates)
-  Eigen::ArrayXd threat_rel_x;                           // (n_robots - 1 + n_obstacles) at most
-  Eigen::ArrayXd threat_rel_y;                           // same
-  Eigen::ArrayXd threat_vel_x;                           // same
-  Eigen::ArrayXd threat_vel_y;                           // same
-  Eigen::ArrayXd threat_radius;                          // same
+  // Scores against the robot threats alone, merged into the ones above.
+  Eigen::Array<bool, Eigen::Dynamic, 1> robot_free;  // (n_candidates)
+  Eigen::ArrayXd robot_gap;                          // (n_candidates)
+  Eigen::ArrayXd robot_first_contact;                // (n_candidates)
+  Eigen::ArrayXd threat_rel_x;                       // (n_robots - 1 + n_obstacles) at most
+  Eigen::ArrayXd threat_rel_y;                       // same
+  Eigen::ArrayXd threat_vel_x;                       // same
+  Eigen::ArrayXd threat_vel_y;                       // same
+  Eigen::ArrayXd threat_radius;                      // same
   kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
 };
 

@@ -136,6 +136,7 @@ std::optional<Problem> Validate(const Scenario& s) {
   c.Positive("avoidance.safety_margin", s.avoidance.safety_margin);
   c.NonNegative("avoidance.clearance", s.avoidance.clearance);
   c.Positive("avoidance.horizon", s.avoidance.horizon);
+  c.Positive("avoidance.robot_horizon", s.avoidance.robot_horizon);
   c.AtLeast("avoidance.speeds", s.avoidance.speeds, 1);
   c.AtLeast("avoidance.headings", s.avoidance.headings, 1);
 

@@ -98,6 +98,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     a.Read("safety_margin", s.avoidance.safety_margin);
     a.Read("clearance", s.avoidance.clearance);
     a.Read("horizon", s.avoidance.horizon);
+    a.Read("robot_horizon", s.avoidance.robot_horizon);
     a.Read("speeds", s.avoidance.speeds);
     a.Read("headings", s.avoidance.headings);
     a.Read("robots_are_threats", s.avoidance.robots_are_threats);
@@ -156,6 +157,7 @@ json ScenarioToJson(const engine::Scenario& s) {
                     {"safety_margin", s.avoidance.safety_margin},
                     {"clearance", s.avoidance.clearance},
                     {"horizon", s.avoidance.horizon},
+                    {"robot_horizon", s.avoidance.robot_horizon},
                     {"speeds", s.avoidance.speeds},
                     {"headings", s.avoidance.headings},
                     {"robots_are_threats", s.avoidance.robots_are_threats}};
