@@ -1,5 +1,6 @@
 # Engine core: model, state, step, avoidance, metrics, rng. Kernels and Eigen only.
-add_library(mrcov_engine STATIC aggregate.cc avoidance.cc model.cc run.cc state.cc statistics.cc
+add_library(mrcov_engine STATIC aggregate.cc avoidance.cc hypothesis.cc model.cc run.cc state.cc
+                                statistics.cc
                                 step.cc validate.cc)
 target_include_directories(mrcov_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrcov_engine PUBLIC mrcov_kernels)
@@ -9,7 +10,7 @@ add_library(mrcov_sweep STATIC batch.cc sweep.cc)
 target_link_libraries(mrcov_sweep PUBLIC mrcov_engine PRIVATE TBB::tbb)
 
 # I/O layer: the only user of nlohmann_json.
-add_library(mrcov_io STATIC io/files.cc io/json_path.cc io/json_reader.cc io/provenance.cc
+add_library(mrcov_io STATIC io/files.cc io/findings.cc io/json_path.cc io/json_reader.cc io/provenance.cc io/reference_json.cc
                             io/run_json.cc io/scenario_json.cc io/sha256.cc io/study_json.cc
                             io/sweep_output.cc io/trace_csv.cc)
 target_link_libraries(mrcov_io PUBLIC mrcov_sweep nlohmann_json::nlohmann_json)
@@ -17,8 +18,11 @@ add_dependencies(mrcov_io mrcov_git_commit)
 target_include_directories(mrcov_io PRIVATE ${MRCOV_GENERATED_DIR})
 target_compile_definitions(mrcov_io PRIVATE MRCOV_VERSION="${PROJECT_VERSION}")
 
-add_executable(mrcov cli/main.cc cli/arguments.cc cli/command_run.cc cli/command_sweep.cc)
-target_link_libraries(mrcov PRIVATE mrcov_io)
+add_executable(mrcov cli/main.cc cli/arguments.cc cli/command_check.cc cli/command_plot.cc
+                     cli/command_report.cc
+                     cli/command_run.cc cli/command_sweep.cc cli/interrupt.cc cli/progress.cc
+                     cli/study_arguments.cc)
+target_link_libraries(mrcov PRIVATE mrcov_io mrcov_plot)
 
 # Figures (SVG), drawn from runs and sweeps; engine core only, no JSON.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)

@@ -38,9 +38,9 @@ struct RobotsDef {
 struct ObstacleDef {
   double radius = 0.5;
   Vec2 start = {1.0, 4.0};
-  Vec2 velocity = {0.05, 0.0};             // nominal, per time unit
-  double aggressiveness = 1.0;             // a: the noise is N(0, (a sigma_a)^2 I) each iteration
-  double noise_per_aggressiveness = 0.02;  // sigma_a
+  Vec2 velocity = {0.05, 0.0};              // nominal, per time unit
+  double aggressiveness = 1.0;              // a: the noise is N(0, (a sigma_a)^2 I) each iteration
+  double noise_per_aggressiveness = 0.008;  // sigma_a, calibrated: results/CALIBRATION.md
   // Whether contact with the obstacle still counts after its nominal path has left the bound
   // and it has stopped; MODEL.md calls it "no longer a threat", so by default it is gone.
   bool collides_after_exit = false;

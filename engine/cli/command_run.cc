@@ -46,7 +46,7 @@ void PrintSummary(const std::string& source, const engine::Model& model,
 }  // namespace
 
 int RunCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--seed", "--algorithm", "--trace", "--json"}, {});
+  const Arguments a(args, {"--seed", "--algorithm", "--trace", "--json", "--plot"}, {});
   if (a.positional().size() > 1) {
     throw io::InputError("command line: expected at most one scenario file, found " +
                          std::to_string(a.positional().size()));
@@ -64,10 +64,14 @@ int RunCommand(const std::vector<std::string>& args) {
   const uint64_t seed = a.Unsigned("--seed").value_or(0);
   const std::optional<std::string> trace_path = a.Value("--trace");
   const std::optional<std::string> json_path = a.Value("--json");
+  // --plot draws from the trace, so it records one even without --trace.
+  const std::optional<std::string> plot_dir = a.Value("--plot");
+  if (plot_dir) CheckFigureDirectory(*plot_dir, "--plot");
 
   const engine::Model model = engine::Compile(scenario, algorithm);
   engine::Trace trace;
-  const engine::RunSummary summary = engine::Run(model, seed, trace_path ? &trace : nullptr);
+  const engine::RunSummary summary =
+      engine::Run(model, seed, trace_path || plot_dir ? &trace : nullptr);
 
   if (trace_path) io::WriteFileAtomically(*trace_path, io::TraceToCsv(trace));
   if (json_path) {
@@ -76,7 +80,13 @@ int RunCommand(const std::vector<std::string>& args) {
     j["scenario"] = io::ScenarioToJson(scenario);
     io::WriteFileAtomically(*json_path, j.dump(2) + "\n");
   }
+  if (plot_dir) {
+    WriteRunFigures(
+        *plot_dir, model, trace,
+        source + ", " + engine::AlgorithmName(algorithm) + ", seed " + std::to_string(seed));
+  }
   PrintSummary(source, model, summary);
+  if (plot_dir) std::printf("figures written to %s/ (open run.html)\n", plot_dir->c_str());
   return 0;
 }
 

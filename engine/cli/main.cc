@@ -16,7 +16,7 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  run [scenario.json] [--seed N] [--algorithm existing|modified]\n"
-    "      [--trace trace.csv] [--json summary.json]\n"
+    "      [--trace trace.csv] [--json summary.json] [--plot DIR]\n"
     "      one run of a scenario (the reference scenario without a file)\n"
     "  scenario --print-default\n"
     "      write the reference scenario as JSON, a complete file to start from\n"
@@ -24,7 +24,15 @@ constexpr const char* kUsage =
     "      run a study (or a suite of studies) in parallel; results in DIR/<study>/\n"
     "      (DIR: results). PATH=VALUE overrides a base-scenario field, PATH=V1,V2 adds an axis\n"
     "  validate STUDY.json [--seeds N] [PATH=VALUE ...]\n"
-    "      check a study file and print its job count without running anything\n";
+    "      check a study file and print its job count without running anything\n"
+    "  check STUDY.json --reference SUMMARY.json [--seeds N] [--alpha A] [PATH=VALUE ...]\n"
+    "      rerun a study on fresh seeds and test every mean against reference statistics;\n"
+    "      exit 1 when a metric moved\n"
+    "  report [--reference DIR] [--out FILE]\n"
+    "      write results/REPORT.md: the report's tables and findings against the reference\n"
+    "      statistics in DIR (results/reference)\n"
+    "  plot TRACE.csv [--scenario S.json] [--algorithm A] [--out DIR]\n"
+    "      figures (SVG) and a replay page (run.html) of a run traced by run --trace\n";
 
 }  // namespace
 
@@ -41,6 +49,9 @@ int main(int argc, char** argv) {
     if (command == "scenario") return mrcov::cli::ScenarioCommand(args);
     if (command == "sweep") return mrcov::cli::SweepCommand(args);
     if (command == "validate") return mrcov::cli::ValidateCommand(args);
+    if (command == "check") return mrcov::cli::CheckCommand(args);
+    if (command == "report") return mrcov::cli::ReportCommand(args);
+    if (command == "plot") return mrcov::cli::PlotCommand(args);
     std::fprintf(stderr, "mrcov: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const mrcov::io::InputError& e) {

@@ -14,13 +14,15 @@ nlohmann::json* FindAtPath(nlohmann::json& root, const std::string& path) {
       if (close == std::string::npos || close == at + 1) return nullptr;
       size_t index = 0;
       for (size_t c = at + 1; c < close; ++c) {
-        if (!std::isdigit(static_cast<unsigned char>(path[c]))) return nullptr;
+        if (!std::isdigit(static_cast<unsigned char>(path[c])) || c - at > 9) return nullptr;
         index = index * 10 + static_cast<size_t>(path[c] - '0');
       }
       if (!node->is_array() || index >= node->size()) return nullptr;
       node = &(*node)[index];
       at = close + 1;
-      if (at < path.size() && path[at] == '.') ++at;
+      if (at < path.size() && path[at] != '.' && path[at] != '[') return nullptr;
+      if (at < path.size() && path[at] == '.' && (++at == path.size() || path[at] == '['))
+        return nullptr;
       continue;
     }
     size_t end = at;
@@ -31,7 +33,7 @@ nlohmann::json* FindAtPath(nlohmann::json& root, const std::string& path) {
     at = end;
     if (at < path.size() && path[at] == '.') {
       ++at;
-      if (at == path.size()) return nullptr;
+      if (at == path.size() || path[at] == '[') return nullptr;
     }
   }
   return node;

@@ -162,7 +162,7 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
     for (auto it = overrides.begin(); it != overrides.end(); ++it) {
       const std::string where = "overrides" + Quoted(it.key());
       *FieldOrFail(scenario, file, where, it.key()) = *it;
-      Reparse(scenario, file, where, it.key());
+      scenario = ScenarioToJson(Reparse(scenario, file, where, it.key()));
     }
   }
   std::vector<std::vector<Axis>> groups = ReadGrid(r, file);
@@ -180,7 +180,7 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
     }
     if (values.size() == 1) {
       *FieldOrFail(scenario, kCommandLine, path, path) = values[0];
-      Reparse(scenario, kCommandLine, path, path);
+      scenario = ScenarioToJson(Reparse(scenario, kCommandLine, path, path));
     } else {
       groups.push_back({Axis{path, values, path, kCommandLine}});
     }

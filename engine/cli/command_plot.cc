@@ -1,0 +1,106 @@
+// `mrcov plot`: the figures and replay page of one run, from a trace CSV of `mrcov run
+// --trace`; and the figure writer shared with `mrcov run --plot`.
+
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/cli/arguments.h"
+#include "engine/cli/commands.h"
+#include "engine/io/files.h"
+#include "engine/io/input_error.h"
+#include "engine/io/scenario_json.h"
+#include "engine/io/trace_csv.h"
+#include "engine/model.h"
+#include "engine/plot/figures.h"
+#include "engine/plot/replay.h"
+#include "engine/run.h"
+
+namespace mrcov::cli {
+
+void CheckFigureDirectory(const std::string& directory, const std::string& option) {
+  std::error_code error;
+  if (std::filesystem::exists(directory, error) &&
+      !std::filesystem::is_directory(directory, error)) {
+    throw io::InputError("command line: " + option + ": expected a directory, found the file \"" +
+                         directory + "\"");
+  }
+}
+
+std::vector<std::string> WriteRunFigures(const std::string& directory, const engine::Model& model,
+                                         const engine::Trace& trace, const std::string& title) {
+  const std::filesystem::path dir(directory);
+  std::vector<std::string> written;
+  // Draw everything first, then write: a drawing error leaves no partial set behind.
+  const std::vector<plot::NamedFigure> figures =
+      plot::RunFigures(model, trace, {.id = "run", .subtitle = title});
+  const std::string page = plot::RunPage(
+      model, trace,
+      {.title = "mrcov run: " + title,
+       .description = "One run of mrcov: the animated replay (play/pause, time slider) and the "
+                      "figures of the report's Figs. 4.1-4.6. Self-contained: this file needs "
+                      "no network.",
+       .id = "run"});
+  for (const plot::NamedFigure& figure : figures) {
+    const std::string path = (dir / (figure.name + ".svg")).string();
+    io::WriteFileAtomically(path, figure.svg);
+    written.push_back(path);
+  }
+  const std::string page_path = (dir / "run.html").string();
+  io::WriteFileAtomically(page_path, page);
+  written.push_back(page_path);
+  return written;
+}
+
+int PlotCommand(const std::vector<std::string>& args) {
+  const Arguments a(args, {"--scenario", "--algorithm", "--out"}, {});
+  if (a.positional().size() != 1) {
+    throw io::InputError("command line: plot: expected one trace CSV file, found " +
+                         std::to_string(a.positional().size()) + " arguments");
+  }
+  const std::string trace_path = a.positional()[0];
+  std::error_code error;
+  if (std::filesystem::is_directory(trace_path, error)) {
+    throw io::InputError(
+        "command line: plot: expected a trace CSV file (from mrcov run --trace), "
+        "found the directory \"" +
+        trace_path + "\"");
+  }
+  const std::optional<std::string> scenario_path = a.Value("--scenario");
+  const engine::Scenario scenario =
+      scenario_path ? io::LoadScenario(*scenario_path) : engine::Scenario{};
+  const std::string scenario_name = scenario_path ? *scenario_path : "the reference scenario";
+  engine::Algorithm algorithm = engine::Algorithm::kModified;
+  const std::optional<std::string> algorithm_name = a.Value("--algorithm");
+  if (algorithm_name && !engine::ParseAlgorithm(*algorithm_name, algorithm)) {
+    throw io::InputError(
+        "command line: --algorithm: expected \"existing\" or \"modified\", found \"" +
+        *algorithm_name + "\"");
+  }
+  std::filesystem::path default_out(trace_path);
+  default_out.replace_extension();
+  const std::string out = a.Value("--out").value_or(default_out.string() + "_figures");
+  CheckFigureDirectory(out, "--out");
+
+  const engine::Trace trace = io::TraceFromCsv(io::ReadFile(trace_path), trace_path);
+  const engine::Model model = engine::Compile(scenario, algorithm);
+  if (trace.n_robots != model.n_robots || trace.n_obstacles != model.n_obstacles) {
+    throw io::InputError(trace_path + ": expected " + std::to_string(model.n_robots) +
+                         " robots and " + std::to_string(model.n_obstacles) + " obstacles, as in " +
+                         scenario_name + ", found " + std::to_string(trace.n_robots) +
+                         " robots and " + std::to_string(trace.n_obstacles) +
+                         " obstacles (pass the trace's scenario with --scenario)");
+  }
+  if (static_cast<int>(trace.iteration.size()) != model.iterations + 1) {
+    std::fprintf(
+        stderr, "mrcov plot: note: the trace has %zu rows, %s has %d iterations (%d rows)\n",
+        trace.iteration.size(), scenario_name.c_str(), model.iterations, model.iterations + 1);
+  }
+  std::string title = std::filesystem::path(trace_path).filename().string();
+  if (algorithm_name) title += ", algorithm " + *algorithm_name;
+  const std::vector<std::string> written = WriteRunFigures(out, model, trace, title);
+  std::printf("mrcov plot: %zu files written:\n", written.size());
+  for (const std::string& path : written) std::printf("  %s\n", path.c_str());
+  return 0;
+}
+
+}  // namespace mrcov::cli

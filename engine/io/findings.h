@@ -1,0 +1,32 @@
+#pragma once
+// The report's findings (MODEL.md §5), each a hypothesis test on the statistics of the five
+// report studies. REPORT.md prints them; the statistical regression tests assert them.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/io/reference_json.h"
+
+namespace mrcov::io {
+
+// The summaries of the report studies, by study name.
+using ReportStudies = std::map<std::string, Reference>;
+
+struct Finding {
+  std::string id;        // e.g. "vo_beats_baseline"
+  std::string claim;     // the report's claim, in words
+  bool holds = false;    // whether mrcov's statistics support it at the stated level
+  double p_value = 1.0;  // of the test behind the verdict (see `test`)
+  double level = 0.0;    // the significance level the verdict uses
+  std::string test;      // which test, in words
+  std::string evidence;  // the numbers
+};
+
+// Bound on the fraction of runs with any collision for "VO avoids" findings.
+inline constexpr double kRareCollisionBound = 0.15;
+
+// Evaluates every finding; a study missing from `studies` is an InputError.
+std::vector<Finding> EvaluateFindings(const ReportStudies& studies);
+
+}  // namespace mrcov::io

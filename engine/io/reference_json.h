@@ -1,0 +1,46 @@
+#pragma once
+// Reference statistics: a sweep's summary.json read back, for `mrcov check` and REPORT.md.
+
+#include <string>
+#include <vector>
+
+#include "engine/aggregate.h"
+#include "engine/hypothesis.h"
+
+namespace mrcov::io {
+
+struct ReferenceMetric {
+  std::string name;
+  int robot = -1;  // 0-based; -1 for a whole-run metric
+  engine::SampleSummary sample;
+  int64_t nonzero = -1;  // runs with a non-zero value, for counts; -1 otherwise
+};
+
+struct ReferenceCell {
+  size_t point = 0;
+  std::string algorithm;
+  std::vector<ReferenceMetric> metrics;
+
+  const ReferenceMetric* Find(const std::string& name, int robot = -1) const;
+};
+
+struct Reference {
+  std::string file;
+  std::string study;
+  std::string commit;
+  int seed_count = 0;
+  uint64_t base_seed = 0;
+  std::vector<std::string> point_labels;
+  std::vector<std::string> algorithms;
+  std::vector<ReferenceCell> cells;  // point-major, as in summary.json
+
+  const ReferenceCell* Find(size_t point, const std::string& algorithm) const;
+};
+
+// Reads a summary.json written by `mrcov sweep`; InputError on anything else.
+Reference LoadReference(const std::string& file);
+
+// The same shape from an in-memory aggregate.
+engine::SampleSummary SummaryOf(const engine::RunningStats& stats);
+
+}  // namespace mrcov::io
