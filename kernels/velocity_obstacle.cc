@@ -4,48 +4,54 @@
 #include <limits>
 
 namespace mrcov::kernels {
-namespace {
-
-// Earliest t in [0, t_lim] with ||p + t w|| = radius, knowing that the closest approach is
-// inside the radius: the smaller root of (w.w) t^2 + 2 (p.w) t + (p.p - radius^2) = 0.
-double FirstContactTime(double px, double py, double wx, double wy, double radius) {
-  const double pp = px * px + py * py;
-  const double c = pp - radius * radius;
-  if (c <= 0.0) return 0.0;
-  const double ww = wx * wx + wy * wy;
-  const double pw = px * wx + py * wy;
-  const double discriminant = pw * pw - ww * c;
-  return (-pw - std::sqrt(std::max(discriminant, 0.0))) / ww;
-}
-
-}  // namespace
 
 void ScoreCandidates(const Eigen::Ref<const Eigen::ArrayXd>& candidate_x,
                      const Eigen::Ref<const Eigen::ArrayXd>& candidate_y, const ThreatsRef& threats,
                      double t_lim, CandidateScoresRef scores) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  for (Eigen::Index c = 0; c < candidate_x.size(); ++c) {
-    bool free = true;
-    double gap = kInfinity;
-    double first_contact = kInfinity;
+  // Vectorised across a block of candidates, threat by threat; the block arrays have a fixed
+  // capacity, so nothing is allocated. The operations are those of ClosestApproachOf, in the
+  // same order, so the results equal the scalar form bit for bit.
+  constexpr Eigen::Index kBlock = 64;
+  using Block = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kBlock, 1>;
+  using Mask = Eigen::Array<bool, Eigen::Dynamic, 1, Eigen::ColMajor, kBlock, 1>;
+  const Eigen::Index n = candidate_x.size();
+  for (Eigen::Index start = 0; start < n; start += kBlock) {
+    const Eigen::Index len = std::min(kBlock, n - start);
+    Mask free = Mask::Constant(len, true);
+    Block gap = Block::Constant(len, kInfinity);
+    Block first_contact = Block::Constant(len, kInfinity);
+    Block wx(len), wy(len), ww(len), pw(len), t(len), dx(len), dy(len), distance(len);
     for (Eigen::Index b = 0; b < threats.rel_x.size(); ++b) {
       const double px = threats.rel_x[b];
       const double py = threats.rel_y[b];
-      const double wx = threats.vel_x[b] - candidate_x[c];
-      const double wy = threats.vel_y[b] - candidate_y[c];
       const double radius = threats.radius[b];
-      const ClosestApproach approach = ClosestApproachOf(px, py, wx, wy, t_lim);
-      gap = std::min(gap, approach.distance - radius);
-      const bool overlapping = px * px + py * py < radius * radius;
-      const bool clear = overlapping ? (px * wx + py * wy > 0.0) : approach.distance >= radius;
-      if (!clear) {
-        free = false;
-        first_contact = std::min(first_contact, FirstContactTime(px, py, wx, wy, radius));
+      wx = threats.vel_x[b] - candidate_x.segment(start, len);
+      wy = threats.vel_y[b] - candidate_y.segment(start, len);
+      ww = wx * wx + wy * wy;
+      pw = px * wx + py * wy;
+      t = (ww > 0.0).select(-pw / ww, 0.0).max(0.0).min(t_lim);
+      dx = px + t * wx;
+      dy = py + t * wy;
+      distance = (dx * dx + dy * dy).sqrt();
+      gap = gap.min(distance - radius);
+      const double pp = px * px + py * py;
+      const bool overlapping = pp < radius * radius;
+      const Mask clear = overlapping ? Mask(pw > 0.0) : Mask(distance >= radius);
+      if (clear.all()) continue;
+      free = free && clear;
+      // First contact: the smaller root of ww t^2 + 2 pw t + (pp - radius^2) = 0.
+      const double c = pp - radius * radius;
+      if (c <= 0.0) {
+        first_contact = clear.select(first_contact, 0.0);
+      } else {
+        const Block root = (-pw - (pw * pw - ww * c).max(0.0).sqrt()) / ww;
+        first_contact = clear.select(first_contact, first_contact.min(root));
       }
     }
-    scores.free[c] = free;
-    scores.gap[c] = gap;
-    scores.first_contact[c] = first_contact;
+    scores.free.segment(start, len) = free;
+    scores.gap.segment(start, len) = gap;
+    scores.first_contact.segment(start, len) = first_contact;
   }
 }
 
