@@ -25,7 +25,10 @@ engine::SampleSummary SummaryOf(const engine::RunningStats& stats) {
 }
 
 Reference LoadReference(const std::string& file) {
-  const nlohmann::json root = ParseJson(ReadFile(file), file);
+  return ParseReference(ParseJson(ReadFile(file), file), file);
+}
+
+Reference ParseReference(const nlohmann::json& root, const std::string& file) {
   Reference ref;
   ref.file = file;
   try {

@@ -1,6 +1,7 @@
 #pragma once
 // Reference statistics: a sweep's summary.json read back, for `mrcov check` and REPORT.md.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,8 @@ struct Reference {
 
 // Reads a summary.json written by `mrcov sweep`; InputError on anything else.
 Reference LoadReference(const std::string& file);
+// The same from the parsed JSON (`file` names it in errors).
+Reference ParseReference(const nlohmann::json& root, const std::string& file);
 
 // The same shape from an in-memory aggregate.
 engine::SampleSummary SummaryOf(const engine::RunningStats& stats);

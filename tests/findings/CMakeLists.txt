@@ -1,0 +1,2 @@
+mrcov_test(findings_test findings_test.cc)
+mrcov_test(check_test check_test.cc)

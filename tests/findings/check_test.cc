@@ -1,0 +1,65 @@
+// `mrcov check` against the committed reference statistics: every shipped study passes, and a
+// small change of a model parameter is reported. The rerun uses fresh seeds (after the
+// reference's) and a Bonferroni bound for a family-wise false-alarm rate of 1e-3, so a
+// correct engine fails the first test with probability about 1e-3 per study.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string output;
+};
+
+Result Run(const std::string& arguments) {
+  const std::string command = std::string(MRCOV_BINARY) + " " + arguments + " 2>/dev/null";
+  Result result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) result.output.append(buffer, n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string Study(const std::string& name) {
+  return std::string(MRCOV_SOURCE_DIR) + "/studies/" + name + ".json";
+}
+
+std::string Reference(const std::string& name) {
+  return std::string(MRCOV_SOURCE_DIR) + "/results/reference/" + name + ".json";
+}
+
+class CheckAgainstReference : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CheckAgainstReference, Passes) {
+  const std::string name = GetParam();
+  ASSERT_TRUE(std::filesystem::exists(Reference(name))) << "missing " << Reference(name);
+  // 200 fresh seeds per point.
+  const Result r = Run("check " + Study(name) + " --reference " + Reference(name) + " --seeds 200");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no metric moved"), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedStudies, CheckAgainstReference,
+                         ::testing::Values("existing_vs_modified", "aggressiveness",
+                                           "start_position", "iterations", "safety_margin"));
+
+// The clearance moved by 0.05 (0.25 -> 0.3): robots keep further from the obstacle, which
+// must show as moved statistics and exit code 1.
+TEST(CheckDetectsChange, ClearancePerturbation) {
+  const Result r = Run("check " + Study("existing_vs_modified") + " --reference " +
+                       Reference("existing_vs_modified") + " --seeds 200 avoidance.clearance=0.3");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("MOVED"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("min_separation"), std::string::npos) << r.output;
+}
+
+}  // namespace
