@@ -9,9 +9,14 @@ namespace mrcov::engine {
 
 int DefaultThreadCount() { return tbb::info::default_concurrency(); }
 
+int EffectiveThreadCount(int requested) {
+  const int cores = DefaultThreadCount();
+  return requested <= 0 || requested > cores ? cores : requested;
+}
+
 void ParallelFor(size_t begin, size_t end, int threads, const std::atomic<bool>* stop,
                  const std::function<void(size_t)>& job) {
-  tbb::task_arena arena(threads > 0 ? threads : DefaultThreadCount());
+  tbb::task_arena arena(EffectiveThreadCount(threads));
   arena.execute([&] {
     // Grain 1: runs take milliseconds each, far above the scheduling cost.
     tbb::parallel_for(tbb::blocked_range<size_t>(begin, end, 1),

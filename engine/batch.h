@@ -16,4 +16,7 @@ void ParallelFor(size_t begin, size_t end, int threads, const std::atomic<bool>*
 // The number of worker threads "all cores" means on this machine.
 int DefaultThreadCount();
 
+// The threads a request gets: 0 means all cores, and oneTBB runs at most one per core.
+int EffectiveThreadCount(int requested);
+
 }  // namespace mrcov::engine

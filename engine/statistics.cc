@@ -7,10 +7,12 @@
 namespace mrcov::engine {
 
 void RunningStats::Add(double value) {
+  if (count_ == 0) shift_ = value;
   ++count_;
-  const double delta = value - mean_;
+  const double shifted = value - shift_;
+  const double delta = shifted - mean_;
   mean_ += delta / static_cast<double>(count_);
-  m2_ += delta * (value - mean_);
+  m2_ += delta * (shifted - mean_);
   min_ = count_ == 1 ? value : std::min(min_, value);
   max_ = count_ == 1 ? value : std::max(max_, value);
   nonzero_ += value != 0.0 ? 1 : 0;

@@ -12,7 +12,7 @@ class RunningStats {
   void Add(double value);
 
   int64_t count() const { return count_; }
-  double mean() const { return mean_; }
+  double mean() const { return shift_ + mean_; }
   double variance() const;  // sample variance (n - 1); 0 for fewer than two values
   double standard_deviation() const;
   double standard_error() const;
@@ -22,7 +22,10 @@ class RunningStats {
 
  private:
   int64_t count_ = 0;
-  double mean_ = 0.0;
+  // Values are accumulated relative to the first one, so that a large common offset does not
+  // cost precision in the variance.
+  double shift_ = 0.0;
+  double mean_ = 0.0;  // of value - shift_
   double m2_ = 0.0;
   double min_ = 0.0;
   double max_ = 0.0;

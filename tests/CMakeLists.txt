@@ -13,7 +13,7 @@ function(mrcov_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(layer kernels engine io cli plot studies stats bench)
+foreach(layer kernels engine io cli plot studies stats findings bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -46,7 +46,11 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const std::at
   }
   Progress progress(study.name);
   engine::SweepOptions options;
-  options.threads = a.threads > 0 ? a.threads : engine::DefaultThreadCount();
+  options.threads = engine::EffectiveThreadCount(a.threads);
+  if (a.threads > options.threads) {
+    std::fprintf(stderr, "%s: --threads %d: this machine runs at most %d\n", study.name.c_str(),
+                 a.threads, options.threads);
+  }
   options.stop = stop;
   options.on_result = [&](const engine::JobResult& r) {
     writer.Write(r);

@@ -128,6 +128,15 @@ void ReadAlgorithms(JsonReader& r, const std::string& file, engine::Study& study
   }
 }
 
+// Whether one path is the other or lies inside it ("obstacles" and "obstacles[0].start").
+bool Overlap(const std::string& a, const std::string& b) {
+  const std::string& shorter = a.size() <= b.size() ? a : b;
+  const std::string& longer = a.size() <= b.size() ? b : a;
+  if (longer.compare(0, shorter.size(), shorter) != 0) return false;
+  return longer.size() == shorter.size() || longer[shorter.size()] == '.' ||
+         longer[shorter.size()] == '[';
+}
+
 bool ValidName(const std::string& name) {
   if (name.empty()) return false;
   for (char c : name) {
@@ -168,6 +177,7 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
   std::vector<std::vector<Axis>> groups = ReadGrid(r, file);
 
   // Command-line assignments: one value overrides, several add an axis.
+  std::vector<std::string> overridden;
   for (const std::string& assignment : changes.assignments) {
     const size_t eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) {
@@ -179,6 +189,7 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
       values.push_back(ParseValueText(part));
     }
     if (values.size() == 1) {
+      overridden.push_back(path);
       *FieldOrFail(scenario, kCommandLine, path, path) = values[0];
       scenario = ScenarioToJson(Reparse(scenario, kCommandLine, path, path));
     } else {
@@ -206,10 +217,25 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
   }
   r.Finish();
 
-  // Every axis must name a field, and each of its values must make a valid scenario alone.
+  // Every axis must name a field no other axis or command-line override covers, and each of
+  // its values must make a valid scenario alone.
+  std::vector<const Axis*> seen;
   for (const std::vector<Axis>& group : groups) {
     for (const Axis& axis : group) {
       FieldOrFail(scenario, axis.file, axis.where, axis.path);
+      for (const Axis* other : seen) {
+        if (Overlap(other->path, axis.path)) {
+          throw InputError(axis.file, axis.where, "a field that no other axis varies",
+                           "a field that overlaps the axis \"" + other->path + "\"");
+        }
+      }
+      for (const std::string& path : overridden) {
+        if (Overlap(path, axis.path)) {
+          throw InputError(kCommandLine, path, "a field that the grid does not vary",
+                           "a field that overlaps the axis \"" + axis.path + "\"");
+        }
+      }
+      seen.push_back(&axis);
       study.axes.push_back(axis.path);
       for (size_t v = 0; v < axis.values.size(); ++v) {
         json single = scenario;

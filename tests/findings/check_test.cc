@@ -17,7 +17,7 @@ struct Result {
   std::string output;
 };
 
-Result Run(const std::string& arguments) {
+Result RunMrcov(const std::string& arguments) {
   const std::string command = std::string(MRCOV_BINARY) + " " + arguments + " 2>/dev/null";
   Result result;
   FILE* pipe = popen(command.c_str(), "r");
@@ -43,7 +43,8 @@ TEST_P(CheckAgainstReference, Passes) {
   const std::string name = GetParam();
   ASSERT_TRUE(std::filesystem::exists(Reference(name))) << "missing " << Reference(name);
   // 200 fresh seeds per point.
-  const Result r = Run("check " + Study(name) + " --reference " + Reference(name) + " --seeds 200");
+  const Result r =
+      RunMrcov("check " + Study(name) + " --reference " + Reference(name) + " --seeds 200");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("no metric moved"), std::string::npos) << r.output;
 }
@@ -55,8 +56,9 @@ INSTANTIATE_TEST_SUITE_P(ShippedStudies, CheckAgainstReference,
 // The clearance moved by 0.05 (0.25 -> 0.3): robots keep further from the obstacle, which
 // must show as moved statistics and exit code 1.
 TEST(CheckDetectsChange, ClearancePerturbation) {
-  const Result r = Run("check " + Study("existing_vs_modified") + " --reference " +
-                       Reference("existing_vs_modified") + " --seeds 200 avoidance.clearance=0.3");
+  const Result r =
+      RunMrcov("check " + Study("existing_vs_modified") + " --reference " +
+               Reference("existing_vs_modified") + " --seeds 200 avoidance.clearance=0.3");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("MOVED"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("min_separation"), std::string::npos) << r.output;
