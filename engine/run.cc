@@ -86,6 +86,7 @@ RunSummary Run(const Model& model, uint64_t seed, Trace* trace, StageProfile* pr
   const auto start = std::chrono::steady_clock::now();
   State state = MakeState(model, seed);
   Scratch scratch = MakeScratch(model);
+  Sense(model, state);
   PartitionAndGoals(model, state, scratch);
   if (trace) {
     Reserve(model, *trace);

@@ -194,9 +194,8 @@ void Step(const Model& model, State& state, Scratch& scratch, StageProfile* prof
     profile->seconds[static_cast<int>(stage)] += std::chrono::duration<double>(now - mark).count();
     mark = now;
   };
-  Sense(model, state);
-  lap(Stage::kSense);
-  // The goals of x(k) were computed by the previous step's partition (or at the start).
+  // The observations and the goals of x(k) were made at the end of the previous step (or at
+  // the start of the run), so every row of a trace shows one instant.
   PreferredVelocity(model, state, scratch);
   lap(Stage::kPreferred);
   Patrol(model, state, scratch);
@@ -208,6 +207,8 @@ void Step(const Model& model, State& state, Scratch& scratch, StageProfile* prof
   MoveObstacles(model, state);
   lap(Stage::kObstacle);
   ++state.k;
+  Sense(model, state);
+  lap(Stage::kSense);
   Measure(model, state);
   lap(Stage::kMeasure);
   PartitionAndGoals(model, state, scratch);

@@ -34,8 +34,10 @@ void MoveObstacles(const Model& model, State& state);
 // 8. Collisions, separations and path lengths at k + 1.
 void Measure(const Model& model, State& state);
 
-// The whole iteration. The partition of x(k + 1), needed by the measurement at k + 1, is also
-// the partition the next step starts from, so each step computes exactly one.
+// The whole iteration: preferred velocity, patrol, avoid, move, obstacles, then sense, measure
+// and partition at k + 1. The observations and partition of x(k + 1) are what the next step
+// starts from, so each step senses once and partitions once; a run senses and partitions once
+// before its first step.
 void Step(const Model& model, State& state, Scratch& scratch, StageProfile* profile = nullptr);
 
 }  // namespace mrcov::engine

@@ -1,25 +1,30 @@
 #include "engine/validate.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "kernels/polygon.h"
+#include "kernels/samples.h"
 
 namespace mrcov::engine {
 namespace {
 
+// Shortest text that reads back as the same double: "-0.1", not "-0.10000000000000001".
 std::string Format(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
+  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
 }
 
 std::string Format(const Vec2& v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << '[' << v[0] << ", " << v[1] << ']';
-  return out.str();
+  std::string text = "[";
+  text += Format(v[0]);
+  text += ", ";
+  text += Format(v[1]);
+  text += "]";
+  return text;
 }
 
 std::string Index(const std::string& path, size_t i) {
@@ -105,6 +110,11 @@ std::optional<Problem> Validate(const Scenario& s) {
   c.AtLeast("samples.grid_cells[0]", s.samples.grid_cells[0], 1);
   c.AtLeast("samples.grid_cells[1]", s.samples.grid_cells[1], 1);
   c.AtLeast("samples.uniform_count", s.samples.uniform_count, 1);
+  if (!c.problem && s.samples.kind == SampleKind::kGrid &&
+      kernels::GridSamples(bound, s.samples.grid_cells[0], s.samples.grid_cells[1]).x.size() == 0) {
+    return Problem{"samples.grid_cells", "a grid with at least one cell centre inside the bound",
+                   "none inside"};
+  }
 
   c.Positive("robots.radius", s.robots.radius);
   c.Positive("robots.speed_max", s.robots.speed_max);

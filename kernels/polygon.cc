@@ -1,7 +1,9 @@
 #include "kernels/polygon.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace mrcov::kernels {
 
@@ -43,11 +45,11 @@ bool IsStrictlyConvex(const Eigen::Ref<const Eigen::ArrayXd>& x,
     const double h1 = std::atan2(y[b] - y[v], x[b] - x[v]);
     const double h2 = std::atan2(y[c] - y[b], x[c] - x[b]);
     double d = h2 - h1;
-    while (d > M_PI) d -= 2 * M_PI;
-    while (d < -M_PI) d += 2 * M_PI;
+    while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+    while (d < -std::numbers::pi) d += 2 * std::numbers::pi;
     turning += d;
   }
-  return std::abs(std::abs(turning) - 2 * M_PI) < 1e-6;
+  return std::abs(std::abs(turning) - 2 * std::numbers::pi) < 1e-6;
 }
 
 ConvexPolygon MakeConvexPolygon(const Eigen::Ref<const Eigen::ArrayXd>& x,

@@ -3,6 +3,7 @@
 // constant velocities.
 
 #include <Eigen/Core>
+#include <cmath>
 
 namespace mrcov::kernels {
 

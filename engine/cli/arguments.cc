@@ -30,6 +30,9 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::s
       name = arg.substr(0, eq);
       inline_value = arg.substr(eq + 1);
     }
+    if (switches_seen_.count(name) || values_.count(name)) {
+      throw io::InputError("command line: " + name + ": expected once, found twice");
+    }
     if (switches.count(name) && !inline_value) {
       switches_seen_.insert(name);
     } else if (valued.count(name)) {

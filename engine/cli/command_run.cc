@@ -73,13 +73,16 @@ int RunCommand(const std::vector<std::string>& args) {
   const engine::RunSummary summary =
       engine::Run(model, seed, trace_path || plot_dir ? &trace : nullptr);
 
-  if (trace_path) io::WriteFileAtomically(*trace_path, io::TraceToCsv(trace));
+  // The trace and the summary are written together: both or neither.
+  std::vector<std::pair<std::string, std::string>> outputs;
+  if (trace_path) outputs.emplace_back(*trace_path, io::TraceToCsv(trace));
   if (json_path) {
     nlohmann::json j = io::RunSummaryToJson(summary, true);
     j["algorithm"] = engine::AlgorithmName(algorithm);
     j["scenario"] = io::ScenarioToJson(scenario);
-    io::WriteFileAtomically(*json_path, j.dump(2) + "\n");
+    outputs.emplace_back(*json_path, j.dump(2) + "\n");
   }
+  io::WriteFilesAtomically(outputs);
   if (plot_dir) {
     WriteRunFigures(
         *plot_dir, model, trace,

@@ -21,21 +21,43 @@ std::string ReadFile(const std::string& path) {
   return content.str();
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& content) {
+namespace {
+
+std::string TemporaryFor(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+void WriteTemporary(const std::string& path, const std::string& content) {
   const std::filesystem::path target(path);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(temporary + ": cannot be written");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw std::runtime_error(temporary + ": write failed");
+  const std::string temporary = TemporaryFor(path);
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error(path + ": cannot be written");
+  out << content;
+  out.flush();
+  if (!out) {
+    out.close();
+    std::remove(temporary.c_str());
+    throw std::runtime_error(path + ": write failed");
+  }
+}
+
+}  // namespace
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  WriteFilesAtomically({{path, content}});
+}
+
+void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  for (size_t f = 0; f < files.size(); ++f) {
+    try {
+      WriteTemporary(files[f].first, files[f].second);
+    } catch (...) {
+      for (size_t done = 0; done < f; ++done) std::remove(TemporaryFor(files[done].first).c_str());
+      throw;
     }
   }
-  std::filesystem::rename(temporary, target);
+  for (const auto& [path, content] : files) std::filesystem::rename(TemporaryFor(path), path);
 }
 
 std::string FormatDouble(double value) {

@@ -3,6 +3,8 @@
 // over it only when complete, so a failed or interrupted write never leaves a partial file.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace mrcov::io {
 
@@ -11,6 +13,9 @@ std::string ReadFile(const std::string& path);
 
 // Writes `content` to `path` atomically; throws std::runtime_error on failure.
 void WriteFileAtomically(const std::string& path, const std::string& content);
+
+// Writes several files, all or none: every temporary is written before any is renamed.
+void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 // Shortest decimal text that reads back as the same double ("inf", "-inf", "nan" otherwise).
 std::string FormatDouble(double value);

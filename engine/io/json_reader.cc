@@ -1,7 +1,9 @@
 #include "engine/io/json_reader.h"
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <vector>
 
 #include "engine/io/input_error.h"
 
@@ -32,11 +34,74 @@ std::string Describe(const nlohmann::json& value) {
   }
 }
 
+namespace {
+
+// Tracks where the parser is, so that an error inside a value (a number too large for a
+// double) can name its JSON path.
+class PathTracker {
+ public:
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+        frames_.push_back({event == Event::array_start, "", -1});
+        break;
+      case Event::key:
+        frames_.back().key = parsed.get<std::string>();
+        break;
+      case Event::value:
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        frames_.pop_back();
+        break;
+    }
+    return true;
+  }
+
+  // The path of the value being parsed now.
+  std::string Path() const {
+    std::string path;
+    for (size_t f = 0; f < frames_.size(); ++f) {
+      const Frame& frame = frames_[f];
+      if (frame.array) {
+        const int index = f + 1 == frames_.size() ? frame.index + 1 : frame.index;
+        path += "[" + std::to_string(index) + "]";
+      } else if (!frame.key.empty()) {
+        path += (path.empty() ? "" : ".") + frame.key;
+      }
+    }
+    return path;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::string key;
+    int index;
+  };
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 nlohmann::json ParseJson(const std::string& text, const std::string& file) {
+  PathTracker tracker;
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, std::ref(tracker));
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(file + ": not valid JSON (at byte " + std::to_string(e.byte) + ")");
+    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 10:
+    // syntax error while parsing object key - unexpected '}'; expected string literal".
+    const std::string what = e.what();
+    const size_t detail = what.find("syntax error ");
+    throw InputError(file + ": not valid JSON (at byte " + std::to_string(e.byte) + ")" +
+                     (detail == std::string::npos ? "" : ": " + what.substr(detail)));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond the range of a double (1e999): the one non-finite number JSON can hold.
+    throw InputError(file, tracker.Path(), "a finite number", "a number out of range");
   }
 }
 

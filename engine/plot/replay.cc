@@ -116,8 +116,8 @@ constexpr const char* kScript = R"JS(
       }
       root.setAttribute('data-frame', String(frame));
       slider.value = String(frame);
-      var k = d.k0 + frame;
-      label.textContent = 'k = ' + k + ' / ' + (d.k0 + last) + ' \u00b7 t = ' + +(k * d.dt).toFixed(3) +
+      var k = d.k[frame];
+      label.textContent = 'k = ' + k + ' / ' + d.k[last] + ' \u00b7 t = ' + +(k * d.dt).toFixed(3) +
           ' time units \u00b7 position error ' + d.err[frame].toFixed(3) +
           (hits.length ? ' \u00b7 in contact: robot ' + hits.join(', ') : '');
     }
@@ -197,27 +197,46 @@ std::string NumberArray(const std::vector<double>& values, int decimals) {
   return out;
 }
 
-// Per-entity arrays of a row-major (rows x width) field: "[[...],[...]]".
-std::string NestedArray(const std::vector<double>& flat, size_t rows, size_t width, int decimals) {
+// Per-entity arrays of a row-major (rows x width) field at the selected rows: "[[...],[...]]".
+std::string NestedArray(const std::vector<double>& flat, const std::vector<size_t>& rows,
+                        size_t width, int decimals) {
   std::string out = "[";
   for (size_t e = 0; e < width; ++e) {
     if (e > 0) out += ',';
-    std::vector<double> column(rows);
-    for (size_t r = 0; r < rows; ++r) column[r] = flat[r * width + e];
+    std::vector<double> column(rows.size());
+    for (size_t f = 0; f < rows.size(); ++f) column[f] = flat[rows[f] * width + e];
     out += NumberArray(column, decimals);
   }
   out += ']';
   return out;
 }
 
-// Per-entity strings of 0/1 flags: "["0010...", ...]".
-std::string FlagStrings(const std::vector<unsigned char>& flat, size_t rows, size_t width) {
+// Per-entity strings of 0/1 flags at the selected rows: "["0010...", ...]". With
+// `any_since_previous`, a frame's flag is set when it is set in any row since the previous
+// frame, so that subsampling hides no contact.
+std::string FlagStrings(const std::vector<unsigned char>& flat, const std::vector<size_t>& rows,
+                        size_t width, bool any_since_previous) {
   std::string out = "[";
   for (size_t e = 0; e < width; ++e) {
     if (e > 0) out += ',';
     out += '"';
-    for (size_t r = 0; r < rows; ++r) out += flat[r * width + e] ? '1' : '0';
+    for (size_t f = 0; f < rows.size(); ++f) {
+      const size_t first = any_since_previous && f > 0 ? rows[f - 1] + 1 : rows[f];
+      bool set = false;
+      for (size_t r = first; r <= rows[f]; ++r) set = set || flat[r * width + e];
+      out += set ? '1' : '0';
+    }
     out += '"';
+  }
+  out += ']';
+  return out;
+}
+
+std::string IntegerArray(const std::vector<int>& values, const std::vector<size_t>& rows) {
+  std::string out = "[";
+  for (size_t f = 0; f < rows.size(); ++f) {
+    if (f > 0) out += ',';
+    out += std::to_string(values[rows[f]]);
   }
   out += ']';
   return out;
@@ -232,10 +251,19 @@ std::string ReplayAssets() {
 }
 
 std::string ReplayFragment(const engine::Model& model, const engine::Trace& trace,
-                           const std::string& id_in) {
+                           const std::string& id_in, int max_frames) {
   CheckTrace(model, trace);
   const std::string id = SanitiseId(id_in);
-  const size_t rows = trace.iteration.size();
+  // The rows shown: all of them, or every step-th and the last one.
+  std::vector<size_t> selected;
+  {
+    const size_t all = trace.iteration.size();
+    const auto limit = static_cast<size_t>(std::max(max_frames, 2));
+    const size_t step = all <= limit ? 1 : (all - 1 + limit - 2) / (limit - 1);
+    for (size_t r = 0; r < all; r += step) selected.push_back(r);
+    if (selected.back() != all - 1) selected.push_back(all - 1);
+  }
+  const size_t rows = selected.size();
   const auto n = static_cast<size_t>(trace.n_robots);
   const auto m = static_cast<size_t>(trace.n_obstacles);
 
@@ -306,21 +334,23 @@ std::string ReplayFragment(const engine::Model& model, const engine::Trace& trac
     bound_flat.push_back(bound.y[v]);
   }
   const std::vector<double> map = {frame.X(0.0), frame.x.Slope(), frame.Y(0.0), frame.y.Slope()};
+  std::vector<double> error(rows);
+  for (size_t f = 0; f < rows; ++f) error[f] = trace.position_error[selected[f]];
   std::string data =
-      "{frames:" + std::to_string(rows) + ",k0:" + std::to_string(trace.iteration[0]) +
+      "{frames:" + std::to_string(rows) + ",k:" + IntegerArray(trace.iteration, selected) +
       ",dt:" + FormatNumber(model.dt, 9) + ",n:" + std::to_string(n) + ",m:" + std::to_string(m) +
       ",map:" + NumberArray(map, 6) + ",bound:" + NumberArray(bound_flat, 9) +
       ",colour:" + colours + ",r:" + NumberArray(robot_radius, 6) +
       ",ro:" + NumberArray(obstacle_radius, 6) +
-      ",\nx:" + NestedArray(trace.robot_x, rows, n, decimals) +
-      ",\ny:" + NestedArray(trace.robot_y, rows, n, decimals) +
-      ",\ngx:" + NestedArray(trace.goal_x, rows, n, decimals) +
-      ",\ngy:" + NestedArray(trace.goal_y, rows, n, decimals) +
-      ",\nhit:" + FlagStrings(trace.in_collision, rows, n) +
-      ",\nox:" + NestedArray(trace.obstacle_x, rows, m, decimals) +
-      ",\noy:" + NestedArray(trace.obstacle_y, rows, m, decimals) +
-      ",\non:" + FlagStrings(trace.obstacle_active, rows, m) +
-      ",\nerr:" + NumberArray(trace.position_error, 4) + "}";
+      ",\nx:" + NestedArray(trace.robot_x, selected, n, decimals) +
+      ",\ny:" + NestedArray(trace.robot_y, selected, n, decimals) +
+      ",\ngx:" + NestedArray(trace.goal_x, selected, n, decimals) +
+      ",\ngy:" + NestedArray(trace.goal_y, selected, n, decimals) +
+      ",\nhit:" + FlagStrings(trace.in_collision, selected, n, true) +
+      ",\nox:" + NestedArray(trace.obstacle_x, selected, m, decimals) +
+      ",\noy:" + NestedArray(trace.obstacle_y, selected, m, decimals) +
+      ",\non:" + FlagStrings(trace.obstacle_active, selected, m, false) +
+      ",\nerr:" + NumberArray(error, 4) + "}";
 
   std::string html = "<div class=\"mrcov-replay\" id=\"" + id +
                      "\" data-frame=\"0\" data-frames=\"" + std::to_string(rows) +

@@ -21,9 +21,11 @@ std::string ReplayAssets();
 // One replay: a <div class="mrcov-replay" id="<id>"> with its SVG view, controls (play/pause,
 // a time slider, speed) and a <script> registering its data. Robots (true radius), their
 // trails and goals, the obstacles and the Voronoi cells (computed per frame in the page by
-// clipping the bound with the perpendicular bisectors) move over time.
+// clipping the bound with the perpendicular bisectors) move over time. A trace of more than
+// `max_frames` rows is shown at every s-th row (and the last), s the smallest stride that
+// fits; a frame then shows a contact that happened in any row since the previous frame.
 std::string ReplayFragment(const engine::Model& model, const engine::Trace& trace,
-                           const std::string& id);
+                           const std::string& id, int max_frames = 1001);
 
 // The five figures of a run inline, each in a <figure> with its caption, in a
 // <div class="mrcov-figures">. Ids inside are prefixed by `options.id`.

@@ -42,94 +42,50 @@ io::Reference RunStudy(const std::string& name, int seeds) {
   return io::ParseReference(io::SummaryJson(report), name);
 }
 
-class ReportFindings : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    studies_ = new io::ReportStudies;
-    for (const char* name :
-         {"existing_vs_modified", "aggressiveness", "start_position", "iterations"}) {
-      (*studies_)[name] = RunStudy(name, 200);
-    }
-    (*studies_)["safety_margin"] = RunStudy("safety_margin", 600);
-    findings_ = new std::map<std::string, io::Finding>;
-    for (const io::Finding& f : io::EvaluateFindings(*studies_)) (*findings_)[f.id] = f;
-  }
-  static void TearDownTestSuite() {
-    delete studies_;
-    delete findings_;
-  }
-
-  static const io::Finding& Get(const std::string& id) {
-    const auto it = findings_->find(id);
-    EXPECT_NE(it, findings_->end()) << id;
-    return it->second;
-  }
-
-  static io::ReportStudies* studies_;
-  static std::map<std::string, io::Finding>* findings_;
-};
-
-io::ReportStudies* ReportFindings::studies_ = nullptr;
-std::map<std::string, io::Finding>* ReportFindings::findings_ = nullptr;
-
 std::string Explain(const io::Finding& f) {
   return f.claim + ": p = " + std::to_string(f.p_value) + " (level " + std::to_string(f.level) +
          "), " + f.evidence;
 }
 
-// Findings the calibration must reproduce.
-TEST_F(ReportFindings, ExistingCollidesMoreThanModified) {
-  const io::Finding& f = Get("vo_beats_baseline");
-  EXPECT_LE(f.level, 1e-6);
-  EXPECT_TRUE(f.holds) << Explain(f);
-}
+// One test for all findings: the studies are run once (CTest starts a process per test).
+TEST(ReportFindings, HoldAsCalibrated) {
+  io::ReportStudies studies;
+  for (const char* name :
+       {"existing_vs_modified", "aggressiveness", "start_position", "iterations"}) {
+    studies[name] = RunStudy(name, 200);
+  }
+  studies["safety_margin"] = RunStudy("safety_margin", 600);
+  std::map<std::string, io::Finding> findings;
+  for (const io::Finding& f : io::EvaluateFindings(studies)) findings[f.id] = f;
+  ASSERT_EQ(findings.size(), 8u);
 
-TEST_F(ReportFindings, CollisionsRareAtAggressiveness1And5) {
-  const io::Finding& f = Get("vo_rare_at_1_and_5");
-  EXPECT_TRUE(f.holds) << Explain(f);
-}
+  // The findings the calibration must reproduce.
+  EXPECT_LE(findings["vo_beats_baseline"].level, 1e-6);
+  EXPECT_LE(findings["margin_1_collides_more"].level, 1e-6);
+  for (const char* id :
+       {"vo_beats_baseline", "vo_rare_at_1_and_5", "aggressiveness_9_collides_more",
+        "margin_1_collides_more", "start_23_none", "iterations_50_incomplete"}) {
+    EXPECT_TRUE(findings[id].holds) << Explain(findings[id]);
+  }
 
-TEST_F(ReportFindings, Aggressiveness9CollidesMoreThan5) {
-  const io::Finding& f = Get("aggressiveness_9_collides_more");
-  EXPECT_TRUE(f.holds) << Explain(f);
-}
-
-TEST_F(ReportFindings, SafetyMargin1CollidesMoreThan5) {
-  const io::Finding& f = Get("margin_1_collides_more");
-  EXPECT_LE(f.level, 1e-6);
-  EXPECT_TRUE(f.holds) << Explain(f);
-}
-
-TEST_F(ReportFindings, StartAt23GivesAboutNoCollisions) {
-  const io::Finding& f = Get("start_23_none");
-  EXPECT_TRUE(f.holds) << Explain(f);
-}
-
-TEST_F(ReportFindings, FiftyIterationsIncompleteFiveHundredAndThousandComplete) {
-  const io::Finding& f = Get("iterations_50_incomplete");
-  EXPECT_TRUE(f.holds) << Explain(f);
-}
-
-// What the model shows where the report's claim does not reproduce (REPORT.md says why): with
-// the obstacle starting at [0, 8] robot 5, which starts 7.4 units away, does not collide more
-// than the others; the fraction of runs with any collision stays below the rare bound.
-TEST_F(ReportFindings, StartAt08Robot5DoesNotCollideMost) {
-  const io::Finding& f = Get("start_08_robot5_most");
-  EXPECT_FALSE(f.holds) << Explain(f);
+  // What the model shows where the report's claim does not reproduce (REPORT.md says why):
+  // with the obstacle starting at [0, 8], robot 5, which starts 7.4 units away, does not
+  // collide more than the others, and collisions stay rare (exact binomial test at level 1e-3
+  // of H1: fewer than 15% of runs collide).
+  const io::Finding& start_08 = findings["start_08_robot5_most"];
+  EXPECT_FALSE(start_08.holds) << Explain(start_08);
   const io::ReferenceMetric* total =
-      studies_->at("start_position").Find(2, "modified")->Find("total_collisions");
+      studies.at("start_position").Find(2, "modified")->Find("total_collisions");
   ASSERT_NE(total, nullptr);
-  // Exact binomial test at level 1e-3 of H1: fewer than 15% of runs collide.
   EXPECT_LT(engine::BinomialBelowPValue(total->nonzero, total->sample.n, io::kRareCollisionBound),
             1e-3);
-}
 
-TEST_F(ReportFindings, SafetyMargin20NoWorseThan5) {
-  const io::Reference& margin = studies_->at("safety_margin");
+  // Safety margin 20 against 5: a one-sided Welch test at level 1e-3 must not show more
+  // collisions at 20.
+  const io::Reference& margin = studies.at("safety_margin");
   const io::ReferenceMetric* c20 = margin.Find(2, "modified")->Find("total_collisions");
   const io::ReferenceMetric* c5 = margin.Find(1, "modified")->Find("total_collisions");
   ASSERT_TRUE(c20 && c5);
-  // One-sided Welch test at level 1e-3: margin 20 colliding more than 5 must not be shown.
   EXPECT_GE(engine::WelchGreaterPValue(c20->sample, c5->sample), 1e-3);
 }
 
