@@ -1,0 +1,294 @@
+// Bad input to `mrcov run FILE --json OUT --trace OUT2`, one test per kind: exit code 2, one
+// line on standard error naming the file, the JSON path, what was expected and what was found,
+// nothing on standard output, and no output file created or truncated.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "tests/cli/process.h"
+
+namespace mrcov::test {
+namespace {
+
+constexpr const char* kPrevious = "{\"left\": \"by an earlier run\"}\n";
+
+class BadInput : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = TestDirectory();
+    summary_ = (dir_ / "summary.json").string();
+    trace_ = (dir_ / "trace.csv").string();
+    scenario_ = (dir_ / "scenario.json").string();
+    // An existing summary must survive a refused run untouched; the trace must not appear.
+    WriteText(summary_, kPrevious);
+  }
+
+  // Writes `text` as the scenario file and runs it, with `extra` arguments after the outputs.
+  Process RunScenario(const std::string& text, const std::vector<std::string>& extra = {}) {
+    WriteText(scenario_, text);
+    return RunFile(scenario_, extra);
+  }
+
+  Process RunFile(const std::string& file, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"run", file, "--json", summary_, "--trace", trace_};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return RunMrcov(args, dir_);
+  }
+
+  // Refused before any work, nothing written.
+  void ExpectRefused(const Process& p) {
+    EXPECT_EQ(p.exit_code, 2);
+    EXPECT_EQ(std::count(p.err.begin(), p.err.end(), '\n'), 1) << "not one line: " << p.err;
+    EXPECT_TRUE(!p.err.empty() && p.err.back() == '\n') << p.err;
+    EXPECT_EQ(p.out, "");
+    EXPECT_EQ(ReadText(summary_), kPrevious);
+    EXPECT_FALSE(fs::exists(trace_));
+    std::vector<std::string> expected = {"summary.json"};
+    if (fs::exists(scenario_)) expected.insert(expected.begin(), "scenario.json");
+    EXPECT_EQ(Listing(dir_), expected) << "a file appeared beside the outputs";
+  }
+
+  // Refused with exactly "mrcov: <file>: <path>: expected <expected>, found <found>".
+  void ExpectRefused(const Process& p, const std::string& path, const std::string& expected,
+                     const std::string& found) {
+    ExpectRefused(p);
+    EXPECT_EQ(p.err, "mrcov: " + scenario_ + ": " + path + ": expected " + expected + ", found " +
+                         found + "\n");
+  }
+
+  // Refused with a message that starts with "mrcov: <file>: <path>: expected " and says what
+  // was found; for the kinds whose exact wording is the engine's to choose.
+  void ExpectRefusedAt(const Process& p, const std::string& path) {
+    ExpectRefused(p);
+    const std::string prefix = "mrcov: " + scenario_ + ": " + path + ": expected ";
+    EXPECT_EQ(p.err.rfind(prefix, 0), 0u) << p.err;
+    EXPECT_NE(p.err.find(", found ", prefix.size()), std::string::npos) << p.err;
+  }
+
+  fs::path dir_;
+  std::string summary_;
+  std::string trace_;
+  std::string scenario_;
+};
+
+// The reference robots' starts followed by one more.
+std::string StartsPlus(const std::string& extra) {
+  return R"({"robots": {"starts": [[0.2, 0.4], [0.4, 0.5], [0.8, 0.3], [0.2, 0.6], [0.7, 0.65], )" +
+         extra + "]}}";
+}
+
+TEST_F(BadInput, ValidFileRunsAndWritesBothOutputs) {
+  // The fixture itself: with good input the same command succeeds and replaces the summary.
+  const Process p = RunScenario(R"({"iterations": 20})");
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_NE(ReadText(summary_), kPrevious);
+  EXPECT_TRUE(fs::exists(trace_));
+}
+
+TEST_F(BadInput, UnknownTopLevelKey) {
+  ExpectRefused(RunScenario(R"({"iteration": 10})"), "iteration", "a known key", "an unknown key");
+}
+
+TEST_F(BadInput, UnknownNestedKey) {
+  ExpectRefused(RunScenario(R"({"robots": {"radiuss": 1}})"), "robots.radiuss", "a known key",
+                "an unknown key");
+}
+
+TEST_F(BadInput, UnknownKeyInAnArrayElement) {
+  ExpectRefused(RunScenario(R"({"obstacles": [{"radius": 0.5, "sped": 1}]})"), "obstacles[0].sped",
+                "a known key", "an unknown key");
+}
+
+TEST_F(BadInput, StringWhereANumberIsExpected) {
+  ExpectRefused(RunScenario(R"({"robots": {"radius": "1"}})"), "robots.radius", "a finite number",
+                "the string \"1\"");
+}
+
+TEST_F(BadInput, ObjectWhereAnArrayIsExpected) {
+  ExpectRefused(RunScenario(R"({"robots": {"starts": {"x": 1}}})"), "robots.starts",
+                "an array of points [[x, y], ...]", "an object");
+}
+
+TEST_F(BadInput, ObjectWhereAnArrayOfObjectsIsExpected) {
+  ExpectRefused(RunScenario(R"({"obstacles": {"radius": 0.5}})"), "obstacles",
+                "an array of objects", "an object");
+}
+
+TEST_F(BadInput, TopLevelNotAnObject) {
+  ExpectRefused(RunScenario("[1, 2]"), "(top level)", "an object", "an array of 2 elements");
+}
+
+TEST_F(BadInput, RobotRadiusZero) {
+  ExpectRefused(RunScenario(R"({"robots": {"radius": 0}})"), "robots.radius", "a number > 0", "0");
+}
+
+TEST_F(BadInput, RobotRadiusNegative) {
+  ExpectRefused(RunScenario(R"({"robots": {"radius": -1}})"), "robots.radius", "a number > 0",
+                "-1");
+}
+
+TEST_F(BadInput, RobotSpeedMaxZero) {
+  ExpectRefused(RunScenario(R"({"robots": {"speed_max": 0}})"), "robots.speed_max", "a number > 0",
+                "0");
+}
+
+TEST_F(BadInput, RobotSpeedMaxNegative) {
+  ExpectRefused(RunScenario(R"({"robots": {"speed_max": -1.5}})"), "robots.speed_max",
+                "a number > 0", "-1.5");
+}
+
+TEST_F(BadInput, ObstacleRadiusZero) {
+  ExpectRefused(RunScenario(R"({"obstacles": [{"radius": 0}]})"), "obstacles[0].radius",
+                "a number > 0", "0");
+}
+
+TEST_F(BadInput, NonConvexBound) {
+  ExpectRefused(RunScenario(R"({"bound": [[0, 0], [10, 0], [5, 2], [10, 10], [0, 10]]})"), "bound",
+                "the vertices of a convex polygon with non-zero area, in order",
+                "a non-convex or degenerate polygon");
+}
+
+TEST_F(BadInput, DegenerateBoundCollinear) {
+  ExpectRefused(RunScenario(R"({"bound": [[0, 0], [5, 5], [10, 10]]})"), "bound",
+                "the vertices of a convex polygon with non-zero area, in order",
+                "a non-convex or degenerate polygon");
+}
+
+TEST_F(BadInput, DegenerateBoundTwoPoints) {
+  ExpectRefused(RunScenario(R"({"bound": [[0, 0], [10, 10]]})"), "bound", "at least 3 vertices",
+                "2 vertices");
+}
+
+TEST_F(BadInput, RobotStartOutsideTheBound) {
+  ExpectRefused(RunScenario(StartsPlus("[11, 5]")), "robots.starts[5]", "a point inside the bound",
+                "[11, 5]");
+}
+
+TEST_F(BadInput, ObstacleStartOutsideTheBound) {
+  ExpectRefused(RunScenario(R"({"obstacles": [{"start": [-1, 4]}]})"), "obstacles[0].start",
+                "a point inside the bound", "[-1, 4]");
+}
+
+TEST_F(BadInput, SigmaZero) {
+  ExpectRefused(RunScenario(R"({"density": [{"sigma": [0, 2]}]})"), "density[0].sigma[0]",
+                "a number > 0", "0");
+}
+
+TEST_F(BadInput, SigmaNegative) {
+  ExpectRefused(RunScenario(R"({"density": [{}, {"sigma": [2, -1]}]})"), "density[1].sigma[1]",
+                "a number > 0", "-1");
+}
+
+TEST_F(BadInput, RhoOne) {
+  ExpectRefused(RunScenario(R"({"density": [{"rho": 1}]})"), "density[0].rho",
+                "a correlation with |rho| < 1", "1");
+}
+
+TEST_F(BadInput, RhoBelowMinusOne) {
+  ExpectRefused(RunScenario(R"({"density": [{"rho": -1.5}]})"), "density[0].rho",
+                "a correlation with |rho| < 1", "-1.5");
+}
+
+TEST_F(BadInput, NoRobots) {
+  ExpectRefused(RunScenario(R"({"robots": {"starts": []}})"), "robots.starts", "at least one robot",
+                "none");
+}
+
+TEST_F(BadInput, ZeroIterations) {
+  ExpectRefused(RunScenario(R"({"iterations": 0})"), "iterations", "an integer >= 1", "0");
+}
+
+TEST_F(BadInput, ZeroGridCells) {
+  ExpectRefused(RunScenario(R"({"samples": {"grid_cells": [0, 100]}})"), "samples.grid_cells[0]",
+                "an integer >= 1", "0");
+}
+
+TEST_F(BadInput, ZeroUniformSamples) {
+  ExpectRefused(RunScenario(R"({"samples": {"kind": "uniform", "uniform_count": 0}})"),
+                "samples.uniform_count", "an integer >= 1", "0");
+}
+
+// Zero samples by another road: a valid grid none of whose cell centres is in the (valid,
+// thin) bound. The triangle between y = 0.98 x and y = x / 0.98 misses all 2 x 3 centres.
+TEST_F(BadInput, GridWithNoCellCentreInTheBound) {
+  ExpectRefusedAt(RunScenario(R"({"bound": [[0, 0], [10, 9.8], [9.8, 10]],
+                                  "samples": {"grid_cells": [2, 3]},
+                                  "robots": {"starts": [[5, 5]]}, "obstacles": []})"),
+                  "samples.grid_cells");
+}
+
+// JSON has no infinity; 1e999 overflows a double.
+TEST_F(BadInput, NonFiniteNumber) {
+  ExpectRefusedAt(RunScenario(R"({"robots": {"radius": 1e999}})"), "robots.radius");
+}
+
+// A syntax error has no JSON path; the message names the file, the position and what the
+// parser expected there.
+TEST_F(BadInput, InvalidJsonSyntax) {
+  const Process p = RunScenario(R"({"dt": 1,})");
+  ExpectRefused(p);
+  EXPECT_EQ(p.err.rfind("mrcov: " + scenario_ + ": ", 0), 0u) << p.err;
+  EXPECT_NE(p.err.find("byte 10"), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find("expected"), std::string::npos) << p.err;
+}
+
+TEST_F(BadInput, MissingFile) {
+  const std::string missing = (dir_ / "absent.json").string();
+  const Process p = RunFile(missing);
+  ExpectRefused(p);
+  EXPECT_EQ(p.err, "mrcov: " + missing + ": cannot be read (no such file, or no permission)\n");
+}
+
+TEST_F(BadInput, UnknownCommandLineOption) {
+  const Process p = RunScenario("{}", {"--frobnicate"});
+  ExpectRefused(p);
+  EXPECT_EQ(p.err,
+            "mrcov: command line: --frobnicate: expected one of the command's options (see "
+            "--help), found an unknown option\n");
+}
+
+TEST_F(BadInput, SeedNotANumber) {
+  const Process p = RunScenario("{}", {"--seed", "abc"});
+  ExpectRefused(p);
+  EXPECT_EQ(p.err, "mrcov: command line: --seed: expected a non-negative integer, found \"abc\"\n");
+}
+
+TEST_F(BadInput, SeedNegative) {
+  const Process p = RunScenario("{}", {"--seed", "-1"});
+  ExpectRefused(p);
+  EXPECT_EQ(p.err, "mrcov: command line: --seed: expected a non-negative integer, found \"-1\"\n");
+}
+
+TEST_F(BadInput, SeedFractional) {
+  const Process p = RunScenario("{}", {"--seed=1.5"});
+  ExpectRefused(p);
+  EXPECT_EQ(p.err, "mrcov: command line: --seed: expected a non-negative integer, found \"1.5\"\n");
+}
+
+TEST_F(BadInput, SeedBeyond64Bits) {
+  const Process p = RunScenario("{}", {"--seed", "18446744073709551616"});
+  ExpectRefused(p);
+  EXPECT_EQ(p.err,
+            "mrcov: command line: --seed: expected a non-negative integer, found "
+            "\"18446744073709551616\"\n");
+}
+
+TEST_F(BadInput, SeedWithoutValue) {
+  const Process p = RunScenario("{}", {"--seed"});
+  ExpectRefused(p);
+  EXPECT_EQ(p.err, "mrcov: command line: --seed: expected a value, found nothing\n");
+}
+
+TEST_F(BadInput, UnknownAlgorithm) {
+  const Process p = RunScenario("{}", {"--algorithm", "lloyd"});
+  ExpectRefused(p);
+  EXPECT_EQ(p.err,
+            "mrcov: command line: --algorithm: expected \"existing\" or \"modified\", found "
+            "\"lloyd\"\n");
+}
+
+}  // namespace
+}  // namespace mrcov::test

@@ -1,0 +1,198 @@
+// Range checks of a scenario: every rule names its path, what it expected and what it found.
+
+#include "engine/validate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <ostream>
+
+namespace mrcov::engine {
+namespace {
+
+struct Case {
+  const char* name;
+  std::function<void(Scenario&)> change;
+  const char* path;
+  const char* expected;
+  const char* found;
+};
+
+std::ostream& operator<<(std::ostream& out, const Case& c) { return out << c.name; }
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const Case kCases[] = {
+    {"BoundWithTwoVertices",
+     [](Scenario& s) {
+       s.bound = {{0, 0}, {10, 10}};
+     },
+     "bound", "at least 3 vertices", "2 vertices"},
+    {"BoundNonConvex",
+     [](Scenario& s) {
+       s.bound = {{0, 0}, {10, 0}, {5, 2}, {10, 10}, {0, 10}};
+     },
+     "bound", "the vertices of a convex polygon with non-zero area, in order",
+     "a non-convex or degenerate polygon"},
+    {"BoundCollinear",
+     [](Scenario& s) {
+       s.bound = {{0, 0}, {5, 5}, {10, 10}};
+     },
+     "bound", "the vertices of a convex polygon with non-zero area, in order",
+     "a non-convex or degenerate polygon"},
+    {"BoundVertexNotFinite", [](Scenario& s) { s.bound[2][1] = kInf; }, "bound[2][1]",
+     "a finite number", "inf"},
+    {"DtZero", [](Scenario& s) { s.dt = 0; }, "dt", "a number > 0", "0"},
+    {"DtNaN", [](Scenario& s) { s.dt = kNaN; }, "dt", "a finite number", "nan"},
+    {"IterationsZero", [](Scenario& s) { s.iterations = 0; }, "iterations", "an integer >= 1", "0"},
+    {"NoDensity", [](Scenario& s) { s.density.clear(); }, "density", "at least one component",
+     "none"},
+    {"WeightZero", [](Scenario& s) { s.density[0].weight = 0; }, "density[0].weight",
+     "a number > 0", "0"},
+    {"SigmaXZero", [](Scenario& s) { s.density[0].sigma[0] = 0; }, "density[0].sigma[0]",
+     "a number > 0", "0"},
+    {"SigmaYNegative", [](Scenario& s) { s.density[0].sigma[1] = -2; }, "density[0].sigma[1]",
+     "a number > 0", "-2"},
+    {"RhoOne", [](Scenario& s) { s.density[0].rho = 1; }, "density[0].rho",
+     "a correlation with |rho| < 1", "1"},
+    {"RhoBelowMinusOne",
+     [](Scenario& s) {
+       s.density.push_back(DensityComponent{});
+       s.density[1].rho = -1.5;
+     },
+     "density[1].rho", "a correlation with |rho| < 1", "-1.5"},
+    {"GridCellsZero",
+     [](Scenario& s) {
+       s.samples.grid_cells = {0, 100};
+     },
+     "samples.grid_cells[0]", "an integer >= 1", "0"},
+    {"UniformCountZero",
+     [](Scenario& s) {
+       s.samples.kind = SampleKind::kUniform;
+       s.samples.uniform_count = 0;
+     },
+     "samples.uniform_count", "an integer >= 1", "0"},
+    {"RadiusZero", [](Scenario& s) { s.robots.radius = 0; }, "robots.radius", "a number > 0", "0"},
+    {"RadiusNegative", [](Scenario& s) { s.robots.radius = -0.5; }, "robots.radius", "a number > 0",
+     "-0.5"},
+    {"SpeedMaxZero", [](Scenario& s) { s.robots.speed_max = 0; }, "robots.speed_max",
+     "a number > 0", "0"},
+    {"SpeedMaxNegative", [](Scenario& s) { s.robots.speed_max = -1.5; }, "robots.speed_max",
+     "a number > 0", "-1.5"},
+    {"GainZero", [](Scenario& s) { s.robots.gain = 0; }, "robots.gain", "a number > 0", "0"},
+    {"NoRobots", [](Scenario& s) { s.robots.starts.clear(); }, "robots.starts",
+     "at least one robot", "none"},
+    {"RobotStartOutside",
+     [](Scenario& s) {
+       s.robots.starts.push_back({11, 5});
+     },
+     "robots.starts[5]", "a point inside the bound", "[11, 5]"},
+    {"RobotStartNotFinite", [](Scenario& s) { s.robots.starts[0][0] = kNaN; },
+     "robots.starts[0][0]", "a finite number", "nan"},
+    {"ObstacleRadiusZero", [](Scenario& s) { s.obstacles[0].radius = 0; }, "obstacles[0].radius",
+     "a number > 0", "0"},
+    {"ObstacleStartOutside",
+     [](Scenario& s) {
+       s.obstacles[0].start = {-1, 4};
+     },
+     "obstacles[0].start", "a point inside the bound", "[-1, 4]"},
+    {"SecondObstacleStartOutside",
+     [](Scenario& s) {
+       s.obstacles.push_back(ObstacleDef{});
+       s.obstacles[1].start = {5, 10.5};
+     },
+     "obstacles[1].start", "a point inside the bound", "[5, 10.5]"},
+    {"ObstacleVelocityNotFinite", [](Scenario& s) { s.obstacles[0].velocity[1] = -kInf; },
+     "obstacles[0].velocity[1]", "a finite number", "-inf"},
+    {"AggressivenessNegative", [](Scenario& s) { s.obstacles[0].aggressiveness = -1; },
+     "obstacles[0].aggressiveness", "a number >= 0", "-1"},
+    {"PositionNoiseNegative", [](Scenario& s) { s.sensing.position_noise = -0.25; },
+     "sensing.position_noise", "a number >= 0", "-0.25"},
+    {"WindowOne", [](Scenario& s) { s.sensing.window = 1; }, "sensing.window", "an integer >= 2",
+     "1"},
+    {"PatrolRadiusZero", [](Scenario& s) { s.patrol.radius = 0; }, "patrol.radius", "a number > 0",
+     "0"},
+    {"SettleFractionAboveOne", [](Scenario& s) { s.patrol.settle_fraction = 1.5; },
+     "patrol.settle_fraction", "a fraction in [0, 1]", "1.5"},
+    {"SafetyMarginZero", [](Scenario& s) { s.avoidance.safety_margin = 0; },
+     "avoidance.safety_margin", "a number > 0", "0"},
+    {"HorizonZero", [](Scenario& s) { s.avoidance.horizon = 0; }, "avoidance.horizon",
+     "a number > 0", "0"},
+    {"HeadingsZero", [](Scenario& s) { s.avoidance.headings = 0; }, "avoidance.headings",
+     "an integer >= 1", "0"},
+    {"EpsilonZero", [](Scenario& s) { s.coverage.epsilon = 0; }, "coverage.epsilon", "a number > 0",
+     "0"},
+};
+
+class ValidateCase : public testing::TestWithParam<Case> {};
+
+TEST_P(ValidateCase, NamesPathExpectedAndFound) {
+  Scenario s;
+  GetParam().change(s);
+  const std::optional<Problem> p = Validate(s);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->path, GetParam().path);
+  EXPECT_EQ(p->expected, GetParam().expected);
+  EXPECT_EQ(p->found, GetParam().found);
+}
+
+INSTANTIATE_TEST_SUITE_P(Validate, ValidateCase, testing::ValuesIn(kCases),
+                         [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+TEST(Validate, ReferenceScenarioIsValid) { EXPECT_FALSE(Validate(Scenario{}).has_value()); }
+
+TEST(Validate, EdgesOfTheRangesAreValid) {
+  Scenario s;
+  s.density[0].rho = 0.999;
+  s.obstacles[0].aggressiveness = 0;
+  s.obstacles[0].start = {10, 4};  // on the boundary counts as inside
+  s.robots.starts = {{0, 0}};
+  s.patrol.settle_fraction = 0;
+  s.avoidance.clearance = 0;
+  s.obstacles.push_back(ObstacleDef{});
+  s.obstacles[1].velocity = {0, 0};
+  EXPECT_FALSE(Validate(s).has_value());
+  s.obstacles.clear();  // no obstacle at all is a valid scenario
+  EXPECT_FALSE(Validate(s).has_value());
+}
+
+// A clockwise or counter-clockwise bound, and any convex polygon, not just the square.
+TEST(Validate, AnyConvexBoundInEitherOrientation) {
+  Scenario s;
+  s.bound = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  EXPECT_FALSE(Validate(s).has_value());
+  s.bound = {{0, 0}, {12, 0}, {0, 12}};
+  s.obstacles[0].start = {1, 4};
+  EXPECT_FALSE(Validate(s).has_value());
+}
+
+// Checks run in field order and the first failure is the one reported.
+TEST(Validate, ReportsTheFirstProblemInFieldOrder) {
+  Scenario s;
+  s.robots.radius = -1;
+  s.iterations = 0;
+  s.coverage.epsilon = -1;
+  const std::optional<Problem> p = Validate(s);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->path, "iterations");
+}
+
+// A grid whose cell centres all fall outside the bound leaves no sample to integrate over:
+// the thin triangle between y = 0.98 x and y = x / 0.98 meets the 2 x 3 grid's centres nowhere.
+// Compile() cannot run such a scenario, so Validate() must refuse it, under samples.grid_cells.
+TEST(Validate, GridWithNoCellCentreInTheBound) {
+  Scenario s;
+  s.bound = {{0, 0}, {10, 9.8}, {9.8, 10}};
+  s.samples.grid_cells = {2, 3};
+  s.robots.starts = {{5, 5}};
+  s.obstacles.clear();
+  const std::optional<Problem> p = Validate(s);
+  ASSERT_TRUE(p.has_value()) << "accepted, but Compile() throws on it";
+  EXPECT_EQ(p->path, "samples.grid_cells");
+}
+
+}  // namespace
+}  // namespace mrcov::engine

@@ -1,0 +1,58 @@
+// File helpers: atomic writes and round-trip number formatting.
+
+#include "engine/io/files.h"
+
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+#include "engine/io/input_error.h"
+#include "tests/cli/process.h"
+
+namespace mrcov::io {
+namespace {
+
+TEST(WriteFileAtomically, WritesReplacesAndLeavesNoTemporary) {
+  const test::fs::path dir = test::TestDirectory();
+  const std::string file = (dir / "out.txt").string();
+  WriteFileAtomically(file, "first\n");
+  EXPECT_EQ(test::ReadText(file), "first\n");
+  WriteFileAtomically(file, "second");
+  EXPECT_EQ(test::ReadText(file), "second");
+  EXPECT_EQ(test::Listing(dir), std::vector<std::string>{"out.txt"});
+}
+
+TEST(WriteFileAtomically, CreatesMissingDirectories) {
+  const test::fs::path dir = test::TestDirectory();
+  const std::string file = (dir / "a" / "b" / "out.csv").string();
+  WriteFileAtomically(file, "x");
+  EXPECT_EQ(test::ReadText(file), "x");
+}
+
+TEST(ReadFile, ReadsBytesAndNamesAMissingFile) {
+  const test::fs::path dir = test::TestDirectory();
+  test::WriteText(dir / "in.txt", std::string("a\0b\n", 4));
+  EXPECT_EQ(ReadFile((dir / "in.txt").string()), std::string("a\0b\n", 4));
+  EXPECT_THROW(ReadFile((dir / "none.txt").string()), InputError);
+}
+
+// Shortest text that reads back as the same double.
+TEST(FormatDouble, RoundTripsShortest) {
+  EXPECT_EQ(FormatDouble(0.1), "0.1");
+  EXPECT_EQ(FormatDouble(-2.0), "-2");
+  EXPECT_EQ(FormatDouble(1e-300), "1e-300");
+  EXPECT_EQ(FormatDouble(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(FormatDouble(-std::numeric_limits<double>::infinity()), "-inf");
+  EXPECT_EQ(FormatDouble(std::nan("")), "nan");
+  for (double v : {1.0 / 3.0, 2.0 / 3.0 * 1e17, 5e-324, 0.30000000000000004, -7.25e123}) {
+    const std::string text = FormatDouble(v);
+    double back = 0;
+    std::from_chars(text.data(), text.data() + text.size(), back);
+    EXPECT_EQ(back, v) << text;
+  }
+}
+
+}  // namespace
+}  // namespace mrcov::io

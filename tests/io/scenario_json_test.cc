@@ -1,0 +1,269 @@
+// The JSON form of a scenario: round trips, defaults for absent keys, and the error message of
+// every kind of bad input.
+
+#include "engine/io/scenario_json.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "engine/io/input_error.h"
+#include "engine/io/json_reader.h"
+#include "tests/cli/process.h"
+
+namespace mrcov::io {
+namespace {
+
+using nlohmann::json;
+
+json Default() { return ScenarioToJson(engine::Scenario{}); }
+
+engine::Scenario FromText(const std::string& text, const std::string& path = "") {
+  return ScenarioFromJson(ParseJson(text, "f.json"), "f.json", path);
+}
+
+// The message of the InputError that reading `text` throws.
+std::string ErrorOf(const std::string& text, const std::string& path = "") {
+  try {
+    FromText(text, path);
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("not an InputError: ") + e.what();
+  }
+  return "accepted";
+}
+
+// JSON pointers of the leaves where two documents differ.
+std::set<std::string> Differences(const json& a, const json& b) {
+  const json fa = a.flatten();
+  const json fb = b.flatten();
+  std::set<std::string> keys;
+  for (auto it = fa.begin(); it != fa.end(); ++it) {
+    if (!fb.contains(it.key()) || fb[it.key()] != it.value()) keys.insert(it.key());
+  }
+  for (auto it = fb.begin(); it != fb.end(); ++it) {
+    if (!fa.contains(it.key())) keys.insert(it.key());
+  }
+  return keys;
+}
+
+TEST(ScenarioJson, DefaultRoundTrips) {
+  const engine::Scenario s = ScenarioFromJson(Default(), "memory");
+  EXPECT_EQ(ScenarioToJson(s), Default());
+  EXPECT_EQ(s.robots.starts, engine::Scenario{}.robots.starts);
+  EXPECT_EQ(s.bound, engine::Scenario{}.bound);
+}
+
+// Through text: doubles are written so that they read back exactly.
+TEST(ScenarioJson, DefaultRoundTripsThroughText) {
+  const engine::Scenario s = FromText(Default().dump(2));
+  EXPECT_EQ(ScenarioToJson(s), Default());
+  EXPECT_EQ(s.obstacles[0].velocity[0], 0.05);
+  EXPECT_EQ(s.robots.starts[4][1], 0.65);
+}
+
+// Every field moved off its default, so that a key written but not read back (or read into
+// the wrong field) breaks the round trip.
+engine::Scenario EveryFieldChanged() {
+  engine::Scenario s;
+  s.bound = {{1, 1}, {19, 2}, {18, 16}, {2, 15}};
+  s.dt = 0.5;
+  s.iterations = 321;
+  s.density = {{.weight = 0.7,
+                .mean = {6, 7},
+                .sigma = {1.5, 2.5},
+                .rho = 0.3,
+                .mean_velocity = {0.01, -0.02}},
+               {.weight = 0.3, .mean = {12, 9}, .sigma = {3, 1}, .rho = -0.2}};
+  s.samples = {.kind = engine::SampleKind::kUniform, .grid_cells = {50, 60}, .uniform_count = 777};
+  s.robots = {.radius = 0.4, .speed_max = 2, .gain = 0.3, .starts = {{3, 3}, {4, 5}, {6, 4}}};
+  s.obstacles = {{.radius = 0.7,
+                  .start = {5, 9},
+                  .velocity = {0.1, -0.03},
+                  .aggressiveness = 3,
+                  .noise_per_aggressiveness = 0.04,
+                  .collides_after_exit = true}};
+  s.sensing = {.position_noise = 0.02,
+               .velocity_estimator = engine::VelocityEstimator::kLeastSquares,
+               .window = 4};
+  s.patrol = {.radius = 0.6, .speed = 0.7, .settle_fraction = 0.2};
+  s.avoidance.safety_margin = 4;
+  s.avoidance.clearance = 0.3;
+  s.avoidance.horizon = 8;
+  s.avoidance.robot_horizon = 3;
+  s.avoidance.speeds = 6;
+  s.avoidance.headings = 20;
+  s.avoidance.robots_are_threats = false;
+  s.coverage.epsilon = 0.08;
+  return s;
+}
+
+TEST(ScenarioJson, EveryFieldRoundTrips) {
+  const json j = ScenarioToJson(EveryFieldChanged());
+  // Every leaf of the default differs, except the one-choice avoidance method.
+  std::set<std::string> same;
+  const json flat = Default().flatten();
+  const std::set<std::string> differ = Differences(j, Default());
+  for (auto it = flat.begin(); it != flat.end(); ++it) {
+    if (!differ.count(it.key())) same.insert(it.key());
+  }
+  EXPECT_EQ(same, std::set<std::string>{"/avoidance/method"});
+  EXPECT_EQ(ScenarioToJson(ScenarioFromJson(j, "memory")), j);
+  EXPECT_EQ(ScenarioToJson(FromText(j.dump())), j);
+}
+
+TEST(ScenarioJson, EmptyObjectIsTheReferenceScenario) {
+  EXPECT_EQ(ScenarioToJson(FromText("{}")), Default());
+  EXPECT_EQ(ScenarioToJson(FromText(R"({"robots": {}, "sensing": {}})")), Default());
+}
+
+// A partial file changes exactly the keys it names.
+TEST(ScenarioJson, PartialFilesKeepDefaults) {
+  EXPECT_EQ(Differences(ScenarioToJson(FromText(R"({"robots": {"radius": 0.5}})")), Default()),
+            std::set<std::string>{"/robots/radius"});
+  EXPECT_EQ(Differences(ScenarioToJson(FromText(R"({"iterations": 50})")), Default()),
+            std::set<std::string>{"/iterations"});
+  EXPECT_EQ(Differences(ScenarioToJson(FromText(R"({"samples": {"kind": "uniform"}})")), Default()),
+            std::set<std::string>{"/samples/kind"});
+  EXPECT_EQ(
+      Differences(ScenarioToJson(FromText(R"({"avoidance": {"safety_margin": 20}})")), Default()),
+      std::set<std::string>{"/avoidance/safety_margin"});
+}
+
+// Array elements start from the element's defaults; arrays replace, they do not merge.
+TEST(ScenarioJson, ArrayElementsKeepTheirDefaults) {
+  EXPECT_EQ(
+      Differences(ScenarioToJson(FromText(R"({"obstacles": [{"aggressiveness": 5}]})")), Default()),
+      std::set<std::string>{"/obstacles/0/aggressiveness"});
+  EXPECT_EQ(Differences(ScenarioToJson(FromText(R"({"density": [{"rho": 0.5}]})")), Default()),
+            std::set<std::string>{"/density/0/rho"});
+  const engine::Scenario two = FromText(R"({"obstacles": [{}, {"start": [2, 3]}]})");
+  ASSERT_EQ(two.obstacles.size(), 2u);
+  EXPECT_EQ(two.obstacles[1].start, (engine::Vec2{2, 3}));
+  EXPECT_EQ(two.obstacles[1].velocity, (engine::Vec2{0.05, 0}));
+  EXPECT_EQ(FromText(R"({"robots": {"starts": [[5, 5]]}})").robots.starts.size(), 1u);
+  EXPECT_TRUE(FromText(R"({"obstacles": []})").obstacles.empty());
+}
+
+TEST(ScenarioJson, NumbersAndIntegers) {
+  EXPECT_EQ(FromText(R"({"dt": 2})").dt, 2.0);  // an integer where a number is expected
+  EXPECT_EQ(FromText(R"({"iterations": 100.0})").iterations, 100);
+  EXPECT_EQ(ErrorOf(R"({"iterations": 100.5})"),
+            "f.json: iterations: expected an integer, found 100.5");
+  EXPECT_EQ(ErrorOf(R"({"iterations": 1e10})"),
+            "f.json: iterations: expected an integer, found 10000000000.0");
+}
+
+TEST(ScenarioJson, UnknownKeys) {
+  EXPECT_EQ(ErrorOf(R"({"iteration": 10})"),
+            "f.json: iteration: expected a known key, found an unknown key");
+  EXPECT_EQ(ErrorOf(R"({"robots": {"radiuss": 1}})"),
+            "f.json: robots.radiuss: expected a known key, found an unknown key");
+  EXPECT_EQ(ErrorOf(R"({"obstacles": [{"radius": 0.5, "sped": 1}]})"),
+            "f.json: obstacles[0].sped: expected a known key, found an unknown key");
+  EXPECT_EQ(ErrorOf(R"({"density": [{}, {"sigma_x": 1}]})"),
+            "f.json: density[1].sigma_x: expected a known key, found an unknown key");
+}
+
+TEST(ScenarioJson, WrongTypes) {
+  EXPECT_EQ(ErrorOf(R"({"robots": {"radius": "1"}})"),
+            "f.json: robots.radius: expected a finite number, found the string \"1\"");
+  EXPECT_EQ(ErrorOf(R"({"robots": {"starts": {"x": 1}}})"),
+            "f.json: robots.starts: expected an array of points [[x, y], ...], found an object");
+  EXPECT_EQ(ErrorOf(R"({"density": {}})"),
+            "f.json: density: expected an array of objects, found an object");
+  EXPECT_EQ(ErrorOf(R"({"robots": []})"),
+            "f.json: robots: expected an object, found an array "
+            "of 0 elements");
+  EXPECT_EQ(ErrorOf(R"({"obstacles": [{"start": [1, 2, 3]}]})"),
+            "f.json: obstacles[0].start: expected a point [x, y], found an array of 3 elements");
+  EXPECT_EQ(ErrorOf(R"({"robots": {"starts": [[1, 1], [null, 2]]}})"),
+            "f.json: robots.starts[1][0]: expected a finite number, found null");
+  EXPECT_EQ(ErrorOf(R"({"obstacles": [{"collides_after_exit": 1}]})"),
+            "f.json: obstacles[0].collides_after_exit: expected true or false, found 1");
+  EXPECT_EQ(ErrorOf(R"({"samples": {"kind": "grd"}})"),
+            "f.json: samples.kind: expected one of \"grid\", \"uniform\", found the string "
+            "\"grd\"");
+  EXPECT_EQ(ErrorOf(R"({"samples": {"grid_cells": [10, "10"]}})"),
+            "f.json: samples.grid_cells[1]: expected an integer, found the string \"10\"");
+  EXPECT_EQ(ErrorOf("[1, 2]"),
+            "f.json: (top level): expected an object, found an array of 2 "
+            "elements");
+}
+
+TEST(ScenarioJson, OutOfRangeValuesAreValidated) {
+  EXPECT_EQ(ErrorOf(R"({"robots": {"radius": 0}})"),
+            "f.json: robots.radius: expected a number > 0, found 0");
+  EXPECT_EQ(ErrorOf(R"({"density": [{"rho": -1}]})"),
+            "f.json: density[0].rho: expected a correlation with |rho| < 1, found -1");
+}
+
+// A scenario nested in a larger file (a study) reports the full path.
+TEST(ScenarioJson, PathPrefixForNestedScenarios) {
+  EXPECT_EQ(ErrorOf(R"({"robots": {"radiuss": 1}})", "points[2].scenario"),
+            "f.json: points[2].scenario.robots.radiuss: expected a known key, found an unknown "
+            "key");
+  EXPECT_EQ(ErrorOf(R"({"robots": {"radius": -1}})", "points[2].scenario"),
+            "f.json: points[2].scenario.robots.radius: expected a number > 0, found -1");
+}
+
+// JSON has no infinity; nlohmann refuses 1e999 as an overflow. That is bad input like any
+// other: an InputError naming the file and the key, not an internal error.
+TEST(ScenarioJson, NonFiniteNumber) {
+  const std::string message = ErrorOf(R"({"robots": {"radius": 1e999}})");
+  EXPECT_EQ(message.rfind("f.json: robots.radius: expected a finite number, found ", 0), 0u)
+      << message;
+}
+
+TEST(ScenarioJson, SyntaxErrorNamesFileAndPosition) {
+  const std::string message = ErrorOf(R"({"dt": 1,})");
+  EXPECT_EQ(message.rfind("f.json: ", 0), 0u) << message;
+  EXPECT_NE(message.find("byte 10"), std::string::npos) << message;
+  // What the parser expected there (an object key), as for every other kind of bad input.
+  EXPECT_NE(message.find("expected"), std::string::npos) << message;
+}
+
+TEST(LoadScenario, ReadsAFile) {
+  const test::fs::path dir = test::TestDirectory();
+  test::WriteText(dir / "s.json", R"({"iterations": 42})");
+  EXPECT_EQ(LoadScenario((dir / "s.json").string()).iterations, 42);
+}
+
+TEST(LoadScenario, MissingFile) {
+  const std::string file = (test::TestDirectory() / "absent.json").string();
+  try {
+    LoadScenario(file);
+    FAIL() << "a missing file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), file + ": cannot be read (no such file, or no permission)");
+  }
+}
+
+TEST(LoadScenario, ErrorsNameTheFile) {
+  const test::fs::path dir = test::TestDirectory();
+  const std::string file = (dir / "bad.json").string();
+  test::WriteText(file, R"({"coverage": {"epsilon": -1}})");
+  try {
+    LoadScenario(file);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), file + ": coverage.epsilon: expected a number > 0, found -1");
+  }
+}
+
+TEST(Describe, ValuesForMessages) {
+  EXPECT_EQ(Describe(json(nullptr)), "null");
+  EXPECT_EQ(Describe(json(true)), "true");
+  EXPECT_EQ(Describe(json("abc")), "the string \"abc\"");
+  EXPECT_EQ(Describe(json::array({1, 2, 3})), "an array of 3 elements");
+  EXPECT_EQ(Describe(json::object()), "an object");
+  EXPECT_EQ(Describe(json(-1.5)), "-1.5");
+  EXPECT_EQ(Describe(json(7)), "7");
+  // Long strings are cut, keeping the message to one readable line.
+  EXPECT_LE(Describe(json(std::string(200, 'x'))).size(), 60u);
+}
+
+}  // namespace
+}  // namespace mrcov::io
