@@ -1,5 +1,5 @@
 // `mrcov plot`: the figures and replay page of one run, from a trace CSV of `mrcov run
-// --trace`; and the figure writer shared with `mrcov run --plot`.
+// --trace`; and the figure files shared with `mrcov run --plot`.
 
 #include <cstdio>
 #include <filesystem>
@@ -26,29 +26,25 @@ void CheckFigureDirectory(const std::string& directory, const std::string& optio
   }
 }
 
-std::vector<std::string> WriteRunFigures(const std::string& directory, const engine::Model& model,
-                                         const engine::Trace& trace, const std::string& title) {
+std::vector<std::pair<std::string, std::string>> RunFigureFiles(const std::string& directory,
+                                                                const engine::Model& model,
+                                                                const engine::Trace& trace,
+                                                                const std::string& title) {
   const std::filesystem::path dir(directory);
-  std::vector<std::string> written;
-  // Draw everything first, then write: a drawing error leaves no partial set behind.
-  const std::vector<plot::NamedFigure> figures =
-      plot::RunFigures(model, trace, {.id = "run", .subtitle = title});
-  const std::string page = plot::RunPage(
-      model, trace,
-      {.title = "mrcov run: " + title,
-       .description = "One run of mrcov: the animated replay (play/pause, time slider) and the "
-                      "figures of the report's Figs. 4.1-4.6. Self-contained: this file needs "
-                      "no network.",
-       .id = "run"});
-  for (const plot::NamedFigure& figure : figures) {
-    const std::string path = (dir / (figure.name + ".svg")).string();
-    io::WriteFileAtomically(path, figure.svg);
-    written.push_back(path);
+  std::vector<std::pair<std::string, std::string>> files;
+  for (plot::NamedFigure& figure :
+       plot::RunFigures(model, trace, {.id = "run", .subtitle = title})) {
+    files.emplace_back((dir / (figure.name + ".svg")).string(), std::move(figure.svg));
   }
-  const std::string page_path = (dir / "run.html").string();
-  io::WriteFileAtomically(page_path, page);
-  written.push_back(page_path);
-  return written;
+  files.emplace_back(
+      (dir / "run.html").string(),
+      plot::RunPage(model, trace,
+                    {.title = "mrcov run: " + title,
+                     .description = "One run of mrcov: the animated replay (play/pause, time "
+                                    "slider) and the figures of the report's Figs. 4.1-4.6. "
+                                    "Self-contained: this file needs no network.",
+                     .id = "run"}));
+  return files;
 }
 
 int PlotCommand(const std::vector<std::string>& args) {
@@ -97,9 +93,12 @@ int PlotCommand(const std::vector<std::string>& args) {
   }
   std::string title = std::filesystem::path(trace_path).filename().string();
   if (algorithm_name) title += ", algorithm " + *algorithm_name;
-  const std::vector<std::string> written = WriteRunFigures(out, model, trace, title);
-  std::printf("mrcov plot: %zu files written:\n", written.size());
-  for (const std::string& path : written) std::printf("  %s\n", path.c_str());
+  // Drawn in memory, then written all or none.
+  const std::vector<std::pair<std::string, std::string>> files =
+      RunFigureFiles(out, model, trace, title);
+  io::WriteFilesAtomically(files);
+  std::printf("mrcov plot: %zu files written:\n", files.size());
+  for (const auto& file : files) std::printf("  %s\n", file.first.c_str());
   return 0;
 }
 

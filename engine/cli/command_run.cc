@@ -73,7 +73,7 @@ int RunCommand(const std::vector<std::string>& args) {
   const engine::RunSummary summary =
       engine::Run(model, seed, trace_path || plot_dir ? &trace : nullptr);
 
-  // The trace and the summary are written together: both or neither.
+  // The trace, the summary and the figures are written together: all or none.
   std::vector<std::pair<std::string, std::string>> outputs;
   if (trace_path) outputs.emplace_back(*trace_path, io::TraceToCsv(trace));
   if (json_path) {
@@ -82,12 +82,14 @@ int RunCommand(const std::vector<std::string>& args) {
     j["scenario"] = io::ScenarioToJson(scenario);
     outputs.emplace_back(*json_path, j.dump(2) + "\n");
   }
-  io::WriteFilesAtomically(outputs);
   if (plot_dir) {
-    WriteRunFigures(
-        *plot_dir, model, trace,
-        source + ", " + engine::AlgorithmName(algorithm) + ", seed " + std::to_string(seed));
+    for (auto& file : RunFigureFiles(
+             *plot_dir, model, trace,
+             source + ", " + engine::AlgorithmName(algorithm) + ", seed " + std::to_string(seed))) {
+      outputs.push_back(std::move(file));
+    }
   }
+  io::WriteFilesAtomically(outputs);
   PrintSummary(source, model, summary);
   if (plot_dir) std::printf("figures written to %s/ (open run.html)\n", plot_dir->c_str());
   return 0;

@@ -3,6 +3,7 @@
 // io::InputError and becomes exit code 2 in main.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mrcov::engine {
@@ -21,10 +22,12 @@ int ReportCommand(const std::vector<std::string>& args);
 int PlotCommand(const std::vector<std::string>& args);
 
 // The figures of one run (arena, density, error, objective, collisions as SVG) and its
-// standalone page run.html, drawn in memory and then written atomically into `directory`
-// (created when missing); returns the paths written. Shared by `run --plot` and `plot`.
-std::vector<std::string> WriteRunFigures(const std::string& directory, const engine::Model& model,
-                                         const engine::Trace& trace, const std::string& title);
+// standalone page run.html, drawn in memory as (path in `directory`, content) pairs for
+// io::WriteFilesAtomically. Shared by `run --plot` and `plot`.
+std::vector<std::pair<std::string, std::string>> RunFigureFiles(const std::string& directory,
+                                                                const engine::Model& model,
+                                                                const engine::Trace& trace,
+                                                                const std::string& title);
 // Throws InputError when `directory` exists and is not a directory (named by `option`).
 void CheckFigureDirectory(const std::string& directory, const std::string& option);
 

@@ -71,8 +71,8 @@ void CasedLine(Element& parent, const Frame& frame, const std::vector<double>& x
                const std::vector<double>& y, const std::string& colour, const std::string& cls,
                size_t robot) {
   parent.Add(
-      Polyline(frame, x, y, LineStroke("#000000", 3.6, "", 0.45)).Attr("class", cls + "-casing"));
-  parent.Add(Polyline(frame, x, y, LineStroke(colour, 2.0))
+      Polyline(frame, x, y, LineStroke("#000000", 3.2, "", 0.45)).Attr("class", cls + "-casing"));
+  parent.Add(Polyline(frame, x, y, LineStroke(colour, 1.7))
                  .Attr("class", cls)
                  .Attr("data-robot", static_cast<double>(robot + 1)));
 }
