@@ -48,6 +48,7 @@ void Aggregate::Add(const RunSummary& run) {
     path_length += run.path_length[i];
   }
   metrics_[at++].stats.Add(run.total_collisions);
+  ++total_collisions_histogram_[run.total_collisions];
   metrics_[at++].stats.Add(run.total_events);
   metrics_[at++].stats.Add(run.robots_in_collision);
   if (std::isfinite(min_separation)) metrics_[at].stats.Add(min_separation);

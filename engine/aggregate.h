@@ -1,6 +1,8 @@
 #pragma once
 // The statistics of one (grid point, algorithm) cell of a sweep, streamed run by run.
 
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,12 @@ class Aggregate {
 
   const std::vector<MetricStats>& metrics() const { return metrics_; }
   const RunningStats& compute_seconds() const { return compute_seconds_; }
+  // How many runs had each value of total_collisions, by value. Bounded: at most one entry
+  // per distinct value, and total_collisions <= n_robots * (iterations + 1). Deterministic:
+  // counts do not depend on the order the runs were added in.
+  const std::map<int, int64_t>& total_collisions_histogram() const {
+    return total_collisions_histogram_;
+  }
   int64_t runs() const { return runs_; }
   int n_robots() const { return n_robots_; }
 
@@ -36,6 +44,7 @@ class Aggregate {
   int64_t runs_ = 0;
   std::vector<MetricStats> metrics_;
   RunningStats compute_seconds_;
+  std::map<int, int64_t> total_collisions_histogram_;
 };
 
 }  // namespace mrcov::engine

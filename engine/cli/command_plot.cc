@@ -1,11 +1,13 @@
 // `mrcov plot`: the figures and replay page of one run, from a trace CSV of `mrcov run
-// --trace`; and the figure files shared with `mrcov run --plot`.
+// --trace`, or a sweep's study page again from its folder; and the figure files shared with
+// `mrcov run --plot`.
 
 #include <cstdio>
 #include <filesystem>
 
 #include "engine/cli/arguments.h"
 #include "engine/cli/commands.h"
+#include "engine/cli/study_page.h"
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
 #include "engine/io/scenario_json.h"
@@ -56,10 +58,16 @@ int PlotCommand(const std::vector<std::string>& args) {
   const std::string trace_path = a.positional()[0];
   std::error_code error;
   if (std::filesystem::is_directory(trace_path, error)) {
-    throw io::InputError(
-        "command line: plot: expected a trace CSV file (from mrcov run --trace), "
-        "found the directory \"" +
-        trace_path + "\"");
+    // A sweep's folder: its study page again, from summary.json and replays/.
+    if (a.Value("--scenario") || a.Value("--algorithm") || a.Value("--out")) {
+      throw io::InputError(
+          "command line: plot: a study folder takes no --scenario, --algorithm or --out "
+          "(the page is drawn into it)");
+    }
+    const FileList files = RedrawStudyPage(trace_path);
+    std::printf("mrcov plot: %zu files written:\n", files.size());
+    for (const auto& file : files) std::printf("  %s\n", file.first.c_str());
+    return 0;
   }
   const std::optional<std::string> scenario_path = a.Value("--scenario");
   const engine::Scenario scenario =

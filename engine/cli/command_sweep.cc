@@ -12,6 +12,7 @@
 #include "engine/cli/interrupt.h"
 #include "engine/cli/progress.h"
 #include "engine/cli/study_arguments.h"
+#include "engine/cli/study_page.h"
 #include "engine/io/input_error.h"
 #include "engine/io/study_json.h"
 #include "engine/io/sweep_output.h"
@@ -77,6 +78,9 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const std::at
   std::fprintf(stderr, "%s: %zu runs in %.1f s (%.0f runs/s, %d threads); results in %s/\n",
                study.name.c_str(), outcome.finished, wall, outcome.finished / wall, options.threads,
                folder.c_str());
+  // The study page: representative runs, figures and index.html, after the summaries.
+  const std::string page = WriteStudyPage(folder, study, models);
+  std::fprintf(stderr, "%s: page %s\n", study.name.c_str(), page.c_str());
   return true;
 }
 

@@ -61,6 +61,12 @@ Reference ParseReference(const nlohmann::json& root, const std::string& file) {
         }
         cell.metrics.push_back(metric);
       }
+      if (r.contains("total_collisions_histogram")) {
+        for (const auto& bin : r.at("total_collisions_histogram")) {
+          cell.total_collisions_histogram.emplace_back(bin.at(0).get<int>(),
+                                                       bin.at(1).get<int64_t>());
+        }
+      }
       ref.cells.push_back(std::move(cell));
     }
   } catch (const nlohmann::json::exception& e) {

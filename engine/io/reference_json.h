@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/aggregate.h"
@@ -21,6 +22,8 @@ struct ReferenceCell {
   size_t point = 0;
   std::string algorithm;
   std::vector<ReferenceMetric> metrics;
+  // (value, runs) pairs of total_collisions, ascending values; empty in older summaries.
+  std::vector<std::pair<int, int64_t>> total_collisions_histogram;
 
   const ReferenceMetric* Find(const std::string& name, int robot = -1) const;
 };

@@ -174,10 +174,15 @@ nlohmann::json SummaryJson(const SweepReport& r) {
         }
         metrics.push_back(entry);
       }
+      nlohmann::json histogram = nlohmann::json::array();
+      for (const auto& [value, count] : cell.total_collisions_histogram()) {
+        histogram.push_back({value, count});
+      }
       j["results"].push_back({{"point", p},
                               {"algorithm", engine::AlgorithmName(study.algorithms[a])},
                               {"runs", cell.runs()},
-                              {"metrics", metrics}});
+                              {"metrics", metrics},
+                              {"total_collisions_histogram", histogram}});
     }
   }
   // Everything below depends on the machine and the schedule, not on the results.
