@@ -63,6 +63,7 @@ std::string Fixed(double v, int decimals) {
 }
 
 std::string Scientific(double v) {
+  if (v == 0.0) return "< 1e-300";  // below what a double holds
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.2g", v);
   return buffer;
@@ -121,7 +122,8 @@ int ReportCommand(const std::vector<std::string>& args) {
     if (!cell) throw io::InputError(ref.file, "results", std::string(t.title) + " data", "none");
     md += std::string("\n## ") + t.title + " (" + ref.point_labels[t.point] + ", " + t.algorithm +
           ", " + std::to_string(ref.seed_count) + " seeds)\n\n";
-    md += "| robot | report (mean of 5) | mrcov mean [95% CI] | runs with a collision [95% CI] |\n";
+    md +=
+        "| robot | report (mean of 5) | mrcov mean [95% CI] | runs with a collision (fraction) |\n";
     md += "|---|---:|---:|---:|\n";
     double report_total = 0.0;
     for (int robot = 0; robot <= 5; ++robot) {
