@@ -11,7 +11,7 @@ void ScoreCandidates(const Eigen::Ref<const Eigen::ArrayXd>& candidate_x,
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   // Vectorised across a block of candidates, threat by threat; the block arrays have a fixed
   // capacity, so nothing is allocated. The operations are those of ClosestApproachOf, in the
-  // same order, so the results equal the scalar form bit for bit.
+  // same order; only Eigen's vectorised square root may differ from std::sqrt in the last bit.
   constexpr Eigen::Index kBlock = 64;
   using Block = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kBlock, 1>;
   using Mask = Eigen::Array<bool, Eigen::Dynamic, 1, Eigen::ColMajor, kBlock, 1>;

@@ -1,0 +1,179 @@
+#!/usr/bin/env python3
+"""Prints the table, the roofline and the peers of one bench/run result folder.
+
+Usage: summarise.py RESULTS_DIR [--markdown FILE]
+Reads the Google Benchmark JSON files bench_*.json, peers.json and machine.json that bench/run
+wrote there. Standard library only.
+"""
+
+import json
+import os
+import sys
+
+# Flops of one evaluation, for the compute-bound kernels (roofline against the FMA peak).
+# A sample-robot pair: dx, dy (2 subtractions), dx*dx, dy*dy (2 multiplications), their sum
+# (1 addition) = 5 flops; the compare, minimum and select that follow are not counted.
+PAIR_FLOPS = 5
+# A candidate-threat pair of the Velocity Obstacle (kernels/velocity_obstacle.cc): relative
+# velocity 2, w.w 3, p.w 3, t_min 1 (division), closest point 4, distance 4 (square root
+# counted as 1), gap 1, p.p 3, radius^2 1 = 22 flops.
+VO_PAIR_FLOPS = 22
+# Bytes per sample of the density (two coordinates read, one density written).
+DENSITY_BYTES = 24
+
+
+def load(folder, name):
+    path = os.path.join(folder, name)
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+# The counter each program is ranked by.
+RANK = ["pairs/s", "samples/s", "decisions/s", "steps/s", "runs/s", "flops/s", "bytes/s"]
+
+
+def runs(doc):
+    """One entry per benchmark: of its repetitions, the fastest (the least disturbed)."""
+    best = {}
+    order = []
+    for b in (doc or {}).get("benchmarks", []):
+        if b.get("run_type", "iteration") != "iteration":
+            continue
+        name = b.get("run_name", b["name"])
+        rank = next((b[c] for c in RANK if c in b), 0.0)
+        if name not in best:
+            order.append(name)
+            best[name] = (rank, dict(b, name=name))
+        elif rank > best[name][0]:
+            best[name] = (rank, dict(b, name=name))
+    return [best[name][1] for name in order]
+
+
+def si(value, unit):
+    for scale, prefix in [(1e12, "T"), (1e9, "G"), (1e6, "M"), (1e3, "k")]:
+        if abs(value) >= scale:
+            return "%.3g %s%s" % (value / scale, prefix, unit)
+    return "%.3g %s" % (value, unit)
+
+
+def split(name):
+    """'AssignAndAccumulate/f64/scalar/S:1000/n:5' -> ('AssignAndAccumulate/f64', True, 'S:1000/n:5')."""
+    parts = name.split("/")
+    kernel = [p for p in parts if ":" not in p and p != "real_time"]
+    size = "/".join(p for p in parts if ":" in p)
+    scalar = "scalar" in kernel
+    kernel = "/".join(p for p in kernel if p != "scalar")
+    return kernel, scalar, size
+
+
+def main():
+    folder = sys.argv[1]
+    markdown = sys.argv[sys.argv.index("--markdown") + 1] if "--markdown" in sys.argv else None
+    machine = load(folder, "machine.json") or {}
+    roof = {b["name"]: b for b in runs(load(folder, "bench_roofline.json"))}
+    fma64 = roof.get("FmaPeak/f64", {}).get("flops/s")
+    fma32 = roof.get("FmaPeak/f32", {}).get("flops/s")
+    bw1 = roof.get("Triad/threads:1/real_time", {}).get("bytes/s")
+    bw2 = roof.get("Triad/threads:2/real_time", {}).get("bytes/s")
+
+    programs = [
+        ("bench_density.json", "samples/s", lambda k, v: ("bandwidth", v * DENSITY_BYTES / bw1) if bw1 else None),
+        # The grid walk's pairs/s are brute-force equivalents (S n per second): no bound.
+        ("bench_partition.json", "pairs/s", lambda k, v: ("FMA peak", v * PAIR_FLOPS / (fma32 if "f32" in k else fma64)) if fma64 and not k.startswith("Grid") else None),
+        ("bench_velocity_obstacle.json", "decisions/s", None),
+        ("bench_step.json", "steps/s", None),
+        ("bench_run.json", "runs/s", None),
+    ]
+    lines = []
+    md = []
+    header = "%-26s %-24s %13s %13s %8s %9s" % ("kernel", "size", "throughput", "scalar ref", "speed-up", "of bound")
+    lines.append(header)
+    lines.append("-" * len(header))
+    md.append("| kernel | size | throughput | scalar reference | speed-up | fraction of bound |")
+    md.append("| --- | --- | ---: | ---: | ---: | ---: |")
+    fractions = []
+    for program, counter, bound in programs:
+        rows = {}
+        order = []
+        for b in runs(load(folder, program)):
+            kernel, scalar, size = split(b["name"])
+            key = (kernel, size)
+            if key not in rows:
+                rows[key] = {}
+                order.append(key)
+            rows[key]["scalar" if scalar else "fast"] = b
+        for key in order:
+            fast = rows[key].get("fast")
+            ref = rows[key].get("scalar")
+            if fast is None:
+                continue
+            value = fast.get(counter, 0.0)
+            unit = counter.replace("/s", "/s")
+            ref_value = ref.get(counter) if ref else None
+            speedup = "%.1fx" % (value / ref_value) if ref_value else ""
+            frac = ""
+            if program == "bench_velocity_obstacle.json" and fma64:
+                f = fast.get("pairs/s", 0.0) * VO_PAIR_FLOPS / fma64
+                frac = "%.0f%% FMA" % (100 * f)
+            elif bound and bound(key[0], value):
+                kind, f = bound(key[0], value)
+                frac = "%.0f%% %s" % (100 * f, "FMA" if kind == "FMA peak" else "BW")
+                fractions.append((key[0], key[1], kind, f))
+            label = key[0] + (" (%s)" % fast["label"] if fast.get("label") else "")
+            lines.append("%-26s %-24s %13s %13s %8s %9s" % (
+                label, key[1], si(value, unit), si(ref_value, unit) if ref_value else "", speedup, frac))
+            md.append("| %s | %s | %s | %s | %s | %s |" % (
+                label, key[1].replace("/", ", "), si(value, unit), si(ref_value, unit) if ref_value else "",
+                speedup, frac))
+    print("\n".join(lines))
+
+    print()
+    print("Roofline bounds (one core unless stated):")
+    rl = []
+    if fma64:
+        rl.append("FMA peak: %.1f GFLOP/s float64, %.1f GFLOP/s float32 (one core; a pair costs %d flops, "
+                  "so the FMA-bound pair rate is %.1f G pairs/s float64, %.1f G pairs/s float32)" %
+                  (fma64 / 1e9, fma32 / 1e9, PAIR_FLOPS, fma64 / PAIR_FLOPS / 1e9, fma32 / PAIR_FLOPS / 1e9))
+    if bw1:
+        rl.append("memory bandwidth (STREAM triad): %.1f GB/s one core, %.1f GB/s two cores" % (bw1 / 1e9, bw2 / 1e9))
+    for r in rl:
+        print("  " + r)
+    key_rows = [f for f in fractions if f[1] in ("S:100000/n:5", "S:100000/n:50") and f[0].startswith("AssignAndAccumulate")]
+    if key_rows:
+        print("  fused assignment + accumulation at S = 1e5 (target: at least 25% of the FMA-bound pair rate):")
+        for kernel, size, kind, f in key_rows:
+            print("    %-24s %-14s %5.1f%% of the %s" % (kernel, size, 100 * f, kind))
+
+    peers = load(folder, "peers.json")
+    pl = []
+    for message in (peers or {}).get("context", {}).get("skipped", []):
+        print("\nPeers: " + message)
+    if peers and peers.get("rows"):
+        print()
+        print("Peers: one weighted Lloyd iteration on the same data (speed-up = peer time / mrcov time):")
+        print("  %-16s %8s %4s %11s %11s %9s" % ("peer", "S", "n", "peer ms", "mrcov ms", "speed-up"))
+        for r in peers["rows"]:
+            line = "  %-16s %8d %4d %11.3f %11.3f %8.1fx" % (
+                r["peer"], r["S"], r["n"], 1e3 * r["peer_seconds"], 1e3 * r["mrcov_seconds"], r["speedup"])
+            print(line)
+            pl.append("| %s | %d | %d | %.3f | %.3f | %.1fx |" % (
+                r["peer"], r["S"], r["n"], 1e3 * r["peer_seconds"], 1e3 * r["mrcov_seconds"], r["speedup"]))
+    elif peers is None:
+        print("\nPeers: not run (see bench/run's output)")
+
+    if markdown:
+        with open(markdown, "w") as f:
+            f.write("Machine: %s (%s), %s, build %s\n\n" % (
+                machine.get("cpu_model", "?"), machine.get("flags", "?"), machine.get("compiler", "?"),
+                machine.get("build_type", "?")))
+            f.write("\n".join(md) + "\n\n")
+            f.write("\n".join("- " + r for r in rl) + "\n")
+            if pl:
+                f.write("\n| peer | S | n | peer ms | mrcov ms | mrcov speed-up |\n| --- | ---: | ---: | ---: | ---: | ---: |\n")
+                f.write("\n".join(pl) + "\n")
+
+
+if __name__ == "__main__":
+    main()
