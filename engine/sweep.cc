@@ -19,6 +19,16 @@ std::vector<Model> CompileStudy(const Study& study) {
   return models;
 }
 
+std::vector<Aggregate> EmptyCells(const Study& study) {
+  std::vector<Aggregate> cells;
+  for (const StudyPoint& point : study.points) {
+    for (size_t a = 0; a < study.algorithms.size(); ++a) {
+      cells.emplace_back(static_cast<int>(point.scenario.robots.starts.size()));
+    }
+  }
+  return cells;
+}
+
 uint64_t RunSeedOf(const Study& study, const JobIndex& index) {
   return DeriveRunSeed(study.base_seed, index.point,
                        static_cast<uint64_t>(study.algorithms[index.algorithm]),

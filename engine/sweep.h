@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "engine/aggregate.h"
 #include "engine/model.h"
 #include "engine/run.h"
 #include "engine/study.h"
@@ -47,6 +48,9 @@ struct SweepOutcome {
 std::vector<Model> CompileStudy(const Study& study);
 
 uint64_t RunSeedOf(const Study& study, const JobIndex& index);
+
+// One empty Aggregate per (point, algorithm), point-major, sized to each point's robots.
+std::vector<Aggregate> EmptyCells(const Study& study);
 
 SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
                       const SweepOptions& options);

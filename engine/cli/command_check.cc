@@ -87,12 +87,7 @@ int CheckCommand(const std::vector<std::string>& args) {
   study.base_seed = ref.base_seed + static_cast<uint64_t>(ref.seed_count);
 
   const std::vector<engine::Model> models = engine::CompileStudy(study);
-  std::vector<engine::Aggregate> cells;
-  for (const engine::StudyPoint& point : study.points) {
-    for (size_t alg = 0; alg < study.algorithms.size(); ++alg) {
-      cells.emplace_back(static_cast<int>(point.scenario.robots.starts.size()));
-    }
-  }
+  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
   Progress progress(study.name);
   engine::SweepOptions options;
   options.threads = a.threads;

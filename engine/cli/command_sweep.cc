@@ -39,12 +39,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const std::at
   const std::string folder = a.out + "/" + study.name;
   io::RemoveSummaries(folder);
   io::RunsWriter writer(folder, study);
-  std::vector<engine::Aggregate> cells;
-  for (const engine::StudyPoint& point : study.points) {
-    for (size_t alg = 0; alg < study.algorithms.size(); ++alg) {
-      cells.emplace_back(static_cast<int>(point.scenario.robots.starts.size()));
-    }
-  }
+  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
   Progress progress(study.name);
   engine::SweepOptions options;
   options.threads = engine::EffectiveThreadCount(a.threads);

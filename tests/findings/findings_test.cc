@@ -26,12 +26,7 @@ io::Reference RunStudy(const std::string& name, int seeds) {
   changes.seed_count = seeds;
   const engine::Study study = io::LoadStudy(file, changes);
   const std::vector<engine::Model> models = engine::CompileStudy(study);
-  std::vector<engine::Aggregate> cells;
-  for (const engine::StudyPoint& point : study.points) {
-    for (size_t a = 0; a < study.algorithms.size(); ++a) {
-      cells.emplace_back(static_cast<int>(point.scenario.robots.starts.size()));
-    }
-  }
+  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
   engine::SweepOptions options;
   options.on_result = [&](const engine::JobResult& r) {
     cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
