@@ -41,6 +41,9 @@ struct ScalarLanes {
   static M Less(V a, V b) { return a < b; }
   static M Equal(V a, V b) { return a == b; }
   static V Select(M m, V if_true, V if_false) { return m ? if_true : if_false; }
+  static M AndNot(M a, M b) { return !a && b; }
+  static M Or(M a, M b) { return a || b; }
+  static M None() { return false; }
   static V AddMasked(V acc, M m, V v) { return m ? acc + v : acc; }
   static V AddProductMasked(V acc, M m, V a, V b) { return m ? acc + a * b : acc; }
   static V AddProduct(V acc, V a, V b) { return acc + a * b; }
@@ -64,6 +67,9 @@ struct Avx512Double {
   static M Less(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
   static M Equal(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_EQ_OQ); }
   static V Select(M m, V if_true, V if_false) { return _mm512_mask_blend_pd(m, if_false, if_true); }
+  static M AndNot(M a, M b) { return static_cast<M>(~a & b); }
+  static M Or(M a, M b) { return static_cast<M>(a | b); }
+  static M None() { return 0; }
   // acc + v (as 1 * v + acc, the same bits) or acc + a * b with one rounding, where m is set.
   static V AddMasked(V acc, M m, V v) { return _mm512_mask3_fmadd_pd(v, Set1(1), acc, m); }
   static V AddProductMasked(V acc, M m, V a, V b) { return _mm512_mask3_fmadd_pd(a, b, acc, m); }
@@ -89,6 +95,9 @@ struct Avx512Float {
   static M Less(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
   static M Equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
   static V Select(M m, V if_true, V if_false) { return _mm512_mask_blend_ps(m, if_false, if_true); }
+  static M AndNot(M a, M b) { return static_cast<M>(~a & b); }
+  static M Or(M a, M b) { return static_cast<M>(a | b); }
+  static M None() { return 0; }
   // acc + v (as 1 * v + acc, the same bits) or acc + a * b with one rounding, where m is set.
   static V AddMasked(V acc, M m, V v) { return _mm512_mask3_fmadd_ps(v, Set1(1), acc, m); }
   static V AddProductMasked(V acc, M m, V a, V b) { return _mm512_mask3_fmadd_ps(a, b, acc, m); }
@@ -120,6 +129,9 @@ struct Avx2Double {
   static M Less(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
   static M Equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
   static V Select(M m, V if_true, V if_false) { return _mm256_blendv_pd(if_false, if_true, m); }
+  static M AndNot(M a, M b) { return _mm256_andnot_pd(a, b); }
+  static M Or(M a, M b) { return _mm256_or_pd(a, b); }
+  static M None() { return _mm256_setzero_pd(); }
   static V AddMasked(V acc, M m, V v) { return _mm256_add_pd(acc, _mm256_and_pd(m, v)); }
   static V AddProductMasked(V acc, M m, V a, V b) { return AddMasked(acc, m, Mul(a, b)); }
   static V AddProduct(V acc, V a, V b) { return Add(acc, Mul(a, b)); }
@@ -147,6 +159,9 @@ struct Avx2Float {
   static M Less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
   static M Equal(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
   static V Select(M m, V if_true, V if_false) { return _mm256_blendv_ps(if_false, if_true, m); }
+  static M AndNot(M a, M b) { return _mm256_andnot_ps(a, b); }
+  static M Or(M a, M b) { return _mm256_or_ps(a, b); }
+  static M None() { return _mm256_setzero_ps(); }
   static V AddMasked(V acc, M m, V v) { return _mm256_add_ps(acc, _mm256_and_ps(m, v)); }
   static V AddProductMasked(V acc, M m, V a, V b) { return AddMasked(acc, m, Mul(a, b)); }
   static V AddProduct(V acc, V a, V b) { return Add(acc, Mul(a, b)); }
@@ -235,22 +250,22 @@ inline void NearestGroup(const Problem<typename L::T>& p, Index s, typename L::V
 
 // Fused kernel for N <= kRegisterRobots robots, samples [begin, end) with (end - begin) a
 // multiple of the lane width. The robots are unrolled and every cell's three sums live in
-// registers: per robot and vector, the strict running minimum of the scalar loop (compare,
-// minimum, select of the robot's label), then one compare of the owner with the label and three
-// masked adds (as fused multiply-adds: 1 * w + sum, the same bits as the add, and w * x + sum,
-// one rounding instead of two).
+// registers. Per vector of samples: the N squared distances stay in registers and their
+// minimum is taken; robot j owns the lanes where its distance equals the minimum and no lower
+// robot's does. That is the strict running minimum of the scalar loop (the first robot reaching
+// the minimum, ties to the lowest index) with one compare per robot instead of a compare, a
+// minimum, a select and a final compare of the owner label. Then three masked adds per robot
+// (as fused multiply-adds: 1 * w + sum, the same bits as the add, and w * x + sum, one rounding
+// instead of two).
 template <class L, int N>
 void FusedFewRobots(const Problem<typename L::T>& p, Index begin, Index end, Sums& out) {
   using V = typename L::V;
   using M = typename L::M;
-  using T = typename L::T;
   V rx[N];
   V ry[N];
-  V label[N];
   for (int j = 0; j < N; ++j) {
     rx[j] = L::Set1(p.robot_x[j]);
     ry[j] = L::Set1(p.robot_y[j]);
-    label[j] = L::Set1(T(j));
   }
   constexpr Index kBlock = Index{kPartialLength} * L::kWidth;
   for (Index start = begin; start < end; start += kBlock) {
@@ -264,19 +279,20 @@ void FusedFewRobots(const Problem<typename L::T>& p, Index begin, Index end, Sum
       const V x = L::Load(p.sample_x + s);
       const V y = L::Load(p.sample_y + s);
       const V w = L::Load(p.sample_weight + s);
-      V best = L::Set1(std::numeric_limits<T>::infinity());
-      V owner = L::Zero();
+      V d2[N];
       for (int j = 0; j < N; ++j) {
         const V dx = L::Sub(x, rx[j]);
         const V dy = L::Sub(y, ry[j]);
-        const V d2 = L::Add(L::Mul(dx, dx), L::Mul(dy, dy));
-        const M closer = L::Less(d2, best);
-        best = L::Min(d2, best);
-        if (j > 0) owner = L::Select(closer, label[j], owner);
+        d2[j] = L::Add(L::Mul(dx, dx), L::Mul(dy, dy));
       }
+      V best = d2[0];
+      for (int j = 1; j < N; ++j) best = L::Min(d2[j], best);
       objective = L::AddProduct(objective, w, best);
+      M claimed = L::None();
       for (int j = 0; j < N; ++j) {
-        const M mine = L::Equal(owner, label[j]);
+        const M at_minimum = L::Equal(d2[j], best);
+        const M mine = L::AndNot(claimed, at_minimum);
+        if (j + 1 < N) claimed = L::Or(claimed, at_minimum);
         mass[j] = L::AddMasked(mass[j], mine, w);
         moment_x[j] = L::AddProductMasked(moment_x[j], mine, w, x);
         moment_y[j] = L::AddProductMasked(moment_y[j], mine, w, y);
