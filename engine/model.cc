@@ -33,6 +33,7 @@ void CompileDensity(const Scenario& s, Model& m) {
 
 void CompileSamples(const Scenario& s, Model& m) {
   m.sample_kind = s.samples.kind;
+  m.partition_route = s.samples.partition;
   if (s.samples.kind == SampleKind::kUniform) {
     m.n_samples = s.samples.uniform_count;
     return;
@@ -48,6 +49,13 @@ void CompileSamples(const Scenario& s, Model& m) {
   m.sample_weight.resize(m.n_samples);
   kernels::EvaluateDensity(m.density, m.sample_x, m.sample_y, m.sample_weight);
   m.sample_weight *= m.bound_area / static_cast<double>(m.n_samples);
+  if (m.density_varies || m.partition_route == PartitionRoute::kBruteForce) return;
+  auto rows = std::make_shared<kernels::GridRows>();
+  if (kernels::MakeGridRows(m.sample_x, m.sample_y, m.sample_weight, *rows)) {
+    m.grid_rows = std::move(rows);
+  } else if (m.partition_route == PartitionRoute::kGridRows) {
+    throw std::invalid_argument("samples.partition: the grid samples do not form rows");
+  }
 }
 
 void CompileCandidates(const AvoidanceDef& a, double speed_max, Model& m) {

@@ -3,9 +3,11 @@
 // shared const by every run of it.
 
 #include <Eigen/Core>
+#include <memory>
 
 #include "engine/scenario.h"
 #include "kernels/density.h"
+#include "kernels/partition_grid.h"
 #include "kernels/polygon.h"
 
 namespace mrcov::engine {
@@ -32,6 +34,10 @@ struct Model {
   Eigen::ArrayXd sample_x;       // (n_samples)
   Eigen::ArrayXd sample_y;       // (n_samples)
   Eigen::ArrayXd sample_weight;  // (n_samples) phi(q) A / S
+  // The grid samples' rows with their weights' prefix sums, built once when the grid route may
+  // be taken (grid samples, static density, route auto or grid_rows); null otherwise.
+  std::shared_ptr<const kernels::GridRows> grid_rows;
+  PartitionRoute partition_route = PartitionRoute::kAuto;
 
   Eigen::Index n_robots = 0;
   Eigen::ArrayXd robot_radius;  // (n_robots)

@@ -22,10 +22,20 @@ struct DensityComponent {
 
 enum class SampleKind { kGrid, kUniform };
 
+// How the Voronoi partition of the samples is computed. Every route gives the same owners; the
+// sums agree to about 1e-13 relative, so a run's trajectory depends on the route only through
+// the last bits (deterministic for a given route). `auto` picks the fastest the case allows.
+enum class PartitionRoute {
+  kAuto,
+  kBruteForce,  // every sample against every robot, vectorised
+  kGridRows,    // grid samples of a static density: rows crossing convex cells in intervals
+};
+
 struct SamplesDef {
   SampleKind kind = SampleKind::kGrid;
   std::array<int, 2> grid_cells = {100, 100};  // grid: cells along x and y over the bounding box
   int uniform_count = 10000;                   // uniform: points drawn once per run
+  PartitionRoute partition = PartitionRoute::kAuto;
 };
 
 struct RobotsDef {

@@ -87,8 +87,20 @@ void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
   }
   const SampleView samples = Samples(model, state);
   kernels::CellMomentsRef cells{scratch.mass, scratch.moment_x, scratch.moment_y};
-  state.objective =
-      kernels::AssignAndAccumulate(samples.x, samples.y, samples.weight, state.x, state.y, cells);
+  switch (model.partition_route) {
+    case PartitionRoute::kGridRows:
+      state.objective = kernels::AssignAndAccumulateGrid(*model.grid_rows, samples.x, samples.y,
+                                                         state.x, state.y, cells);
+      break;
+    case PartitionRoute::kAuto:
+      state.objective = kernels::AssignAndAccumulateAuto(
+          model.grid_rows.get(), samples.x, samples.y, samples.weight, state.x, state.y, cells);
+      break;
+    case PartitionRoute::kBruteForce:
+      state.objective = kernels::AssignAndAccumulate(samples.x, samples.y, samples.weight, state.x,
+                                                     state.y, cells);
+      break;
+  }
   kernels::Centroids(cells, state.x, state.y, state.goal_x, state.goal_y);
   state.position_error = kernels::PositionError(state.x, state.y, state.goal_x, state.goal_y);
   if (state.position_error >= model.epsilon) state.last_iteration_above_epsilon = state.k;

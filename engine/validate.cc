@@ -115,6 +115,19 @@ std::optional<Problem> Validate(const Scenario& s) {
     return Problem{"samples.grid_cells", "a grid with at least one cell centre inside the bound",
                    "none inside"};
   }
+  if (!c.problem && s.samples.partition == PartitionRoute::kGridRows) {
+    if (s.samples.kind != SampleKind::kGrid) {
+      return Problem{"samples.partition", "\"grid_rows\" only with samples.kind \"grid\"",
+                     "samples.kind \"uniform\""};
+    }
+    for (size_t i = 0; i < s.density.size(); ++i) {
+      if (s.density[i].mean_velocity != Vec2{0.0, 0.0}) {
+        return Problem{"samples.partition",
+                       "\"grid_rows\" only with a static density (its prefix sums are built once)",
+                       "a drifting " + Index("density", i)};
+      }
+    }
+  }
 
   c.Positive("robots.radius", s.robots.radius);
   c.Positive("robots.speed_max", s.robots.speed_max);

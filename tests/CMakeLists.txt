@@ -14,6 +14,10 @@ function(mrcov_test name)
 endfunction()
 
 foreach(layer kernels engine io cli plot studies stats findings bench)
+  # The kernel-versus-scalar-reference tests link the benchmarks' scalar references.
+  if(layer STREQUAL "bench" AND NOT MRCOV_BUILD_BENCH)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -9,11 +9,13 @@ namespace mrcov::io {
 namespace {
 
 using engine::AvoidanceMethod;
+using engine::PartitionRoute;
 using engine::SampleKind;
 using engine::VelocityEstimator;
 using nlohmann::json;
 
 const std::vector<std::string> kSampleKinds = {"grid", "uniform"};
+const std::vector<std::string> kPartitionRoutes = {"auto", "brute_force", "grid_rows"};
 const std::vector<std::string> kEstimators = {"finite_difference", "least_squares"};
 const std::vector<std::string> kAvoidanceMethods = {"velocity_obstacle"};
 
@@ -60,6 +62,9 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     }
     samples.Read("grid_cells", s.samples.grid_cells);
     samples.Read("uniform_count", s.samples.uniform_count);
+    if (const int route = samples.ReadChoice("partition", kPartitionRoutes); route >= 0) {
+      s.samples.partition = static_cast<PartitionRoute>(route);
+    }
     samples.Finish();
   }
   {
@@ -132,7 +137,8 @@ json ScenarioToJson(const engine::Scenario& s) {
   }
   j["samples"] = {{"kind", kSampleKinds[static_cast<size_t>(s.samples.kind)]},
                   {"grid_cells", s.samples.grid_cells},
-                  {"uniform_count", s.samples.uniform_count}};
+                  {"uniform_count", s.samples.uniform_count},
+                  {"partition", kPartitionRoutes[static_cast<size_t>(s.samples.partition)]}};
   j["robots"] = {{"radius", s.robots.radius},
                  {"speed_max", s.robots.speed_max},
                  {"gain", s.robots.gain},

@@ -123,6 +123,21 @@ const Case kCases[] = {
      "a number > 0", "0"},
     {"HeadingsZero", [](Scenario& s) { s.avoidance.headings = 0; }, "avoidance.headings",
      "an integer >= 1", "0"},
+    {"GridRowsOfUniformSamples",
+     [](Scenario& s) {
+       s.samples.kind = SampleKind::kUniform;
+       s.samples.partition = PartitionRoute::kGridRows;
+     },
+     "samples.partition", "\"grid_rows\" only with samples.kind \"grid\"",
+     "samples.kind \"uniform\""},
+    {"GridRowsOfADriftingDensity",
+     [](Scenario& s) {
+       s.density.push_back(DensityComponent{.mean_velocity = {0.01, 0}});
+       s.samples.partition = PartitionRoute::kGridRows;
+     },
+     "samples.partition",
+     "\"grid_rows\" only with a static density (its prefix sums are built once)",
+     "a drifting density[1]"},
     {"EpsilonZero", [](Scenario& s) { s.coverage.epsilon = 0; }, "coverage.epsilon", "a number > 0",
      "0"},
 };

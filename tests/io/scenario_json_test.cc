@@ -77,7 +77,10 @@ engine::Scenario EveryFieldChanged() {
                 .rho = 0.3,
                 .mean_velocity = {0.01, -0.02}},
                {.weight = 0.3, .mean = {12, 9}, .sigma = {3, 1}, .rho = -0.2}};
-  s.samples = {.kind = engine::SampleKind::kUniform, .grid_cells = {50, 60}, .uniform_count = 777};
+  s.samples = {.kind = engine::SampleKind::kUniform,
+               .grid_cells = {50, 60},
+               .uniform_count = 777,
+               .partition = engine::PartitionRoute::kBruteForce};
   s.robots = {.radius = 0.4, .speed_max = 2, .gain = 0.3, .starts = {{3, 3}, {4, 5}, {6, 4}}};
   s.obstacles = {{.radius = 0.7,
                   .start = {5, 9},
