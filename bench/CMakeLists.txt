@@ -10,6 +10,11 @@ foreach(program bench_density bench_partition bench_velocity_obstacle bench_step
   target_link_libraries(${program} PRIVATE mrcov_scalar_reference benchmark::benchmark_main)
 endforeach()
 
+# The sweep runner at 1 and 2 threads, on the committed reference study file.
+add_executable(bench_sweep bench_sweep.cc)
+target_link_libraries(bench_sweep PRIVATE mrcov_io benchmark::benchmark_main)
+target_compile_definitions(bench_sweep PRIVATE MRCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The mrcov side of the peers' comparison: datasets, one Lloyd iteration, its time.
 add_executable(bench_peers bench_peers.cc)
 target_link_libraries(bench_peers PRIVATE mrcov_scalar_reference)

@@ -85,6 +85,7 @@ def main():
         ("bench_velocity_obstacle.json", "decisions/s", None),
         ("bench_step.json", "steps/s", None),
         ("bench_run.json", "runs/s", None),
+        ("bench_sweep.json", "runs/s", None),
     ]
     lines = []
     md = []
@@ -145,6 +146,22 @@ def main():
         print("  fused assignment + accumulation at S = 1e5 (target: at least 25% of the FMA-bound pair rate):")
         for kernel, size, kind, f in key_rows:
             print("    %-24s %-14s %5.1f%% of the %s" % (kernel, size, 100 * f, kind))
+
+    sweep = {b["name"]: b.get("runs/s") for b in runs(load(folder, "bench_sweep.json"))}
+    one = sweep.get("Sweep/existing_vs_modified/threads:1/real_time")
+    two = sweep.get("Sweep/existing_vs_modified/threads:2/real_time")
+    if one and two:
+        rl.append("sweep of the reference study: %.1f runs/s on 1 thread, %.1f on 2: parallel "
+                  "speed-up %.2fx (target: at least 1.9x)" % (one, two, two / one))
+        print("  " + rl[-1])
+    memory = load(folder, "memory.json")
+    if memory and len(memory.get("rows", [])) == 2:
+        small, large = memory["rows"]
+        rl.append("sweep memory: peak resident %.1f MB at %d runs, %.1f MB at %d runs: ratio %.2f "
+                  "(target: at most 2)" % (small["peak_resident_bytes"] / 1e6, small["runs"],
+                                          large["peak_resident_bytes"] / 1e6, large["runs"],
+                                          large["peak_resident_bytes"] / small["peak_resident_bytes"]))
+        print("  " + rl[-1])
 
     peers = load(folder, "peers.json")
     pl = []

@@ -14,6 +14,7 @@
 #include "engine/cli/study_arguments.h"
 #include "engine/cli/study_page.h"
 #include "engine/io/input_error.h"
+#include "engine/io/provenance.h"
 #include "engine/io/study_json.h"
 #include "engine/io/sweep_output.h"
 #include "engine/sweep.h"
@@ -67,7 +68,8 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const std::at
     }
     return false;
   }
-  const io::SweepReport report{study, cells, {options.threads, wall, outcome.finished}};
+  const io::SweepReport report{
+      study, cells, {options.threads, wall, outcome.finished, io::PeakResidentBytes()}};
   io::WriteSummaries(folder, report);
   std::cout << io::SummaryMarkdown(report) << "\n";
   std::fprintf(stderr, "%s: %zu runs in %.1f s (%.0f runs/s, %d threads); results in %s/\n",

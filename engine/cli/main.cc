@@ -44,6 +44,13 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   args.erase(args.begin());
+  // `mrcov <command> --help` prints the usage rather than refusing an unknown option.
+  for (const std::string& arg : args) {
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
   try {
     if (command == "run") return mrcov::cli::RunCommand(args);
     if (command == "scenario") return mrcov::cli::ScenarioCommand(args);

@@ -1,5 +1,6 @@
 #include "engine/io/provenance.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -28,6 +29,12 @@ std::string CpuModel() {
     }
   }
   return "unknown";
+}
+
+long long PeakResidentBytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return static_cast<long long>(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
 }
 
 }  // namespace mrcov::io

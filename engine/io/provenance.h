@@ -9,5 +9,7 @@ std::string MrcovVersion();
 std::string GitCommit();  // the commit the binary was built from ("-dirty": with changes)
 std::string HostName();
 std::string CpuModel();  // from /proc/cpuinfo, "unknown" elsewhere
+// The most memory this process has held resident so far, in bytes (getrusage).
+long long PeakResidentBytes();
 
 }  // namespace mrcov::io

@@ -196,6 +196,7 @@ nlohmann::json SummaryJson(const SweepReport& r) {
       {"wall_seconds", r.info.wall_seconds},
       {"runs", r.info.runs},
       {"runs_per_second", r.info.wall_seconds > 0 ? r.info.runs / r.info.wall_seconds : 0.0},
+      {"peak_resident_bytes", r.info.peak_resident_bytes},
       {"compute_seconds_total", compute_total},
       {"host", HostName()},
       {"cpu", CpuModel()}};

@@ -39,6 +39,7 @@ struct RunInfo {
   int threads = 0;
   double wall_seconds = 0.0;
   size_t runs = 0;
+  long long peak_resident_bytes = 0;  // of the whole process when the summary was written
 };
 
 struct SweepReport {

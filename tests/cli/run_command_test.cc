@@ -202,6 +202,15 @@ TEST(Main, HelpPrintsUsageAndSucceeds) {
   EXPECT_NE(p.out.find("scenario --print-default"), std::string::npos);
 }
 
+TEST(Main, CommandHelpPrintsUsageAndSucceeds) {
+  const fs::path dir = TestDirectory();
+  for (const char* command : {"run", "sweep", "check", "plot"}) {
+    const Process p = RunMrcov({command, "--help"}, dir);
+    EXPECT_EQ(p.exit_code, 0) << command;
+    EXPECT_EQ(p.out.rfind("usage: mrcov", 0), 0u) << command << ": " << p.out;
+  }
+}
+
 TEST(Main, UnknownCommandFails) {
   const fs::path dir = TestDirectory();
   const Process p = RunMrcov({"frob"}, dir);
