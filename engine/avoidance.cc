@@ -4,6 +4,7 @@
 
 #include "engine/step.h"
 #include "kernels/polygon.h"
+#include "kernels/robot_index.h"
 #include "kernels/velocity_obstacle.h"
 
 namespace mrcov::engine {
@@ -37,11 +38,19 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
   }
   ThreatCounts counts;
   counts.obstacles = count;
-  if (model.robots_are_threats) {
+  auto add_robot = [&](Eigen::Index j) {
+    add(state.x[j] - state.x[i], state.y[j] - state.y[i], state.velocity_x[j], state.velocity_y[j],
+        model.robot_radius[i] + model.robot_radius[j] + model.clearance);
+  };
+  if (model.robots_are_threats && model.index_neighbours) {
+    // The robots within the margin, in index order: the loop below's threats, found on the grid
+    // Avoid built.
+    const Eigen::Index near = kernels::Neighbours(scratch.robot_index, state.x[i], state.y[i],
+                                                  model.safety_margin, i, scratch.neighbour);
+    for (Eigen::Index k = 0; k < near; ++k) add_robot(scratch.neighbour[k]);
+  } else if (model.robots_are_threats) {
     for (Eigen::Index j = 0; j < model.n_robots; ++j) {
-      if (j == i) continue;
-      add(state.x[j] - state.x[i], state.y[j] - state.y[i], state.velocity_x[j],
-          state.velocity_y[j], model.robot_radius[i] + model.robot_radius[j] + model.clearance);
+      if (j != i) add_robot(j);
     }
   }
   counts.robots = count - counts.obstacles;
@@ -63,6 +72,9 @@ void Avoid(const Model& model, State& state, Scratch& scratch) {
   scratch.next_velocity_x = scratch.preferred_x;
   scratch.next_velocity_y = scratch.preferred_y;
   if (!model.avoidance_enabled) return;
+  if (model.robots_are_threats && model.index_neighbours) {
+    scratch.robot_index.Build(state.x, state.y, model.safety_margin);
+  }
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     const ThreatCounts threats = GatherThreats(model, state, scratch, i);
     if (threats.obstacles + threats.robots == 0) continue;

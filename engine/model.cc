@@ -33,7 +33,6 @@ void CompileDensity(const Scenario& s, Model& m) {
 
 void CompileSamples(const Scenario& s, Model& m) {
   m.sample_kind = s.samples.kind;
-  m.partition_route = s.samples.partition;
   if (s.samples.kind == SampleKind::kUniform) {
     m.n_samples = s.samples.uniform_count;
     return;
@@ -49,12 +48,41 @@ void CompileSamples(const Scenario& s, Model& m) {
   m.sample_weight.resize(m.n_samples);
   kernels::EvaluateDensity(m.density, m.sample_x, m.sample_y, m.sample_weight);
   m.sample_weight *= m.bound_area / static_cast<double>(m.n_samples);
-  if (m.density_varies || m.partition_route == PartitionRoute::kBruteForce) return;
-  auto rows = std::make_shared<kernels::GridRows>();
-  if (kernels::MakeGridRows(m.sample_x, m.sample_y, m.sample_weight, *rows)) {
-    m.grid_rows = std::move(rows);
-  } else if (m.partition_route == PartitionRoute::kGridRows) {
-    throw std::invalid_argument("samples.partition: the grid samples do not form rows");
+}
+
+// Resolves samples.partition for the compiled samples and robots and builds what the route
+// needs once.
+void CompilePartition(const Scenario& s, Model& m) {
+  const bool grid = m.sample_kind == SampleKind::kGrid;
+  std::shared_ptr<kernels::GridRows> rows;
+  if (grid && !m.density_varies &&
+      (s.samples.partition == PartitionRoute::kAuto ||
+       s.samples.partition == PartitionRoute::kGridRows)) {
+    rows = std::make_shared<kernels::GridRows>();
+    if (!kernels::MakeGridRows(m.sample_x, m.sample_y, m.sample_weight, *rows)) rows.reset();
+  }
+  switch (s.samples.partition) {
+    case PartitionRoute::kAuto:
+      m.partition_route = kernels::FastestRoute(rows.get(), m.n_samples, m.n_robots);
+      break;
+    case PartitionRoute::kBruteForce:
+      m.partition_route = kernels::Route::kBruteForce;
+      break;
+    case PartitionRoute::kGridRows:
+      if (!rows) throw std::invalid_argument("samples.partition: the grid samples form no rows");
+      m.partition_route = kernels::Route::kGridRows;
+      break;
+    case PartitionRoute::kRobotIndex:
+      m.partition_route = kernels::Route::kIndexed;
+      break;
+  }
+  if (m.partition_route == kernels::Route::kGridRows) m.grid_rows = std::move(rows);
+  if (m.partition_route != kernels::Route::kIndexed) return;
+  m.tile_size = kernels::DefaultTileSize(m.n_samples, m.n_robots);
+  if (grid) {
+    auto tiles = std::make_shared<kernels::SampleTiles>();
+    kernels::MakeSampleTiles(m.sample_x, m.sample_y, m.sample_weight, m.tile_size, *tiles);
+    m.sample_tiles = std::move(tiles);
   }
 }
 
@@ -101,6 +129,7 @@ Model Compile(const Scenario& s, Algorithm algorithm) {
 
   m.n_robots = static_cast<Eigen::Index>(s.robots.starts.size());
   m.robot_radius.setConstant(m.n_robots, s.robots.radius);
+  m.index_neighbours = m.n_robots >= kIndexNeighboursFrom;
   m.start_x.resize(m.n_robots);
   m.start_y.resize(m.n_robots);
   for (Eigen::Index i = 0; i < m.n_robots; ++i) {
@@ -109,6 +138,7 @@ Model Compile(const Scenario& s, Algorithm algorithm) {
   }
   m.speed_max = s.robots.speed_max;
   m.gain = s.robots.gain;
+  CompilePartition(s, m);
 
   m.n_obstacles = static_cast<Eigen::Index>(s.obstacles.size());
   for (Eigen::ArrayXd* a : {&m.obstacle_radius, &m.obstacle_start_x, &m.obstacle_start_y,

@@ -7,10 +7,14 @@
 
 #include "engine/scenario.h"
 #include "kernels/density.h"
-#include "kernels/partition_grid.h"
+#include "kernels/partition_route.h"
 #include "kernels/polygon.h"
 
 namespace mrcov::engine {
+
+// From this many robots on, the robots' bucket grid beats the all-pairs loops of the threat
+// search and the contact check (bench_partition's RobotNeighbours).
+inline constexpr Eigen::Index kIndexNeighboursFrom = 32;
 
 struct Model {
   Scenario scenario;  // the source, kept for provenance and output
@@ -34,15 +38,22 @@ struct Model {
   Eigen::ArrayXd sample_x;       // (n_samples)
   Eigen::ArrayXd sample_y;       // (n_samples)
   Eigen::ArrayXd sample_weight;  // (n_samples) phi(q) A / S
-  // The grid samples' rows with their weights' prefix sums, built once when the grid route may
-  // be taken (grid samples, static density, route auto or grid_rows); null otherwise.
+  // How PartitionAndGoals computes the partition (samples.partition, `auto` resolved), and the
+  // route's set-up shared by every run: the grid rows with their weights' prefix sums (grid
+  // walk), or the grid samples in tiles (indexed route; uniform samples are tiled per run).
+  kernels::Route partition_route = kernels::Route::kBruteForce;
   std::shared_ptr<const kernels::GridRows> grid_rows;
-  PartitionRoute partition_route = PartitionRoute::kAuto;
+  std::shared_ptr<const kernels::SampleTiles> sample_tiles;
+  Eigen::Index tile_size = 0;  // samples per tile of the indexed route
 
   Eigen::Index n_robots = 0;
   Eigen::ArrayXd robot_radius;  // (n_robots)
-  Eigen::ArrayXd start_x;       // (n_robots)
-  Eigen::ArrayXd start_y;       // (n_robots)
+  // Whether the threat search and the contact check query a bucket grid of the robots instead
+  // of looping over all pairs: both give the same robots in the same order (see
+  // kernels/robot_index.h), so this changes the speed only. On from kIndexNeighboursFrom robots.
+  bool index_neighbours = false;
+  Eigen::ArrayXd start_x;  // (n_robots)
+  Eigen::ArrayXd start_y;  // (n_robots)
   double speed_max = 0.0;
   double gain = 0.0;
 

@@ -24,11 +24,13 @@ enum class SampleKind { kGrid, kUniform };
 
 // How the Voronoi partition of the samples is computed. Every route gives the same owners; the
 // sums agree to about 1e-13 relative, so a run's trajectory depends on the route only through
-// the last bits (deterministic for a given route). `auto` picks the fastest the case allows.
+// the last bits (deterministic for a given route). `auto` picks the fastest for the case
+// (kernels::FastestRoute).
 enum class PartitionRoute {
   kAuto,
   kBruteForce,  // every sample against every robot, vectorised
   kGridRows,    // grid samples of a static density: rows crossing convex cells in intervals
+  kRobotIndex,  // any samples: tiles of samples against the robots near them only
 };
 
 struct SamplesDef {

@@ -35,6 +35,11 @@ SampleView Samples(const Model& model, const State& state) {
           own_weights ? state.sample_weight : model.sample_weight};
 }
 
+const kernels::SampleTiles* TilesOf(const Model& model, const State& state) {
+  const bool own = model.sample_kind == SampleKind::kUniform || model.density_varies;
+  return own ? &state.tiles : model.sample_tiles.get();
+}
+
 State MakeState(const Model& model, uint64_t seed) {
   const Eigen::Index n = model.n_robots;
   const Eigen::Index m = model.n_obstacles;
@@ -69,6 +74,14 @@ State MakeState(const Model& model, uint64_t seed) {
     kernels::EvaluateDensity(model.density, samples.x, samples.y, state.sample_weight);
     state.sample_weight *= model.bound_area / static_cast<double>(model.n_samples);
   }
+  if (model.partition_route == kernels::Route::kIndexed) {
+    if (model.sample_kind == SampleKind::kUniform) {
+      kernels::MakeSampleTiles(state.sample_x, state.sample_y, state.sample_weight, model.tile_size,
+                               state.tiles);
+    } else if (model.density_varies) {
+      state.tiles = *model.sample_tiles;  // the weights change, the layout does not
+    }
+  }
 
   state.collisions.setZero(n);
   state.events.setZero(n);
@@ -102,6 +115,11 @@ Scratch MakeScratch(const Model& model) {
     a->setZero(threats);
   }
   scratch.density_now = model.density;
+  if (model.index_neighbours) scratch.robot_index.Reserve(n);
+  if (model.partition_route == kernels::Route::kIndexed) {
+    scratch.indexed.Reserve(n, kernels::MaxTileSlots(model.tile_size));
+  }
+  scratch.neighbour.setZero(n);
   return scratch;
 }
 

@@ -8,6 +8,8 @@
 #include "engine/model.h"
 #include "engine/rng.h"
 #include "kernels/density.h"
+#include "kernels/partition_indexed.h"
+#include "kernels/robot_index.h"
 
 namespace mrcov::engine {
 
@@ -43,6 +45,8 @@ struct State {
   Eigen::ArrayXd sample_x;       // (n_samples)
   Eigen::ArrayXd sample_y;       // (n_samples)
   Eigen::ArrayXd sample_weight;  // (n_samples)
+  // The same samples in tiles when the indexed route partitions them (see TilesOf).
+  kernels::SampleTiles tiles;
 
   Rng obstacle_rng;
   Rng sensing_rng;
@@ -81,6 +85,11 @@ struct Scratch {
   Eigen::ArrayXd threat_vel_y;                       // same
   Eigen::ArrayXd threat_radius;                      // same
   kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
+  // The robots' bucket grid for the threat search and the contact check (when
+  // model.index_neighbours), and the indices a query returns.
+  kernels::RobotIndex robot_index;
+  kernels::IndexedScratch indexed;  // the indexed partition's buffers (model.partition_route)
+  Eigen::ArrayXi neighbour;         // (n_robots)
 };
 
 // The samples a run integrates over: the model's, or the run's own.
@@ -90,6 +99,10 @@ struct SampleView {
   const Eigen::ArrayXd& weight;
 };
 SampleView Samples(const Model& model, const State& state);
+
+// The samples in tiles for the indexed route: the model's, or the run's own (uniform samples,
+// or a drifting density's weights).
+const kernels::SampleTiles* TilesOf(const Model& model, const State& state);
 
 // The state at k = 0 for a run seed, partitioned, with nothing measured yet.
 State MakeState(const Model& model, uint64_t seed);

@@ -5,6 +5,7 @@
 
 #include "kernels/density.h"
 #include "kernels/partition.h"
+#include "kernels/partition_route.h"
 #include "kernels/polygon.h"
 
 namespace mrcov::engine {
@@ -84,23 +85,15 @@ void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
     const SampleView samples = Samples(model, state);
     kernels::EvaluateDensity(now, samples.x, samples.y, state.sample_weight);
     state.sample_weight *= model.bound_area / static_cast<double>(model.n_samples);
+    if (model.partition_route == kernels::Route::kIndexed) {
+      kernels::SetTileWeights(state.sample_weight, state.tiles);
+    }
   }
   const SampleView samples = Samples(model, state);
   kernels::CellMomentsRef cells{scratch.mass, scratch.moment_x, scratch.moment_y};
-  switch (model.partition_route) {
-    case PartitionRoute::kGridRows:
-      state.objective = kernels::AssignAndAccumulateGrid(*model.grid_rows, samples.x, samples.y,
-                                                         state.x, state.y, cells);
-      break;
-    case PartitionRoute::kAuto:
-      state.objective = kernels::AssignAndAccumulateAuto(
-          model.grid_rows.get(), samples.x, samples.y, samples.weight, state.x, state.y, cells);
-      break;
-    case PartitionRoute::kBruteForce:
-      state.objective = kernels::AssignAndAccumulate(samples.x, samples.y, samples.weight, state.x,
-                                                     state.y, cells);
-      break;
-  }
+  state.objective = kernels::AssignAndAccumulateBy(
+      model.partition_route, {model.grid_rows.get(), TilesOf(model, state), &scratch.indexed},
+      samples.x, samples.y, samples.weight, state.x, state.y, cells);
   kernels::Centroids(cells, state.x, state.y, state.goal_x, state.goal_y);
   state.position_error = kernels::PositionError(state.x, state.y, state.goal_x, state.goal_y);
   if (state.position_error >= model.epsilon) state.last_iteration_above_epsilon = state.k;
@@ -171,7 +164,11 @@ void MoveObstacles(const Model& model, State& state) {
   }
 }
 
-void Measure(const Model& model, State& state) {
+void Measure(const Model& model, State& state, Scratch& scratch) {
+  // Robots are identical discs (robots.radius), so one reach serves every pair.
+  const double reach = 2.0 * model.robot_radius[0];
+  const bool indexed = model.index_neighbours;
+  if (indexed) scratch.robot_index.Build(state.x, state.y, reach);
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     bool in_collision = false;
     for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
@@ -186,11 +183,14 @@ void Measure(const Model& model, State& state) {
     state.events[i] += (in_collision && !state.in_collision[i]) ? 1 : 0;
     state.in_collision[i] = in_collision;
     bool touching_robot = false;
-    for (Eigen::Index j = 0; j < model.n_robots && !touching_robot; ++j) {
+    if (indexed) {
+      touching_robot = kernels::Neighbours(scratch.robot_index, state.x[i], state.y[i], reach, i,
+                                           scratch.neighbour) > 0;
+    }
+    for (Eigen::Index j = 0; !indexed && j < model.n_robots && !touching_robot; ++j) {
       if (j == i) continue;
       const double dx = state.x[i] - state.x[j];
       const double dy = state.y[i] - state.y[j];
-      const double reach = model.robot_radius[i] + model.robot_radius[j];
       touching_robot = dx * dx + dy * dy < reach * reach;
     }
     state.robot_contacts[i] += touching_robot ? 1 : 0;
@@ -221,7 +221,7 @@ void Step(const Model& model, State& state, Scratch& scratch, StageProfile* prof
   ++state.k;
   Sense(model, state);
   lap(Stage::kSense);
-  Measure(model, state);
+  Measure(model, state, scratch);
   lap(Stage::kMeasure);
   PartitionAndGoals(model, state, scratch);
   lap(Stage::kPartition);

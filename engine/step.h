@@ -32,7 +32,7 @@ void Move(const Model& model, State& state, Scratch& scratch);
 // 7. Obstacles follow their noisy nominal path until it leaves the bound (eqs. 3.22-3.24).
 void MoveObstacles(const Model& model, State& state);
 // 8. Collisions, separations and path lengths at k + 1.
-void Measure(const Model& model, State& state);
+void Measure(const Model& model, State& state, Scratch& scratch);
 
 // The whole iteration: preferred velocity, patrol, avoid, move, obstacles, then sense, measure
 // and partition at k + 1. The observations and partition of x(k + 1) are what the next step

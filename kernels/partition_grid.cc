@@ -206,17 +206,4 @@ bool GridRouteWins(const GridRows& rows, Eigen::Index n_robots) {
   return row_length >= kGridRowLengthFactor * std::pow(static_cast<double>(n_robots), 0.25);
 }
 
-double AssignAndAccumulateAuto(const GridRows* rows,
-                               const Eigen::Ref<const Eigen::ArrayXd>& sample_x,
-                               const Eigen::Ref<const Eigen::ArrayXd>& sample_y,
-                               const Eigen::Ref<const Eigen::ArrayXd>& sample_weight,
-                               const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
-                               const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
-                               CellMomentsRef cells) {
-  if (rows && GridRouteWins(*rows, robot_x.size())) {
-    return AssignAndAccumulateGrid(*rows, sample_x, sample_y, robot_x, robot_y, cells);
-  }
-  return AssignAndAccumulate(sample_x, sample_y, sample_weight, robot_x, robot_y, cells);
-}
-
 }  // namespace mrcov::kernels

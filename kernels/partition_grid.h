@@ -59,13 +59,4 @@ void AssignNearestGrid(const GridRows& rows, const Eigen::Ref<const Eigen::Array
 inline constexpr double kGridRowLengthFactor = 70.0;
 bool GridRouteWins(const GridRows& rows, Eigen::Index n_robots);
 
-// The grid walk when `rows` is given and wins, else AssignAndAccumulate.
-double AssignAndAccumulateAuto(const GridRows* rows,
-                               const Eigen::Ref<const Eigen::ArrayXd>& sample_x,
-                               const Eigen::Ref<const Eigen::ArrayXd>& sample_y,
-                               const Eigen::Ref<const Eigen::ArrayXd>& sample_weight,
-                               const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
-                               const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
-                               CellMomentsRef cells);
-
 }  // namespace mrcov::kernels

@@ -15,7 +15,8 @@ using engine::VelocityEstimator;
 using nlohmann::json;
 
 const std::vector<std::string> kSampleKinds = {"grid", "uniform"};
-const std::vector<std::string> kPartitionRoutes = {"auto", "brute_force", "grid_rows"};
+const std::vector<std::string> kPartitionRoutes = {"auto", "brute_force", "grid_rows",
+                                                   "robot_index"};
 const std::vector<std::string> kEstimators = {"finite_difference", "least_squares"};
 const std::vector<std::string> kAvoidanceMethods = {"velocity_obstacle"};
 

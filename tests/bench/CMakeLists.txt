@@ -10,4 +10,4 @@ mrcov_test(velocity_obstacle_kernel_test velocity_obstacle_kernel_test.cc)
 target_link_libraries(velocity_obstacle_kernel_test PRIVATE mrcov_scalar_reference)
 
 # Replaces the global allocation functions: a program of its own.
-mrcov_test(step_allocation_test step_allocation_test.cc)
+mrcov_test(step_allocation_test step_allocation_test.cc ../support/allocation_counter.cc)

@@ -1,91 +1,16 @@
-// engine::Step allocates nothing (STYLE.md: no allocation after set-up). This program replaces
-// the global allocation functions with counting versions: operator new and delete, and the C
-// allocator underneath them, through which Eigen allocates. A counter armed around the steps of
-// whole runs, on the reference model and on variants that exercise every optional path, must
-// stay at zero.
+// engine::Step allocates nothing (STYLE.md: no allocation after set-up). A counter
+// (tests/support/allocation_counter.h) armed around the steps of whole runs, on the reference
+// model and on variants that exercise every optional path, must stay at zero.
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <string>
 
 #include "engine/model.h"
 #include "engine/scenario.h"
 #include "engine/state.h"
 #include "engine/step.h"
-
-extern "C" {
-void* __libc_malloc(size_t size);
-void* __libc_calloc(size_t count, size_t size);
-void* __libc_realloc(void* p, size_t size);
-void* __libc_memalign(size_t alignment, size_t size);
-void __libc_free(void* p);
-}
-
-namespace {
-
-std::atomic<bool> armed{false};
-std::atomic<long> allocations{0};
-
-void Count() {
-  if (armed.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-}
-
-}  // namespace
-
-extern "C" {
-void* malloc(size_t size) {
-  Count();
-  return __libc_malloc(size);
-}
-void* calloc(size_t count, size_t size) {
-  Count();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, size_t size) {
-  Count();
-  return __libc_realloc(p, size);
-}
-void* aligned_alloc(size_t alignment, size_t size) {
-  Count();
-  return __libc_memalign(alignment, size);
-}
-void* memalign(size_t alignment, size_t size) {
-  Count();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, size_t alignment, size_t size) {
-  Count();
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : ENOMEM;
-}
-void free(void* p) { __libc_free(p); }
-}
-
-void* operator new(size_t size) {
-  Count();
-  if (void* p = __libc_malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](size_t size) { return operator new(size); }
-void* operator new(size_t size, std::align_val_t alignment) {
-  Count();
-  if (void* p = __libc_memalign(static_cast<size_t>(alignment), size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](size_t size, std::align_val_t alignment) {
-  return operator new(size, alignment);
-}
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, size_t) noexcept { __libc_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete(void* p, size_t, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, size_t, std::align_val_t) noexcept { __libc_free(p); }
+#include "tests/support/allocation_counter.h"
 
 namespace mrcov::engine {
 namespace {
@@ -97,21 +22,17 @@ long StepAllocations(const Scenario& scenario, Algorithm algorithm, bool with_pr
   Scratch scratch = MakeScratch(model);
   PartitionAndGoals(model, state, scratch);
   StageProfile profile;
-  allocations = 0;
-  armed = true;
+  test_support::StartCountingAllocations();
   for (int k = 0; k < model.iterations; ++k) {
     Step(model, state, scratch, with_profile ? &profile : nullptr);
   }
-  armed = false;
-  return allocations.load();
+  return test_support::StopCountingAllocations();
 }
 
 TEST(StepAllocation, CountingAllocatorSeesAllocations) {
-  allocations = 0;
-  armed = true;
+  test_support::StartCountingAllocations();
   Eigen::ArrayXd* array = new Eigen::ArrayXd(100);  // operator new, then Eigen's malloc
-  armed = false;
-  EXPECT_EQ(allocations.load(), 2);
+  EXPECT_EQ(test_support::StopCountingAllocations(), 2);
   delete array;
 }
 
@@ -143,6 +64,15 @@ std::vector<Variant> Variants() {
   }
   crowded.iterations = 100;
   variants.push_back({"two obstacles, 50 robots", crowded});
+  // The reference takes the indexed partition; the other two routes.
+  Scenario brute;
+  brute.samples.partition = PartitionRoute::kBruteForce;
+  variants.push_back({"brute-force partition", brute});
+  Scenario walk;
+  walk.samples.grid_cells = {400, 400};
+  walk.samples.partition = PartitionRoute::kGridRows;
+  walk.iterations = 60;
+  variants.push_back({"grid-row partition", walk});
   return variants;
 }
 

@@ -239,7 +239,7 @@ TEST(Measure, CollisionIsStrictOverlapWithAnActiveObstacle) {
   const bool in[] = {true, false, true, true, false};
   for (int k = 0; k < 5; ++k) {
     t.state.obstacle_y[0] = ys[k];
-    Measure(t.model, t.state);
+    Measure(t.model, t.state, t.scratch);
     EXPECT_EQ(t.state.in_collision[0], in[k]) << "obstacle at y = " << ys[k];
   }
   EXPECT_EQ(t.state.collisions[0], 3);
@@ -248,7 +248,7 @@ TEST(Measure, CollisionIsStrictOverlapWithAnActiveObstacle) {
   // An obstacle that has left no longer counts (collides_after_exit is false by default).
   t.state.obstacle_active[0] = false;
   t.state.obstacle_y[0] = 5.0;
-  Measure(t.model, t.state);
+  Measure(t.model, t.state, t.scratch);
   EXPECT_FALSE(t.state.in_collision[0]);
   EXPECT_EQ(t.state.collisions[0], 3);
 }
@@ -261,7 +261,7 @@ TEST(Measure, ObstacleThatCollidesAfterExitStillCounts) {
   t.state.obstacle_active[0] = false;
   t.state.obstacle_x[0] = 5.0;
   t.state.obstacle_y[0] = 5.5;
-  Measure(t.model, t.state);
+  Measure(t.model, t.state, t.scratch);
   EXPECT_TRUE(t.state.in_collision[0]);
   EXPECT_EQ(t.state.collisions[0], 1);
 }
@@ -272,7 +272,7 @@ TEST(Measure, RobotContactsAreStrictOverlaps) {
   Rig t(s);
   t.state.obstacle_x[0] = 0.0;  // out of the way
   t.state.obstacle_y[0] = 10.0;
-  Measure(t.model, t.state);
+  Measure(t.model, t.state, t.scratch);
   // 0 and 1 overlap (1.99 < 2); 1 and 2 are exactly 2.01 apart; 3 is alone.
   EXPECT_EQ(t.state.robot_contacts[0], 1);
   EXPECT_EQ(t.state.robot_contacts[1], 1);

@@ -1,0 +1,349 @@
+#include "kernels/partition_indexed.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+#include "kernels/partition_simd.h"
+
+namespace mrcov::kernels {
+namespace {
+
+using Index = Eigen::Index;
+
+// Tiles are cut and padded to multiples of the kernel's group of vectors (4 vectors of lanes),
+// the unit below which it falls back to scalar lanes.
+constexpr Index kGroup = 4 * simd::BestLanes<double>::kWidth;
+
+// The candidate bound's safety margin, relative and absolute (see the header comment: rounding
+// moves the chain of inequalities by about 2e-15 relative; the absolute term keeps the bound a
+// normal number, so that the relative argument also holds near underflow).
+constexpr double kRelativeMargin = 1e-9;
+constexpr double kAbsoluteMargin = 1e-300;
+
+double Bound(double u) { return u * (1.0 + kRelativeMargin) + kAbsoluteMargin; }
+
+// Sorts the k distinct indices in [lowest, highest] of `index`: by a bitmap over the range when
+// it is short against k log k (many candidates among few robots), else by std::sort. `mark`
+// (one bit per robot) is all zero before and after.
+void SortIndices(int* index, Index k, int lowest, int highest, uint64_t* mark) {
+  const int first_word = lowest >> 6;
+  const int last_word = highest >> 6;
+  if (k < 16 || last_word - first_word >= 4 * k) {
+    std::sort(index, index + k);
+    return;
+  }
+  for (Index c = 0; c < k; ++c) mark[index[c] >> 6] |= uint64_t{1} << (index[c] & 63);
+  Index out = 0;
+  for (int w = first_word; w <= last_word; ++w) {
+    for (uint64_t bits = mark[w]; bits != 0; bits &= bits - 1) {
+      index[out++] = w * 64 + std::countr_zero(bits);
+    }
+    mark[w] = 0;
+  }
+}
+
+// The robots that can own a point of tile t, in increasing index order, with their coordinates,
+// into scratch.candidate*; returns their count. `seed` is a robot near the previous tile (tiles
+// come in k-d order, so neighbours follow each other); on return, the robot achieving U here.
+//
+// The gathering is conservative: a robot with min_j <= bound has a rounded distance to B along
+// x, e = fl(x_j - max_x) say, with fl(e * e) <= bound, so e < reach = fl(sqrt(bound))
+// (1 + 1e-9) rounded (else fl(e * e) >= fl(reach^2) > bound, the bound being normal), so
+// x_j - max_x < reach exactly (reach is a double) and x_j <= fl(max_x + reach) by monotone
+// rounding; CellX is monotone, so the gathered columns include x_j's. Likewise on every side.
+Index FindCandidates(const SampleTiles& tiles, Index t, const RobotIndex& grid,
+                     const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
+                     const Eigen::Ref<const Eigen::ArrayXd>& robot_y, IndexedScratch& scratch,
+                     int& seed) {
+  const double bx0 = tiles.min_x[t];
+  const double bx1 = tiles.max_x[t];
+  const double by0 = tiles.min_y[t];
+  const double by1 = tiles.max_y[t];
+  // Largest and smallest squared distance from a robot to the box.
+  auto max_d2 = [&](double rx, double ry) {
+    const double fx = std::max(std::abs(rx - bx0), std::abs(rx - bx1));
+    const double fy = std::max(std::abs(ry - by0), std::abs(ry - by1));
+    return fx * fx + fy * fy;
+  };
+  auto min_d2 = [&](double rx, double ry) {
+    const double ex = std::max(std::max(bx0 - rx, rx - bx1), 0.0);
+    const double ey = std::max(std::max(by0 - ry, ry - by1), 0.0);
+    return ex * ex + ey * ey;
+  };
+  const int* start = grid.cell_start.data();
+  const int stride = grid.cells_x;
+
+  // A first U: the seed and the robots in the cells the box covers.
+  double u = max_d2(grid.x[seed], grid.y[seed]);
+  int best = seed;
+  {
+    const int cx0 = grid.CellX(bx0);
+    const int cx1 = grid.CellX(bx1);
+    for (int cy = grid.CellY(by0); cy <= grid.CellY(by1); ++cy) {
+      const int end = start[cy * stride + cx1 + 1];
+      for (int e = start[cy * stride + cx0]; e < end; ++e) {
+        const double d = max_d2(grid.sorted_x[e], grid.sorted_y[e]);
+        if (d < u) {
+          u = d;
+          best = grid.id[e];
+        }
+      }
+    }
+  }
+
+  // Every robot with min_j <= Bound(u) lies in the box widened by `reach`: gather those, and
+  // tighten U on the way.
+  const double first_bound = Bound(u);
+  const double reach = std::sqrt(first_bound) * (1.0 + 1e-9);
+  const int cx0 = grid.CellX(bx0 - reach);
+  const int cx1 = grid.CellX(bx1 + reach);
+  const int cy0 = grid.CellY(by0 - reach);
+  const int cy1 = grid.CellY(by1 + reach);
+  int* candidate = scratch.candidate.data();
+  double* gathered_min = scratch.gathered_min_d2.data();
+  double* gathered_max = scratch.gathered_max_d2.data();
+  // Branch-free: most robots of the rectangle fail the test, unpredictably.
+  Index gathered = 0;
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    const int end = start[cy * stride + cx1 + 1];
+    for (int e = start[cy * stride + cx0]; e < end; ++e) {
+      const double m = min_d2(grid.sorted_x[e], grid.sorted_y[e]);
+      const double d = max_d2(grid.sorted_x[e], grid.sorted_y[e]);
+      candidate[gathered] = grid.id[e];
+      gathered_min[gathered] = m;
+      gathered_max[gathered] = d;
+      gathered += m <= first_bound ? 1 : 0;
+      best = d < u ? grid.id[e] : best;
+      u = std::min(d, u);
+    }
+  }
+
+  // Keep those within the tightened bound whose half-plane against robot `best` reaches a
+  // corner of the box (the second filter of the header comment).
+  const double bound = Bound(u);
+  const double corner_x[4] = {bx0, bx1, bx0, bx1};
+  const double corner_y[4] = {by0, by0, by1, by1};
+  double best_d2[4];
+  for (int c = 0; c < 4; ++c) {
+    const double dx = corner_x[c] - grid.x[best];
+    const double dy = corner_y[c] - grid.y[best];
+    best_d2[c] = dx * dx + dy * dy;
+  }
+  Index k = 0;
+  int lowest = static_cast<int>(grid.n_points);
+  int highest = 0;
+  for (Index g = 0; g < gathered; ++g) {
+    const int j = candidate[g];
+    const double tolerance = kRelativeMargin * (gathered_max[g] + u) + kAbsoluteMargin;
+    bool reaches = false;  // all four corners, without branches
+    for (int c = 0; c < 4; ++c) {
+      const double dx = corner_x[c] - grid.x[j];
+      const double dy = corner_y[c] - grid.y[j];
+      reaches = reaches | (dx * dx + dy * dy <= best_d2[c] + tolerance);
+    }
+    const bool keep = reaches && gathered_min[g] <= bound;
+    candidate[k] = j;
+    k += keep ? 1 : 0;
+    lowest = keep ? std::min(lowest, j) : lowest;
+    highest = keep ? std::max(highest, j) : highest;
+  }
+  SortIndices(candidate, k, lowest, highest, scratch.mark.data());
+  for (Index c = 0; c < k; ++c) {
+    scratch.candidate_x[c] = robot_x[candidate[c]];
+    scratch.candidate_y[c] = robot_y[candidate[c]];
+  }
+  seed = best;
+  return k;
+}
+
+simd::Problem<double> TileProblem(const SampleTiles& tiles, Index t, const IndexedScratch& scratch,
+                                  Index k) {
+  const Index b = tiles.begin[t];
+  return {tiles.x.data() + b,
+          tiles.y.data() + b,
+          tiles.weight.data() + b,
+          tiles.begin[t + 1] - b,
+          scratch.candidate_x.data(),
+          scratch.candidate_y.data(),
+          k};
+}
+
+}  // namespace
+
+Index DefaultTileSize(Index n_samples, Index n_robots) {
+  const Index per_cell = n_robots > 0 ? n_samples / n_robots : n_samples;
+  return std::clamp<Index>(per_cell, 128, 1024);
+}
+
+void MakeSampleTiles(const Eigen::Ref<const Eigen::ArrayXd>& sample_x,
+                     const Eigen::Ref<const Eigen::ArrayXd>& sample_y,
+                     const Eigen::Ref<const Eigen::ArrayXd>& sample_weight, Index tile_size,
+                     SampleTiles& tiles) {
+  const Index s = sample_x.size();
+  tile_size = std::max(tile_size, kGroup);
+  std::vector<int> order(static_cast<size_t>(s));
+  std::iota(order.begin(), order.end(), 0);
+  // k-d split, left half first, so that consecutive tiles are neighbours. Split points are
+  // multiples of kGroup from the start, so only the last tile needs padding. Ties in the
+  // coordinate are broken by index: the halves are then the same sets on every platform.
+  std::vector<std::pair<Index, Index>> leaves;
+  std::vector<std::pair<Index, Index>> pending;
+  if (s > 0) pending.push_back({0, s});
+  while (!pending.empty()) {
+    const auto [b, e] = pending.back();
+    pending.pop_back();
+    if (e - b <= tile_size) {
+      leaves.push_back({b, e});
+      continue;
+    }
+    double x0 = sample_x[order[b]], x1 = x0, y0 = sample_y[order[b]], y1 = y0;
+    for (Index i = b; i < e; ++i) {
+      x0 = std::min(x0, sample_x[order[i]]);
+      x1 = std::max(x1, sample_x[order[i]]);
+      y0 = std::min(y0, sample_y[order[i]]);
+      y1 = std::max(y1, sample_y[order[i]]);
+    }
+    const bool along_x = x1 - x0 >= y1 - y0;
+    const Eigen::Ref<const Eigen::ArrayXd>& c = along_x ? sample_x : sample_y;
+    const Index half = ((e - b) / 2 + kGroup / 2) / kGroup * kGroup;
+    const Index mid = b + std::clamp<Index>(half, kGroup, e - b - 1);
+    std::nth_element(order.begin() + b, order.begin() + mid, order.begin() + e,
+                     [&](int p, int q) { return c[p] < c[q] || (c[p] == c[q] && p < q); });
+    pending.push_back({mid, e});
+    pending.push_back({b, mid});
+  }
+
+  const Index n_tiles = static_cast<Index>(leaves.size());
+  Index n_slots = 0;
+  tiles.max_tile = 0;
+  for (const auto& [b, e] : leaves) {
+    const Index padded = (e - b + kGroup - 1) / kGroup * kGroup;
+    n_slots += padded;
+    tiles.max_tile = std::max(tiles.max_tile, padded);
+  }
+  tiles.n_samples = s;
+  for (Eigen::ArrayXd* a : {&tiles.x, &tiles.y, &tiles.weight}) a->resize(n_slots);
+  tiles.source.resize(n_slots);
+  tiles.begin.resize(n_tiles + 1);
+  for (Eigen::ArrayXd* a : {&tiles.min_x, &tiles.max_x, &tiles.min_y, &tiles.max_y}) {
+    a->resize(n_tiles);
+  }
+  Index slot = 0;
+  for (Index t = 0; t < n_tiles; ++t) {
+    const auto [b, e] = leaves[static_cast<size_t>(t)];
+    // Within a tile, samples in the caller's order: the layout depends on the sets alone.
+    std::sort(order.begin() + b, order.begin() + e);
+    tiles.begin[t] = static_cast<int>(slot);
+    const Index padded = (e - b + kGroup - 1) / kGroup * kGroup;
+    for (Index i = 0; i < padded; ++i) {
+      const int from = order[static_cast<size_t>(std::min(b + i, e - 1))];
+      tiles.x[slot + i] = sample_x[from];
+      tiles.y[slot + i] = sample_y[from];
+      tiles.source[slot + i] = b + i < e ? from : -1;
+    }
+    const auto seg = [&](const Eigen::ArrayXd& a) { return a.segment(slot, padded); };
+    tiles.min_x[t] = seg(tiles.x).minCoeff();
+    tiles.max_x[t] = seg(tiles.x).maxCoeff();
+    tiles.min_y[t] = seg(tiles.y).minCoeff();
+    tiles.max_y[t] = seg(tiles.y).maxCoeff();
+    slot += padded;
+  }
+  tiles.begin[n_tiles] = static_cast<int>(slot);
+  SetTileWeights(sample_weight, tiles);
+}
+
+void SetTileWeights(const Eigen::Ref<const Eigen::ArrayXd>& sample_weight, SampleTiles& tiles) {
+  for (Index i = 0; i < tiles.source.size(); ++i) {
+    tiles.weight[i] = tiles.source[i] >= 0 ? sample_weight[tiles.source[i]] : 0.0;
+  }
+}
+
+Index MaxTileSlots(Index tile_size) {
+  return (std::max(tile_size, kGroup) + kGroup - 1) / kGroup * kGroup;
+}
+
+void IndexedScratch::Reserve(Index n_robots, Index max_tile) {
+  robots.Reserve(n_robots);
+  candidate.resize(n_robots);
+  for (Eigen::ArrayXd* a : {&candidate_x, &candidate_y, &gathered_min_d2, &gathered_max_d2,
+                            &tile_mass, &tile_moment_x, &tile_moment_y}) {
+    a->resize(n_robots);
+  }
+  tile_owner.resize(max_tile);
+  mark = Eigen::Array<uint64_t, Eigen::Dynamic, 1>::Zero((n_robots + 63) / 64);
+}
+
+double AssignAndAccumulateIndexed(const SampleTiles& tiles, const RobotIndex& robots,
+                                  const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
+                                  const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
+                                  IndexedScratch& scratch, CellMomentsRef cells) {
+  cells.mass.setZero();
+  cells.moment_x.setZero();
+  cells.moment_y.setZero();
+  if (robot_x.size() == 0) return 0.0;
+  eigen_assert(robots.n_points == robot_x.size());
+  double objective = 0.0;
+  int seed = 0;
+  for (Index t = 0; t + 1 < tiles.begin.size(); ++t) {
+    const Index k = FindCandidates(tiles, t, robots, robot_x, robot_y, scratch, seed);
+    scratch.tile_mass.head(k).setZero();
+    scratch.tile_moment_x.head(k).setZero();
+    scratch.tile_moment_y.head(k).setZero();
+    simd::Sums sums{scratch.tile_mass.data(), scratch.tile_moment_x.data(),
+                    scratch.tile_moment_y.data()};
+    simd::Fused(TileProblem(tiles, t, scratch, k), sums);
+    for (Index c = 0; c < k; ++c) {
+      const int j = scratch.candidate[c];
+      cells.mass[j] += scratch.tile_mass[c];
+      cells.moment_x[j] += scratch.tile_moment_x[c];
+      cells.moment_y[j] += scratch.tile_moment_y[c];
+    }
+    objective += sums.objective;
+  }
+  return objective;
+}
+
+void AssignNearestIndexed(const SampleTiles& tiles, const RobotIndex& robots,
+                          const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
+                          const Eigen::Ref<const Eigen::ArrayXd>& robot_y, IndexedScratch& scratch,
+                          Eigen::Ref<Eigen::ArrayXi> owner) {
+  static_assert(sizeof(int) == sizeof(int32_t));
+  if (robot_x.size() == 0) return;
+  eigen_assert(robots.n_points == robot_x.size());
+  int seed = 0;
+  for (Index t = 0; t + 1 < tiles.begin.size(); ++t) {
+    const Index k = FindCandidates(tiles, t, robots, robot_x, robot_y, scratch, seed);
+    int32_t* local = reinterpret_cast<int32_t*>(scratch.tile_owner.data());
+    simd::Nearest<double, false>(TileProblem(tiles, t, scratch, k), local);
+    for (Index s = tiles.begin[t]; s < tiles.begin[t + 1]; ++s) {
+      const int from = tiles.source[s];
+      if (from >= 0) owner[from] = scratch.candidate[local[s - tiles.begin[t]]];
+    }
+  }
+}
+
+bool IndexedRouteWins(Index n_samples, Index n_robots) {
+  return n_robots >= kIndexedMinRobots &&
+         static_cast<double>(n_samples) * static_cast<double>(n_robots) >= kIndexedMinPairs;
+}
+
+double AssignAndAccumulateIndexedAuto(const SampleTiles* tiles,
+                                      const Eigen::Ref<const Eigen::ArrayXd>& sample_x,
+                                      const Eigen::Ref<const Eigen::ArrayXd>& sample_y,
+                                      const Eigen::Ref<const Eigen::ArrayXd>& sample_weight,
+                                      const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
+                                      const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
+                                      IndexedScratch& scratch, CellMomentsRef cells) {
+  if (tiles && IndexedRouteWins(tiles->n_samples, robot_x.size())) {
+    scratch.robots.Build(robot_x, robot_y);
+    return AssignAndAccumulateIndexed(*tiles, scratch.robots, robot_x, robot_y, scratch, cells);
+  }
+  return AssignAndAccumulate(sample_x, sample_y, sample_weight, robot_x, robot_y, cells);
+}
+
+}  // namespace mrcov::kernels
