@@ -147,12 +147,16 @@ def main():
         for kernel, size, kind, f in key_rows:
             print("    %-24s %-14s %5.1f%% of the %s" % (kernel, size, 100 * f, kind))
 
-    sweep = {b["name"]: b.get("runs/s") for b in runs(load(folder, "bench_sweep.json"))}
+    sweep = {b["name"]: b for b in runs(load(folder, "bench_sweep.json"))}
     one = sweep.get("Sweep/existing_vs_modified/threads:1/real_time")
     two = sweep.get("Sweep/existing_vs_modified/threads:2/real_time")
     if one and two:
         rl.append("sweep of the reference study: %.1f runs/s on 1 thread, %.1f on 2: parallel "
-                  "speed-up %.2fx (target: at least 1.9x)" % (one, two, two / one))
+                  "speed-up %.2fx (target: at least 1.9x); threads busy in runs %.1f%% and %.1f%%, "
+                  "a run's compute time %.2f ms on 1 thread and %.2f ms on 2" % (
+                      one["runs/s"], two["runs/s"], two["runs/s"] / one["runs/s"],
+                      100 * one.get("busy", 0), 100 * two.get("busy", 0),
+                      one.get("ms_per_run", 0), two.get("ms_per_run", 0)))
         print("  " + rl[-1])
     memory = load(folder, "memory.json")
     if memory and len(memory.get("rows", [])) == 2:
