@@ -80,8 +80,9 @@ def main():
 
     programs = [
         ("bench_density.json", "samples/s", lambda k, v: ("bandwidth", v * DENSITY_BYTES / bw1) if bw1 else None),
-        # The grid walk's pairs/s are brute-force equivalents (S n per second): no bound.
-        ("bench_partition.json", "pairs/s", lambda k, v: ("FMA peak", v * PAIR_FLOPS / (fma32 if "f32" in k else fma64)) if fma64 and not k.startswith("Grid") else None),
+        # The grid walk's and the indexed route's pairs/s are brute-force equivalents (S n per
+        # second, most pairs never evaluated): no bound.
+        ("bench_partition.json", "pairs/s", lambda k, v: ("FMA peak", v * PAIR_FLOPS / (fma32 if "f32" in k else fma64)) if fma64 and k.startswith(("AssignAndAccumulate", "Objective")) else None),
         ("bench_velocity_obstacle.json", "decisions/s", None),
         ("bench_step.json", "steps/s", None),
         ("bench_run.json", "runs/s", None),

@@ -12,9 +12,10 @@
 
 namespace mrcov::engine {
 
-// From this many robots on, the robots' bucket grid beats the all-pairs loops of the threat
-// search and the contact check (bench_partition's RobotNeighbours).
-inline constexpr Eigen::Index kIndexNeighboursFrom = 32;
+// From this many robots on, the robots' bucket grid is taken for the threat search and the
+// contact check. bench_partition's RobotNeighbours (results/bench/amd-epyc): at 50 robots the
+// all-pairs loop is faster (1.5 against 1.0 G pairs/s), at 500 the grid (12 against 1.2 G).
+inline constexpr Eigen::Index kIndexNeighboursFrom = 100;
 
 struct Model {
   Scenario scenario;  // the source, kept for provenance and output

@@ -64,6 +64,14 @@ std::vector<Variant> Variants() {
   }
   crowded.iterations = 100;
   variants.push_back({"two obstacles, 50 robots", crowded});
+  Scenario many;
+  many.robots.radius = 0.3;
+  many.robots.starts.clear();
+  for (int i = 0; i < 120; ++i) {
+    many.robots.starts.push_back({0.1 + 0.8 * (i % 12), 0.1 + 0.9 * (i / 12)});
+  }
+  many.iterations = 30;
+  variants.push_back({"120 robots: the robots' bucket grid", many});
   // The reference takes the indexed partition; the other two routes.
   Scenario brute;
   brute.samples.partition = PartitionRoute::kBruteForce;

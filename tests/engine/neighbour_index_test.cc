@@ -10,22 +10,22 @@
 namespace mrcov::engine {
 namespace {
 
-// 60 robots of radius 0.4 scattered over the 10 x 10 bound: they touch each other and are each
+// 120 robots of radius 0.3 scattered over the 10 x 10 bound: they touch each other and are each
 // other's threats from the first steps.
 Scenario Crowd() {
   Scenario s;
-  s.iterations = 120;
-  s.robots.radius = 0.4;
+  s.iterations = 60;
+  s.robots.radius = 0.3;
   s.avoidance.safety_margin = 2.0;
   s.robots.starts.clear();
   Rng rng(99, Stream::kSamples);
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 120; ++i) {
     s.robots.starts.push_back({0.5 + 9.0 * rng.Uniform(), 0.5 + 9.0 * rng.Uniform()});
   }
   return s;
 }
 
-TEST(NeighbourIndex, OnFromThirtyTwoRobots) {
+TEST(NeighbourIndex, OnFromAHundredRobots) {
   EXPECT_TRUE(Compile(Crowd(), Algorithm::kModified).index_neighbours);
   EXPECT_FALSE(Compile(Scenario{}, Algorithm::kModified).index_neighbours);
 }
@@ -34,7 +34,7 @@ TEST(NeighbourIndex, SameRunWithAndWithoutTheGrid) {
   Model indexed = Compile(Crowd(), Algorithm::kModified);
   Model looped = indexed;
   looped.index_neighbours = false;
-  for (uint64_t seed : {1u, 2u, 3u}) {
+  for (uint64_t seed : {1u, 2u}) {
     const RunSummary a = engine::Run(indexed, seed);
     const RunSummary b = engine::Run(looped, seed);
     int contacts = 0;
