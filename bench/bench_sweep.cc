@@ -6,7 +6,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 #include "bench/bench_common.h"
 #include "engine/aggregate.h"
@@ -53,11 +55,49 @@ void Sweep(benchmark::State& state) {
       1e3 * run_seconds / (static_cast<double>(runs) * static_cast<double>(state.iterations()));
 }
 
+// Wall seconds of one sweep on `threads` threads.
+double TimedSweep(const engine::Study& study, const std::vector<engine::Model>& models,
+                  int threads) {
+  engine::SweepOptions options;
+  options.threads = threads;
+  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
+  options.on_result = [&](const engine::JobResult& r) {
+    cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
+  };
+  const auto start = std::chrono::steady_clock::now();
+  engine::RunSweep(study, models, options);
+  benchmark::DoNotOptimize(cells.data());
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The parallel speed-up measured in pairs: each iteration times the sweep on 1 thread, then at
+// once on 2, and the counter is the median of the iterations' ratios. Two sweeps seconds apart
+// see the same machine; rates measured minutes apart on this virtual machine differ by up to
+// 20% whatever the thread count.
+void SweepSpeedUp(benchmark::State& state) {
+  engine::Study study = io::LoadStudy(MRCOV_SOURCE_DIR "/studies/existing_vs_modified.json");
+  study.seed_count = kSeedsPerIteration;
+  const std::vector<engine::Model> models = engine::CompileStudy(study);
+  std::vector<double> ratios;
+  for (auto _ : state) {
+    const double one = TimedSweep(study, models, 1);
+    ratios.push_back(one / TimedSweep(study, models, 2));
+  }
+  std::sort(ratios.begin(), ratios.end());
+  state.counters["speedup"] = ratios[ratios.size() / 2];
+}
+
 BENCHMARK(Sweep)
     ->Name("Sweep/existing_vs_modified")
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(SweepSpeedUp)
+    ->Name("Sweep/existing_vs_modified/paired")
+    ->Iterations(3)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

@@ -146,18 +146,35 @@ def main():
     if key_rows:
         print("  fused assignment + accumulation at S = 1e5 (target: at least 25% of the FMA-bound pair rate):")
         for kernel, size, kind, f in key_rows:
-            print("    %-24s %-14s %5.1f%% of the %s" % (kernel, size, 100 * f, kind))
+            # The samples stream from L2/L3 (S = 1e5: 2.4 MB in float64): at few robots the
+            # kernel also meets the bandwidth roof, x, y and w per sample.
+            n = int(size.split("n:")[1])
+            bytes_per_sample = 12 if "f32" in kernel else 24
+            fma = fma32 if "f32" in kernel else fma64
+            streamed = f * fma / PAIR_FLOPS / n * bytes_per_sample
+            line = "    %-24s %-14s %5.1f%% of the %s" % (kernel, size, 100 * f, kind)
+            if bw1:
+                line += "; streams %.1f GB/s, %.0f%% of the one-core triad" % (streamed / 1e9, 100 * streamed / bw1)
+            print(line)
+            rl.append(line.strip())
 
     sweep = {b["name"]: b for b in runs(load(folder, "bench_sweep.json"))}
     one = sweep.get("Sweep/existing_vs_modified/threads:1/real_time")
     two = sweep.get("Sweep/existing_vs_modified/threads:2/real_time")
+    paired = sorted(b["speedup"] for b in (load(folder, "bench_sweep.json") or {}).get("benchmarks", [])
+                    if b.get("run_type") == "iteration" and "paired" in b["name"] and "speedup" in b)
     if one and two:
-        rl.append("sweep of the reference study: %.1f runs/s on 1 thread, %.1f on 2: parallel "
-                  "speed-up %.2fx (target: at least 1.9x); threads busy in runs %.1f%% and %.1f%%, "
-                  "a run's compute time %.2f ms on 1 thread and %.2f ms on 2" % (
-                      one["runs/s"], two["runs/s"], two["runs/s"] / one["runs/s"],
-                      100 * one.get("busy", 0), 100 * two.get("busy", 0),
-                      one.get("ms_per_run", 0), two.get("ms_per_run", 0)))
+        rl.append("sweep of the reference study: %.1f runs/s on 1 thread, %.1f on 2 (best "
+                  "repetitions); threads busy in runs %.1f%% and %.1f%%, a run's compute time "
+                  "%.2f ms on 1 thread and %.2f ms on 2" % (
+                      one["runs/s"], two["runs/s"], 100 * one.get("busy", 0),
+                      100 * two.get("busy", 0), one.get("ms_per_run", 0),
+                      two.get("ms_per_run", 0)))
+        print("  " + rl[-1])
+    if paired:
+        rl.append("parallel speed-up at 2 threads, 1- and 2-thread sweeps timed back to back: "
+                  "%.2fx (median of %d repetitions, range %.2f-%.2f; target: at least 1.9x)" % (
+                      paired[len(paired) // 2], len(paired), paired[0], paired[-1]))
         print("  " + rl[-1])
     memory = load(folder, "memory.json")
     if memory and len(memory.get("rows", [])) == 2:
