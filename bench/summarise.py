@@ -109,7 +109,7 @@ def main():
         for key in order:
             fast = rows[key].get("fast")
             ref = rows[key].get("scalar")
-            if fast is None:
+            if fast is None or counter not in fast:
                 continue
             value = fast.get(counter, 0.0)
             unit = counter.replace("/s", "/s")
