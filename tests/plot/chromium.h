@@ -75,3 +75,9 @@ inline std::vector<int> ReplayFrames(const std::string& dom) {
 }
 
 }  // namespace mrcov::test
+
+// Skips a browser test on a machine without Debian's chromium package.
+#define SKIP_WITHOUT_CHROMIUM()                                                           \
+  if (::mrcov::test::Chromium().empty()) {                                                \
+    GTEST_SKIP() << "chromium not found (Debian package chromium): browser test skipped"; \
+  }

@@ -12,6 +12,7 @@
 #include "engine/model.h"
 #include "engine/run.h"
 #include "tests/cli/process.h"
+#include "tests/plot/chromium.h"
 #include "tests/plot/xml.h"
 
 namespace mrcov::plot {
@@ -145,79 +146,14 @@ TEST(RunPage, TitleAssetsReplayAndFigures) {
             RunPage(r.model, r.trace, {.title = "A & B", .description = "<desc>", .id = "run"}));
 }
 
-// ---- Headless Chromium ----
-
-std::string Chromium() {
-  for (const char* candidate : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {
-    if (fs::exists(candidate)) return candidate;
-  }
-  return {};
-}
-
-struct Browser {
-  int exit_code = -1;
-  std::string dom;
-  std::string log;
-};
-
-// Loads `page` (with `hash`) in headless Chromium for `budget_ms` of virtual time; `extra`
-// adds flags (e.g. a screenshot). Console messages go to the log.
-Browser Open(const fs::path& page, const std::string& hash, int budget_ms, const std::string& extra,
-             const fs::path& scratch) {
-  const fs::path profile = scratch / "profile";
-  fs::create_directories(profile);
-  const fs::path out = scratch / "dom.html";
-  const fs::path log = scratch / "chromium.log";
-  const std::string command =
-      "timeout 60 " + test::ShellQuote(Chromium()) +
-      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-      " --disable-background-networking --disable-component-update --disable-sync"
-      " --hide-scrollbars --enable-logging=stderr --v=0 --user-data-dir=" +
-      test::ShellQuote(profile.string()) + " --virtual-time-budget=" + std::to_string(budget_ms) +
-      " " + extra + " " + test::ShellQuote("file://" + fs::absolute(page).string() + hash) + " >" +
-      test::ShellQuote(out.string()) + " 2>" + test::ShellQuote(log.string()) + " </dev/null";
-  const int status = std::system(command.c_str());
-  Browser b;
-  b.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  b.dom = test::ReadText(out);
-  b.log = test::ReadText(log);
-  return b;
-}
-
-// Console messages (errors, uncaught exceptions, logs) from the page: our pages log nothing.
-std::vector<std::string> ConsoleLines(const std::string& log) {
-  std::vector<std::string> lines;
-  std::istringstream in(log);
-  for (std::string line; std::getline(in, line);) {
-    if (line.find(":CONSOLE") != std::string::npos) lines.push_back(line);
-  }
-  return lines;
-}
-
-// data-frame of every replay container in the dumped DOM, in order.
-std::vector<int> Frames(const std::string& dom) {
-  std::vector<int> frames;
-  const std::regex container("class=\"mrcov-replay\"[^>]*data-frame=\"([0-9]+)\"");
-  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), container);
-       it != std::sregex_iterator(); ++it) {
-    frames.push_back(std::stoi((*it)[1]));
-  }
-  return frames;
-}
-
-#define SKIP_WITHOUT_CHROMIUM()                                                           \
-  if (Chromium().empty()) {                                                               \
-    GTEST_SKIP() << "chromium not found (Debian package chromium): browser test skipped"; \
-  }
-
 TEST(ReplayInChromium, DetectsAPageError) {
   SKIP_WITHOUT_CHROMIUM();
   const fs::path dir = test::TestDirectory();
   test::WriteText(dir / "broken.html",
                   "<!DOCTYPE html><html><body><script>undefinedFunction();</script></body></html>");
-  const Browser b = Open(dir / "broken.html", "", 500, "--dump-dom", dir);
+  const test::Browser b = test::OpenInChromium(dir / "broken.html", "", 500, "--dump-dom", dir);
   ASSERT_EQ(b.exit_code, 0) << b.log;
-  EXPECT_EQ(ConsoleLines(b.log).size(), 1u) << b.log;
+  EXPECT_EQ(test::ConsoleLines(b.log).size(), 1u) << b.log;
 }
 
 TEST(ReplayInChromium, RunPageHasNoConsoleErrorsAndAdvancesWhenPlayed) {
@@ -229,16 +165,17 @@ TEST(ReplayInChromium, RunPageHasNoConsoleErrorsAndAdvancesWhenPlayed) {
                                              .description = "The replay test page.",
                                              .id = "run"}));
   // Not played: frame 0.
-  const Browser still = Open(dir / "run.html", "", 1000, "--dump-dom", dir);
+  const test::Browser still = test::OpenInChromium(dir / "run.html", "", 1000, "--dump-dom", dir);
   ASSERT_EQ(still.exit_code, 0) << still.log;
-  EXPECT_TRUE(ConsoleLines(still.log).empty()) << still.log;
-  EXPECT_EQ(Frames(still.dom), (std::vector<int>{0}));
+  EXPECT_TRUE(test::ConsoleLines(still.log).empty()) << still.log;
+  EXPECT_EQ(test::ReplayFrames(still.dom), (std::vector<int>{0}));
   EXPECT_NE(still.dom.find("k = 0 / 500"), std::string::npos);
   // Played (#autoplay): about 2 frames per 40 ms tick at the default speed.
-  const Browser played = Open(dir / "run.html", "#autoplay", 3000, "--dump-dom", dir);
+  const test::Browser played =
+      test::OpenInChromium(dir / "run.html", "#autoplay", 3000, "--dump-dom", dir);
   ASSERT_EQ(played.exit_code, 0) << played.log;
-  EXPECT_TRUE(ConsoleLines(played.log).empty()) << played.log;
-  const std::vector<int> frames = Frames(played.dom);
+  EXPECT_TRUE(test::ConsoleLines(played.log).empty()) << played.log;
+  const std::vector<int> frames = test::ReplayFrames(played.dom);
   ASSERT_EQ(frames.size(), 1u) << played.dom.substr(0, 2000);
   EXPECT_GT(frames[0], 20);
   EXPECT_LE(frames[0], 500);
@@ -262,10 +199,11 @@ TEST(ReplayInChromium, SeveralReplaysOnOnePageAssetsLast) {
                            RunFiguresHtml(b.model, b.trace, {.id = "p2", .subtitle = "small"}) +
                            ReplayAssets() + "</body></html>";
   test::WriteText(dir / "two.html", page);
-  const Browser played = Open(dir / "two.html", "#autoplay", 2000, "--dump-dom", dir);
+  const test::Browser played =
+      test::OpenInChromium(dir / "two.html", "#autoplay", 2000, "--dump-dom", dir);
   ASSERT_EQ(played.exit_code, 0) << played.log;
-  EXPECT_TRUE(ConsoleLines(played.log).empty()) << played.log;
-  const std::vector<int> frames = Frames(played.dom);
+  EXPECT_TRUE(test::ConsoleLines(played.log).empty()) << played.log;
+  const std::vector<int> frames = test::ReplayFrames(played.dom);
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_GT(frames[0], 10);
   EXPECT_EQ(frames[1], 60);  // the 61-frame run played to its end and stopped
@@ -285,11 +223,11 @@ TEST(ReplayInChromium, ScreenshotOfTheRunPage) {
   fs::create_directories(shots);
   const fs::path png = shots / "run_page.png";
   fs::remove(png);
-  const Browser b =
-      Open(dir / "run.html", "#autoplay", 2500,
-           "--window-size=1200,900 --screenshot=" + test::ShellQuote(png.string()), dir);
+  const test::Browser b = test::OpenInChromium(
+      dir / "run.html", "#autoplay", 2500,
+      "--window-size=1200,900 --screenshot=" + test::ShellQuote(png.string()), dir);
   ASSERT_EQ(b.exit_code, 0) << b.log;
-  EXPECT_TRUE(ConsoleLines(b.log).empty()) << b.log;
+  EXPECT_TRUE(test::ConsoleLines(b.log).empty()) << b.log;
   ASSERT_TRUE(fs::exists(png));
   EXPECT_GT(fs::file_size(png), 20000u);
   std::printf("screenshot: %s\n", png.string().c_str());

@@ -148,11 +148,6 @@ TEST(StudyPage, PlotFolderRefusesMissingOrIncompleteInput) {
   EXPECT_NE(noreplay.err.find("point1_modified.csv: not found"), std::string::npos) << noreplay.err;
 }
 
-#define SKIP_WITHOUT_CHROMIUM()                                                           \
-  if (Chromium().empty()) {                                                               \
-    GTEST_SKIP() << "chromium not found (Debian package chromium): browser test skipped"; \
-  }
-
 TEST(StudyPageInChromium, NoConsoleErrorsFiguresPresentReplaysAdvance) {
   SKIP_WITHOUT_CHROMIUM();
   const fs::path dir = TestDirectory();
