@@ -13,46 +13,15 @@
 #include <vector>
 
 #include "engine/rng.h"
+#include "tests/stats/two_pass.h"
 
 namespace mrcov::engine {
 namespace {
 
 constexpr int kRobots = 3;
 
-// Mean and squared deviations, accumulated in long double, the mean corrected once.
-struct TwoPass {
-  int64_t count = 0;
-  double mean = 0.0;
-  double sd = 0.0;
-  double min = 0.0;
-  double max = 0.0;
-  int64_t nonzero = 0;
-  double scale = 0.0;  // max |x|
-};
-
-TwoPass Reference(const std::vector<double>& values) {
-  TwoPass r;
-  r.count = static_cast<int64_t>(values.size());
-  if (values.empty()) return r;
-  const auto n = static_cast<long double>(values.size());
-  long double sum = 0.0L;
-  for (double v : values) sum += v;
-  long double mean = sum / n;
-  long double correction = 0.0L;
-  for (double v : values) correction += static_cast<long double>(v) - mean;
-  mean += correction / n;
-  long double squares = 0.0L;
-  for (double v : values) squares += (v - mean) * (v - mean);
-  r.mean = static_cast<double>(mean);
-  r.sd = values.size() < 2 ? 0.0 : static_cast<double>(std::sqrt(squares / (n - 1.0L)));
-  r.min = *std::min_element(values.begin(), values.end());
-  r.max = *std::max_element(values.begin(), values.end());
-  for (double v : values) {
-    r.nonzero += v != 0.0 ? 1 : 0;
-    r.scale = std::max(r.scale, std::abs(v));
-  }
-  return r;
-}
+using test::TwoPass;
+using test::TwoPassReference;
 
 void ExpectMatches(const RunningStats& s, const TwoPass& r, const std::string& what) {
   constexpr double kRelative = 1e-12;
@@ -180,12 +149,12 @@ void ExpectAggregateMatches(const std::vector<RunSummary>& runs) {
     const std::string what = m.name + " robot " + std::to_string(m.robot);
     const bool counts = std::find(kCounts.begin(), kCounts.end(), m.name) != kCounts.end();
     EXPECT_EQ(m.counts, counts) << what;
-    ExpectMatches(m.stats, Reference(Column(runs, m.name, m.robot)), what);
+    ExpectMatches(m.stats, TwoPassReference(Column(runs, m.name, m.robot)), what);
     ASSERT_EQ(aggregate.Find(m.name, m.robot), &m) << what;
   }
   std::vector<double> compute;
   for (const RunSummary& s : runs) compute.push_back(s.compute_seconds);
-  ExpectMatches(aggregate.compute_seconds(), Reference(compute), "compute_seconds");
+  ExpectMatches(aggregate.compute_seconds(), TwoPassReference(compute), "compute_seconds");
   EXPECT_EQ(aggregate.Find("no_such_metric"), nullptr);
   EXPECT_EQ(aggregate.Find("collisions", kRobots), nullptr);
 }

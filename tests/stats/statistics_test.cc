@@ -13,49 +13,13 @@
 #include <vector>
 
 #include "engine/rng.h"
+#include "tests/stats/two_pass.h"
 
 namespace mrcov::engine {
 namespace {
 
-// The plainest computation: the mean, then the squared deviations from it, both accumulated in
-// long double; the mean gets one correction pass so that its rounding cannot leak into the
-// variance (sum (x - m)^2 grows by n (mean - m)^2 when m is off).
-struct TwoPass {
-  int64_t count = 0;
-  double mean = 0.0;
-  double sd = 0.0;
-  double min = 0.0;
-  double max = 0.0;
-  int64_t nonzero = 0;
-  double scale = 0.0;  // max |x|: the natural scale of the mean's rounding error
-};
-
-TwoPass Reference(const std::vector<double>& values) {
-  TwoPass r;
-  r.count = static_cast<int64_t>(values.size());
-  if (values.empty()) return r;
-  const auto n = static_cast<long double>(values.size());
-  long double sum = 0.0L;
-  for (double v : values) sum += v;
-  long double mean = sum / n;
-  long double correction = 0.0L;
-  for (double v : values) correction += static_cast<long double>(v) - mean;
-  mean += correction / n;
-  long double squares = 0.0L;
-  for (double v : values) {
-    const long double d = static_cast<long double>(v) - mean;
-    squares += d * d;
-  }
-  r.mean = static_cast<double>(mean);
-  r.sd = values.size() < 2 ? 0.0 : static_cast<double>(std::sqrt(squares / (n - 1.0L)));
-  r.min = *std::min_element(values.begin(), values.end());
-  r.max = *std::max_element(values.begin(), values.end());
-  for (double v : values) {
-    r.nonzero += v != 0.0 ? 1 : 0;
-    r.scale = std::max(r.scale, std::abs(v));
-  }
-  return r;
-}
+using test::TwoPass;
+using test::TwoPassReference;
 
 RunningStats Stream(const std::vector<double>& values) {
   RunningStats s;
@@ -112,7 +76,7 @@ TEST(RunningStatsTest, ConstantValuesHaveZeroSpread) {
 
 TEST(RunningStatsTest, MatchesTwoPassOnNoise) {
   const std::vector<double> values = NormalValues(1, 1000, 3.0, 2.0);
-  ExpectMatches(Stream(values), Reference(values));
+  ExpectMatches(Stream(values), TwoPassReference(values));
 }
 
 TEST(RunningStatsTest, MatchesTwoPassOnCountsWithZeros) {
@@ -123,7 +87,7 @@ TEST(RunningStatsTest, MatchesTwoPassOnCountsWithZeros) {
     const double u = rng.Uniform();
     v = u < 0.7 ? 0.0 : std::floor(40.0 * (u - 0.7));
   }
-  const TwoPass r = Reference(values);
+  const TwoPass r = TwoPassReference(values);
   ASSERT_GT(r.nonzero, 0);
   ASSERT_LT(r.nonzero, r.count);
   ExpectMatches(Stream(values), r);
@@ -132,7 +96,7 @@ TEST(RunningStatsTest, MatchesTwoPassOnCountsWithZeros) {
 TEST(RunningStatsTest, MatchesTwoPassWithLargeOffset) {
   // 1e9 + N(0, 1): the textbook case where the one-pass sum of squares cancels catastrophically.
   const std::vector<double> values = NormalValues(3, 1000, 1e9, 1.0);
-  const TwoPass r = Reference(values);
+  const TwoPass r = TwoPassReference(values);
 
   // The data really is hard: sum x^2 - n mean^2 in double loses everything.
   double sum = 0.0, sum_squares = 0.0;
@@ -149,7 +113,7 @@ TEST(RunningStatsTest, MatchesTwoPassWithLargeOffset) {
 
 TEST(RunningStatsTest, MatchesTwoPassWithLargeNegativeOffsetAndTinyNoise) {
   const std::vector<double> values = NormalValues(4, 2000, -1e6, 1e-3);
-  ExpectMatches(Stream(values), Reference(values));
+  ExpectMatches(Stream(values), TwoPassReference(values));
 }
 
 // Two-sided 95% quantiles: mpmath, bisection of 1 - I_{v/(v+t^2)}(v/2, 1/2)/2 = 0.975.
