@@ -24,50 +24,63 @@ namespace {
 // for under 1% of the sweep.
 constexpr int kSeedsPerIteration = 200;
 
-void Sweep(benchmark::State& state) {
-  engine::Study study = io::LoadStudy(MRCOV_SOURCE_DIR "/studies/existing_vs_modified.json");
-  study.seed_count = kSeedsPerIteration;
-  const std::vector<engine::Model> models = engine::CompileStudy(study);
-  engine::SweepOptions options;
-  options.threads = static_cast<int>(state.range(0));
+// The reference study at kSeedsPerIteration seeds, compiled.
+struct ReferenceSweep {
+  engine::Study study;
+  std::vector<engine::Model> models;
+};
+
+ReferenceSweep LoadReferenceSweep() {
+  ReferenceSweep r{io::LoadStudy(MRCOV_SOURCE_DIR "/studies/existing_vs_modified.json"), {}};
+  r.study.seed_count = kSeedsPerIteration;
+  r.models = engine::CompileStudy(r.study);
+  return r;
+}
+
+struct SweepTiming {
   size_t runs = 0;
-  double run_seconds = 0.0;   // the runs' own compute time, summed
-  double wall_seconds = 0.0;  // the sweeps' wall time
+  double wall_seconds = 0.0;
+  double run_seconds = 0.0;  // the runs' own compute time, summed
+};
+
+// One sweep on `threads` threads, every result folded into its cell's aggregate in job order.
+SweepTiming TimedSweep(const ReferenceSweep& r, int threads) {
+  engine::SweepOptions options;
+  options.threads = threads;
+  std::vector<engine::Aggregate> cells = engine::EmptyCells(r.study);
+  SweepTiming timing;
+  options.on_result = [&](const engine::JobResult& result) {
+    cells[result.index.point * r.study.algorithms.size() + result.index.algorithm].Add(
+        result.summary);
+    timing.run_seconds += result.summary.compute_seconds;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  timing.runs = engine::RunSweep(r.study, r.models, options).finished;
+  benchmark::DoNotOptimize(cells.data());
+  timing.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return timing;
+}
+
+void Sweep(benchmark::State& state) {
+  const ReferenceSweep r = LoadReferenceSweep();
+  const int threads = static_cast<int>(state.range(0));
+  SweepTiming total;
   for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
-    options.on_result = [&](const engine::JobResult& r) {
-      cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
-      run_seconds += r.summary.compute_seconds;
-    };
-    const engine::SweepOutcome outcome = engine::RunSweep(study, models, options);
-    runs = outcome.finished;
-    benchmark::DoNotOptimize(cells.data());
-    wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const SweepTiming timing = TimedSweep(r, threads);
+    total.runs = timing.runs;
+    total.wall_seconds += timing.wall_seconds;
+    total.run_seconds += timing.run_seconds;
   }
-  Rate(state, "runs/s", static_cast<double>(runs));
+  Rate(state, "runs/s", static_cast<double>(total.runs));
   // Separates the runner's losses from the machine's: the fraction of the threads' wall time
   // spent inside runs (1: no idle thread, no overhead), and the mean compute time of a run,
   // which grows when two busy cores slow each other down.
   state.counters["busy"] =
-      run_seconds / (wall_seconds * engine::EffectiveThreadCount(options.threads));
+      total.run_seconds / (total.wall_seconds * engine::EffectiveThreadCount(threads));
   state.counters["ms_per_run"] =
-      1e3 * run_seconds / (static_cast<double>(runs) * static_cast<double>(state.iterations()));
-}
-
-// Wall seconds of one sweep on `threads` threads.
-double TimedSweep(const engine::Study& study, const std::vector<engine::Model>& models,
-                  int threads) {
-  engine::SweepOptions options;
-  options.threads = threads;
-  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
-  options.on_result = [&](const engine::JobResult& r) {
-    cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
-  };
-  const auto start = std::chrono::steady_clock::now();
-  engine::RunSweep(study, models, options);
-  benchmark::DoNotOptimize(cells.data());
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      1e3 * total.run_seconds /
+      (static_cast<double>(total.runs) * static_cast<double>(state.iterations()));
 }
 
 // The parallel speed-up measured in pairs: each iteration times the sweep on 1 thread, then at
@@ -75,13 +88,11 @@ double TimedSweep(const engine::Study& study, const std::vector<engine::Model>& 
 // see the same machine; rates measured minutes apart on this virtual machine differ by up to
 // 20% whatever the thread count.
 void SweepSpeedUp(benchmark::State& state) {
-  engine::Study study = io::LoadStudy(MRCOV_SOURCE_DIR "/studies/existing_vs_modified.json");
-  study.seed_count = kSeedsPerIteration;
-  const std::vector<engine::Model> models = engine::CompileStudy(study);
+  const ReferenceSweep r = LoadReferenceSweep();
   std::vector<double> ratios;
   for (auto _ : state) {
-    const double one = TimedSweep(study, models, 1);
-    ratios.push_back(one / TimedSweep(study, models, 2));
+    const double one = TimedSweep(r, 1).wall_seconds;
+    ratios.push_back(one / TimedSweep(r, 2).wall_seconds);
   }
   std::sort(ratios.begin(), ratios.end());
   state.counters["speedup"] = ratios[ratios.size() / 2];

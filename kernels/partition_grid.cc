@@ -200,10 +200,14 @@ void AssignNearestGrid(const GridRows& rows, const Eigen::Ref<const Eigen::Array
   }
 }
 
-bool GridRouteWins(const GridRows& rows, Eigen::Index n_robots) {
+double MeanRowLength(const GridRows& rows) {
   const double n_rows = static_cast<double>(rows.begin.size() - 1);
-  const double row_length = static_cast<double>(rows.begin[rows.begin.size() - 1]) / n_rows;
-  return row_length >= kGridRowLengthFactor * std::pow(static_cast<double>(n_robots), 0.25);
+  return static_cast<double>(rows.begin[rows.begin.size() - 1]) / n_rows;
+}
+
+bool GridRouteWins(const GridRows& rows, Eigen::Index n_robots) {
+  return MeanRowLength(rows) >=
+         kGridRowLengthFactor * std::pow(static_cast<double>(n_robots), 0.25);
 }
 
 }  // namespace mrcov::kernels

@@ -59,4 +59,7 @@ void AssignNearestGrid(const GridRows& rows, const Eigen::Ref<const Eigen::Array
 inline constexpr double kGridRowLengthFactor = 70.0;
 bool GridRouteWins(const GridRows& rows, Eigen::Index n_robots);
 
+// Samples per row, on average.
+double MeanRowLength(const GridRows& rows);
+
 }  // namespace mrcov::kernels

@@ -3,12 +3,9 @@
 namespace mrcov::kernels {
 
 Route FastestRoute(const GridRows* rows, Eigen::Index n_samples, Eigen::Index n_robots) {
-  if (rows && GridRouteWins(*rows, n_robots)) {
-    const double row_length = static_cast<double>(n_samples) /
-                              static_cast<double>(std::max<Eigen::Index>(rows->y.size(), 1));
-    if (row_length >= kWalkRowSamplesPerRobot * static_cast<double>(n_robots)) {
-      return Route::kGridRows;
-    }
+  if (rows && GridRouteWins(*rows, n_robots) &&
+      MeanRowLength(*rows) >= kWalkRowSamplesPerRobot * static_cast<double>(n_robots)) {
+    return Route::kGridRows;
   }
   return IndexedRouteWins(n_samples, n_robots) ? Route::kIndexed : Route::kBruteForce;
 }
