@@ -39,11 +39,10 @@ struct ScalarLanes {
   static V Mul(V a, V b) { return a * b; }
   static V Min(V a, V b) { return a < b ? a : b; }  // a when a < b, else b: the strict update
   static M Less(V a, V b) { return a < b; }
+  static M Greater(V a, V b) { return a > b; }
   static M Equal(V a, V b) { return a == b; }
+  static M EqualWhere(M m, V a, V b) { return m && a == b; }
   static V Select(M m, V if_true, V if_false) { return m ? if_true : if_false; }
-  static M AndNot(M a, M b) { return !a && b; }
-  static M Or(M a, M b) { return a || b; }
-  static M None() { return false; }
   static V AddMasked(V acc, M m, V v) { return m ? acc + v : acc; }
   static V AddProductMasked(V acc, M m, V a, V b) { return m ? acc + a * b : acc; }
   static V AddProduct(V acc, V a, V b) { return acc + a * b; }
@@ -65,13 +64,13 @@ struct Avx512Double {
   static V Mul(V a, V b) { return _mm512_mul_pd(a, b); }
   static V Min(V a, V b) { return _mm512_min_pd(a, b); }
   static M Less(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+  static M Greater(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
   static M Equal(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_EQ_OQ); }
+  // The compare under a mask: one instruction, no separate mask operation.
+  static M EqualWhere(M m, V a, V b) { return _mm512_mask_cmp_pd_mask(m, a, b, _CMP_EQ_OQ); }
   static V Select(M m, V if_true, V if_false) { return _mm512_mask_blend_pd(m, if_false, if_true); }
-  static M AndNot(M a, M b) { return static_cast<M>(~a & b); }
-  static M Or(M a, M b) { return static_cast<M>(a | b); }
-  static M None() { return 0; }
-  // acc + v (as 1 * v + acc, the same bits) or acc + a * b with one rounding, where m is set.
-  static V AddMasked(V acc, M m, V v) { return _mm512_mask3_fmadd_pd(v, Set1(1), acc, m); }
+  // acc + v where m is set, or acc + a * b there with one rounding.
+  static V AddMasked(V acc, M m, V v) { return _mm512_mask_add_pd(acc, m, acc, v); }
   static V AddProductMasked(V acc, M m, V a, V b) { return _mm512_mask3_fmadd_pd(a, b, acc, m); }
   static V AddProduct(V acc, V a, V b) { return _mm512_fmadd_pd(a, b, acc); }
   static double SumToDouble(V v) { return _mm512_reduce_add_pd(v); }
@@ -93,13 +92,13 @@ struct Avx512Float {
   static V Mul(V a, V b) { return _mm512_mul_ps(a, b); }
   static V Min(V a, V b) { return _mm512_min_ps(a, b); }
   static M Less(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+  static M Greater(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
   static M Equal(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
+  // The compare under a mask: one instruction, no separate mask operation.
+  static M EqualWhere(M m, V a, V b) { return _mm512_mask_cmp_ps_mask(m, a, b, _CMP_EQ_OQ); }
   static V Select(M m, V if_true, V if_false) { return _mm512_mask_blend_ps(m, if_false, if_true); }
-  static M AndNot(M a, M b) { return static_cast<M>(~a & b); }
-  static M Or(M a, M b) { return static_cast<M>(a | b); }
-  static M None() { return 0; }
-  // acc + v (as 1 * v + acc, the same bits) or acc + a * b with one rounding, where m is set.
-  static V AddMasked(V acc, M m, V v) { return _mm512_mask3_fmadd_ps(v, Set1(1), acc, m); }
+  // acc + v where m is set, or acc + a * b there with one rounding.
+  static V AddMasked(V acc, M m, V v) { return _mm512_mask_add_ps(acc, m, acc, v); }
   static V AddProductMasked(V acc, M m, V a, V b) { return _mm512_mask3_fmadd_ps(a, b, acc, m); }
   static V AddProduct(V acc, V a, V b) { return _mm512_fmadd_ps(a, b, acc); }
   static double SumToDouble(V v) {
@@ -127,11 +126,10 @@ struct Avx2Double {
   static V Mul(V a, V b) { return _mm256_mul_pd(a, b); }
   static V Min(V a, V b) { return _mm256_min_pd(a, b); }
   static M Less(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+  static M Greater(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
   static M Equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
+  static M EqualWhere(M m, V a, V b) { return _mm256_and_pd(m, Equal(a, b)); }
   static V Select(M m, V if_true, V if_false) { return _mm256_blendv_pd(if_false, if_true, m); }
-  static M AndNot(M a, M b) { return _mm256_andnot_pd(a, b); }
-  static M Or(M a, M b) { return _mm256_or_pd(a, b); }
-  static M None() { return _mm256_setzero_pd(); }
   static V AddMasked(V acc, M m, V v) { return _mm256_add_pd(acc, _mm256_and_pd(m, v)); }
   static V AddProductMasked(V acc, M m, V a, V b) { return AddMasked(acc, m, Mul(a, b)); }
   static V AddProduct(V acc, V a, V b) { return Add(acc, Mul(a, b)); }
@@ -157,11 +155,10 @@ struct Avx2Float {
   static V Mul(V a, V b) { return _mm256_mul_ps(a, b); }
   static V Min(V a, V b) { return _mm256_min_ps(a, b); }
   static M Less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+  static M Greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
   static M Equal(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
+  static M EqualWhere(M m, V a, V b) { return _mm256_and_ps(m, Equal(a, b)); }
   static V Select(M m, V if_true, V if_false) { return _mm256_blendv_ps(if_false, if_true, m); }
-  static M AndNot(M a, M b) { return _mm256_andnot_ps(a, b); }
-  static M Or(M a, M b) { return _mm256_or_ps(a, b); }
-  static M None() { return _mm256_setzero_ps(); }
   static V AddMasked(V acc, M m, V v) { return _mm256_add_ps(acc, _mm256_and_ps(m, v)); }
   static V AddProductMasked(V acc, M m, V a, V b) { return AddMasked(acc, m, Mul(a, b)); }
   static V AddProduct(V acc, V a, V b) { return Add(acc, Mul(a, b)); }
@@ -250,13 +247,14 @@ inline void NearestGroup(const Problem<typename L::T>& p, Index s, typename L::V
 
 // Fused kernel for N <= kRegisterRobots robots, samples [begin, end) with (end - begin) a
 // multiple of the lane width. The robots are unrolled and every cell's three sums live in
-// registers. Per vector of samples: the N squared distances stay in registers and their
-// minimum is taken; robot j owns the lanes where its distance equals the minimum and no lower
-// robot's does. That is the strict running minimum of the scalar loop (the first robot reaching
-// the minimum, ties to the lowest index) with one compare per robot instead of a compare, a
-// minimum, a select and a final compare of the owner label. Then three masked adds per robot
-// (as fused multiply-adds: 1 * w + sum, the same bits as the add, and w * x + sum, one rounding
-// instead of two).
+// registers. Per vector of samples, the N squared distances stay in registers with their
+// prefix minima pre[j] = min(d2[0..j]); best = pre[N - 1]. Robot j owns the lanes where no
+// lower robot reaches the minimum (pre[j - 1] > best) and its own distance does (d2[j] ==
+// best): the first robot reaching the minimum, ties to the lowest index, as the strict running
+// minimum of the scalar loop. The last robot needs no equality test, and the others one
+// compare under the mask of the first: two compares per robot and no mask arithmetic, which
+// on this hardware costs as much as the compares themselves. Then three masked adds per robot
+// (w, and w * x, w * y as fused multiply-adds: one rounding instead of two).
 template <class L, int N>
 void FusedFewRobots(const Problem<typename L::T>& p, Index begin, Index end, Sums& out) {
   using V = typename L::V;
@@ -285,14 +283,19 @@ void FusedFewRobots(const Problem<typename L::T>& p, Index begin, Index end, Sum
         const V dy = L::Sub(y, ry[j]);
         d2[j] = L::Add(L::Mul(dx, dx), L::Mul(dy, dy));
       }
-      V best = d2[0];
-      for (int j = 1; j < N; ++j) best = L::Min(d2[j], best);
+      V pre[N];
+      pre[0] = d2[0];
+      for (int j = 1; j < N; ++j) pre[j] = L::Min(d2[j], pre[j - 1]);
+      const V best = pre[N - 1];
       objective = L::AddProduct(objective, w, best);
-      M claimed = L::None();
       for (int j = 0; j < N; ++j) {
-        const M at_minimum = L::Equal(d2[j], best);
-        const M mine = L::AndNot(claimed, at_minimum);
-        if (j + 1 < N) claimed = L::Or(claimed, at_minimum);
+        M mine;
+        if (j == 0) {
+          mine = L::Equal(d2[0], best);
+        } else {
+          const M unclaimed = L::Greater(pre[j - 1], best);
+          mine = j + 1 < N ? L::EqualWhere(unclaimed, d2[j], best) : unclaimed;
+        }
         mass[j] = L::AddMasked(mass[j], mine, w);
         moment_x[j] = L::AddProductMasked(moment_x[j], mine, w, x);
         moment_y[j] = L::AddProductMasked(moment_y[j], mine, w, y);
