@@ -38,7 +38,9 @@ uint64_t RunSeedOf(const Study& study, const JobIndex& index) {
 SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
                       const SweepOptions& options) {
   SweepOutcome outcome;
-  outcome.total = JobCount(study);
+  const size_t first = std::min(options.jobs.begin, JobCount(study));
+  const size_t last = std::max(first, std::min(options.jobs.end, JobCount(study)));
+  outcome.total = last - first;
   const size_t chunk = std::max<size_t>(options.chunk, 1);
   std::vector<std::optional<JobResult>> slots(std::min(chunk, outcome.total));
   std::atomic<size_t> done{0};
@@ -46,8 +48,8 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
   using Clock = std::chrono::steady_clock;
   Clock::time_point last_progress = Clock::now();
 
-  for (size_t begin = 0; begin < outcome.total; begin += chunk) {
-    const size_t end = std::min(begin + chunk, outcome.total);
+  for (size_t begin = first; begin < last; begin += chunk) {
+    const size_t end = std::min(begin + chunk, last);
     for (auto& slot : slots) slot.reset();
     ParallelFor(begin, end, options.threads, options.stop, [&](size_t job) {
       JobResult result;
@@ -81,11 +83,11 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
       }
     }
     if (options.stop && options.stop->load()) {
-      if (end < outcome.total) {
+      if (end < last) {
         if (!outcome.missing.empty() && outcome.missing.back().end == end) {
-          outcome.missing.back().end = outcome.total;
+          outcome.missing.back().end = last;
         } else {
-          outcome.missing.push_back({end, outcome.total});
+          outcome.missing.push_back({end, last});
         }
       }
       break;

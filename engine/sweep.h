@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "engine/aggregate.h"
@@ -29,6 +30,8 @@ struct JobRange {
 };
 
 struct SweepOptions {
+  // The jobs to run (clipped to the study's): all of them, or one shard's.
+  JobRange jobs = {0, std::numeric_limits<size_t>::max()};
   int threads = 0;                          // 0: all cores
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop starting runs
   size_t chunk = 1024;                      // jobs in flight between two in-order deliveries
@@ -39,7 +42,7 @@ struct SweepOptions {
 };
 
 struct SweepOutcome {
-  size_t total = 0;
+  size_t total = 0;  // jobs asked for
   size_t finished = 0;
   std::vector<JobRange> missing;  // empty when the sweep completed
 };

@@ -1,10 +1,13 @@
-// `mrcov sweep` and `mrcov validate`: a study's runs in parallel, aggregated into summaries.
+// `mrcov sweep`, `mrcov merge` and `mrcov validate`: a study's runs in parallel (or one shard
+// of them), aggregated into summaries.
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "engine/batch.h"
 #include "engine/cli/arguments.h"
@@ -15,6 +18,7 @@
 #include "engine/cli/study_page.h"
 #include "engine/io/input_error.h"
 #include "engine/io/provenance.h"
+#include "engine/io/shards.h"
 #include "engine/io/study_json.h"
 #include "engine/io/sweep_output.h"
 #include "engine/sweep.h"
@@ -34,21 +38,54 @@ std::string Describe(const engine::Study& study, const engine::JobRange& range) 
          name(last);
 }
 
-// Runs one study; returns false when it was interrupted.
-bool SweepOne(const engine::Study& study, const StudyArguments& a, const std::atomic<bool>* stop) {
+// Prints the runs an interrupted sweep left out.
+void ReportMissing(const engine::Study& study, const engine::SweepOutcome& outcome,
+                   const std::string& folder) {
+  std::fprintf(stderr,
+               "\n%s: interrupted: %zu of %zu runs finished and are in %s/runs.csv; no "
+               "summary written. Missing:\n",
+               study.name.c_str(), outcome.finished, outcome.total, folder.c_str());
+  for (const engine::JobRange& range : outcome.missing) {
+    std::fprintf(stderr, "  %s\n", Describe(study, range).c_str());
+  }
+}
+
+// The end of a complete sweep, sharded or not: the summaries, their tables on stdout, and the
+// study page.
+void WriteResults(const std::string& folder, const engine::Study& study,
+                  const std::vector<engine::Aggregate>& cells, const io::RunInfo& info,
+                  const std::vector<engine::Model>& models) {
+  const io::SweepReport report{study, cells, info};
+  io::WriteSummaries(folder, report);
+  std::cout << io::SummaryMarkdown(report) << "\n";
+  const std::string page = WriteStudyPage(folder, study, models);
+  std::fprintf(stderr, "%s: page %s\n", study.name.c_str(), page.c_str());
+}
+
+struct Schedule {
+  int threads = 0;
+  const std::atomic<bool>* stop = nullptr;
+  std::optional<io::Shard> shard;
+};
+
+// Runs one study, or one shard of it; returns false when it was interrupted.
+bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedule& schedule) {
   const std::vector<engine::Model> models = engine::CompileStudy(study);
-  const std::string folder = a.out + "/" + study.name;
-  io::RemoveSummaries(folder);
+  const std::string study_folder = a.out + "/" + study.name;
+  const std::string folder =
+      schedule.shard ? io::ShardFolder(study_folder, *schedule.shard) : study_folder;
+  if (schedule.shard) {
+    io::RemoveShardManifest(folder);
+  } else {
+    io::RemoveSummaries(folder);
+  }
   io::RunsWriter writer(folder, study);
   std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
   Progress progress(study.name);
   engine::SweepOptions options;
-  options.threads = engine::EffectiveThreadCount(a.threads);
-  if (a.threads > options.threads) {
-    std::fprintf(stderr, "%s: --threads %d: this machine runs at most %d\n", study.name.c_str(),
-                 a.threads, options.threads);
-  }
-  options.stop = stop;
+  if (schedule.shard) options.jobs = io::ShardJobs(engine::JobCount(study), *schedule.shard);
+  options.threads = schedule.threads;
+  options.stop = schedule.stop;
   options.on_result = [&](const engine::JobResult& r) {
     writer.Write(r);
     cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
@@ -57,40 +94,83 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const std::at
   const engine::SweepOutcome outcome = engine::RunSweep(study, models, options);
   writer.Finish();
   const double wall = progress.Elapsed();
-
   if (!outcome.missing.empty()) {
-    std::fprintf(stderr,
-                 "\n%s: interrupted: %zu of %zu runs finished and are in %s/runs.csv; no "
-                 "summary written. Missing:\n",
-                 study.name.c_str(), outcome.finished, outcome.total, folder.c_str());
-    for (const engine::JobRange& range : outcome.missing) {
-      std::fprintf(stderr, "  %s\n", Describe(study, range).c_str());
-    }
+    ReportMissing(study, outcome, folder);
     return false;
   }
-  const io::SweepReport report{
-      study, cells, {options.threads, wall, outcome.finished, io::PeakResidentBytes()}};
-  io::WriteSummaries(folder, report);
-  std::cout << io::SummaryMarkdown(report) << "\n";
   std::fprintf(stderr, "%s: %zu runs in %.1f s (%.0f runs/s, %d threads); results in %s/\n",
                study.name.c_str(), outcome.finished, wall, outcome.finished / wall, options.threads,
                folder.c_str());
-  // The study page: representative runs, figures and index.html, after the summaries.
-  const std::string page = WriteStudyPage(folder, study, models);
-  std::fprintf(stderr, "%s: page %s\n", study.name.c_str(), page.c_str());
+  if (schedule.shard) {
+    io::WriteShardManifest(folder,
+                           {*schedule.shard, options.jobs, engine::JobCount(study), study.name,
+                            io::StudyFingerprint(study), writer.RunsSha256(), writer.TimingSha256(),
+                            options.threads, wall, io::PeakResidentBytes()});
+    std::fprintf(stderr,
+                 "%s: shard %zu of %zu done; once all are, `mrcov merge` with the same "
+                 "study arguments and --out writes the summaries\n",
+                 study.name.c_str(), schedule.shard->index, schedule.shard->count);
+    return true;
+  }
+  WriteResults(study_folder, study, cells,
+               {options.threads, wall, outcome.finished, io::PeakResidentBytes()}, models);
   return true;
+}
+
+// Merges the finished shards of one study into what the unsharded sweep writes.
+void MergeOne(const engine::Study& study, const StudyArguments& a) {
+  const std::string folder = a.out + "/" + study.name;
+  const std::vector<io::ShardManifest> shards = io::FindShards(folder, study);
+  // Every row is read and checked before anything is written.
+  io::ReadShardRuns(folder, study, shards, [](const engine::JobResult&) {});
+  io::RemoveSummaries(folder);
+  io::RunsWriter writer(folder, study);
+  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
+  io::ReadShardRuns(folder, study, shards, [&](const engine::JobResult& r) {
+    writer.Write(r);
+    cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
+  });
+  writer.Finish();
+  io::RunInfo info;
+  info.runs = engine::JobCount(study);
+  info.shards = shards.size();
+  info.peak_resident_bytes = io::PeakResidentBytes();
+  for (const io::ShardManifest& m : shards) {
+    info.threads = std::max(info.threads, m.threads);
+    info.wall_seconds += m.wall_seconds;
+    info.peak_resident_bytes = std::max(info.peak_resident_bytes, m.peak_resident_bytes);
+  }
+  std::fprintf(stderr, "%s: %zu runs merged from %zu shards into %s/\n", study.name.c_str(),
+               info.runs, shards.size(), folder.c_str());
+  WriteResults(folder, study, cells, info, engine::CompileStudy(study));
 }
 
 }  // namespace
 
 int SweepCommand(const std::vector<std::string>& args) {
-  const StudyArguments a = ParseStudyArguments(args, "sweep");
+  const StudyArguments a = ParseStudyArguments(args, "sweep", {"--shard"});
+  Schedule schedule;
+  if (a.extra.count("--shard")) schedule.shard = io::ParseShard(a.extra.at("--shard"));
   // Every study is read and checked before the first run starts.
   const std::vector<engine::Study> studies = LoadStudies(a);
-  const std::atomic<bool>* stop = StopOnInterrupt();
-  for (const engine::Study& study : studies) {
-    if (!SweepOne(study, a, stop)) return 130;
+  schedule.threads = engine::EffectiveThreadCount(a.threads);
+  if (a.threads > schedule.threads) {
+    std::fprintf(stderr, "--threads %d: this machine runs at most %d\n", a.threads,
+                 schedule.threads);
   }
+  schedule.stop = StopOnInterrupt();
+  for (const engine::Study& study : studies) {
+    if (!SweepOne(study, a, schedule)) return 130;
+  }
+  return 0;
+}
+
+int MergeCommand(const std::vector<std::string>& args) {
+  const StudyArguments a = ParseStudyArguments(args, "merge");
+  const std::vector<engine::Study> studies = LoadStudies(a);
+  // Every study's shards are found and checked before the first is merged.
+  for (const engine::Study& study : studies) io::FindShards(a.out + "/" + study.name, study);
+  for (const engine::Study& study : studies) MergeOne(study, a);
   return 0;
 }
 

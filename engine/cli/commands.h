@@ -16,6 +16,7 @@ namespace mrcov::cli {
 int RunCommand(const std::vector<std::string>& args);
 int ScenarioCommand(const std::vector<std::string>& args);
 int SweepCommand(const std::vector<std::string>& args);
+int MergeCommand(const std::vector<std::string>& args);
 int ValidateCommand(const std::vector<std::string>& args);
 int CheckCommand(const std::vector<std::string>& args);
 int ReportCommand(const std::vector<std::string>& args);

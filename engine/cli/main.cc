@@ -20,9 +20,14 @@ constexpr const char* kUsage =
     "      one run of a scenario (the reference scenario without a file)\n"
     "  scenario --print-default\n"
     "      write the reference scenario as JSON, a complete file to start from\n"
-    "  sweep STUDY.json [--seeds N] [--threads T] [--out DIR] [PATH=VALUE | PATH=V1,V2 ...]\n"
+    "  sweep STUDY.json [--seeds N] [--threads T] [--out DIR] [--shard I/K]\n"
+    "      [PATH=VALUE | PATH=V1,V2 ...]\n"
     "      run a study (or a suite of studies) in parallel; results in DIR/<study>/\n"
-    "      (DIR: results). PATH=VALUE overrides a base-scenario field, PATH=V1,V2 adds an axis\n"
+    "      (DIR: results). PATH=VALUE overrides a base-scenario field, PATH=V1,V2 adds an axis.\n"
+    "      --shard I/K runs only the I-th of K parts, into DIR/<study>/shard-I-of-K/\n"
+    "  merge STUDY.json [--seeds N] [--out DIR] [PATH=VALUE ...]\n"
+    "      merge the K finished shards of a sweep (same study arguments) into what the\n"
+    "      unsharded sweep writes, byte for byte\n"
     "  validate STUDY.json [--seeds N] [PATH=VALUE ...]\n"
     "      check a study file and print its job count without running anything\n"
     "  check STUDY.json --reference SUMMARY.json [--seeds N] [--alpha A] [PATH=VALUE ...]\n"
@@ -55,6 +60,7 @@ int main(int argc, char** argv) {
     if (command == "run") return mrcov::cli::RunCommand(args);
     if (command == "scenario") return mrcov::cli::ScenarioCommand(args);
     if (command == "sweep") return mrcov::cli::SweepCommand(args);
+    if (command == "merge") return mrcov::cli::MergeCommand(args);
     if (command == "validate") return mrcov::cli::ValidateCommand(args);
     if (command == "check") return mrcov::cli::CheckCommand(args);
     if (command == "report") return mrcov::cli::ReportCommand(args);

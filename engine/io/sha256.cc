@@ -1,5 +1,6 @@
 #include "engine/io/sha256.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -55,16 +56,36 @@ void Compress(std::array<uint32_t, 8>& h, const unsigned char* block) {
 
 }  // namespace
 
-std::string Sha256Hex(const std::string& bytes) {
-  std::array<uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                               0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  std::string padded = bytes;
-  padded += static_cast<char>(0x80);
-  while (padded.size() % 64 != 56) padded += '\0';
-  const uint64_t bits = static_cast<uint64_t>(bytes.size()) * 8;
-  for (int i = 7; i >= 0; --i) padded += static_cast<char>((bits >> (8 * i)) & 0xff);
-  for (size_t at = 0; at < padded.size(); at += 64) {
-    Compress(h, reinterpret_cast<const unsigned char*>(padded.data() + at));
+Sha256::Sha256()
+    : state_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+             0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
+
+void Sha256::Add(const std::string& bytes) {
+  length_ += bytes.size();
+  size_t at = 0;
+  if (!pending_.empty()) {
+    const size_t take = std::min(bytes.size(), 64 - pending_.size());
+    pending_.append(bytes, 0, take);
+    at = take;
+    if (pending_.size() < 64) return;
+    Compress(state_, reinterpret_cast<const unsigned char*>(pending_.data()));
+    pending_.clear();
+  }
+  for (; at + 64 <= bytes.size(); at += 64) {
+    Compress(state_, reinterpret_cast<const unsigned char*>(bytes.data() + at));
+  }
+  pending_.append(bytes, at, std::string::npos);
+}
+
+std::string Sha256::Hex() const {
+  std::array<uint32_t, 8> h = state_;
+  std::string tail = pending_;
+  tail += static_cast<char>(0x80);
+  while (tail.size() % 64 != 56) tail += '\0';
+  const uint64_t bits = length_ * 8;
+  for (int i = 7; i >= 0; --i) tail += static_cast<char>((bits >> (8 * i)) & 0xff);
+  for (size_t at = 0; at < tail.size(); at += 64) {
+    Compress(h, reinterpret_cast<const unsigned char*>(tail.data() + at));
   }
   static const char* kHex = "0123456789abcdef";
   std::string out;
@@ -72,6 +93,12 @@ std::string Sha256Hex(const std::string& bytes) {
     for (int i = 7; i >= 0; --i) out += kHex[(word >> (4 * i)) & 0xf];
   }
   return out;
+}
+
+std::string Sha256Hex(const std::string& bytes) {
+  Sha256 hash;
+  hash.Add(bytes);
+  return hash.Hex();
 }
 
 }  // namespace mrcov::io

@@ -6,19 +6,13 @@
 
 #include "engine/io/files.h"
 #include "engine/io/provenance.h"
+#include "engine/io/runs_csv.h"
 #include "engine/io/scenario_json.h"
 
 namespace mrcov::io {
 namespace {
 
 constexpr double kConfidence = 0.95;
-
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
 
 // The last component of a path: "obstacles[0].aggressiveness" -> "aggressiveness".
 std::string ShortName(const std::string& path) {
@@ -58,62 +52,23 @@ std::string PointLabel(const engine::Study& study, size_t point) {
 }
 
 RunsWriter::RunsWriter(const std::string& folder, const engine::Study& study)
-    : folder_(folder), study_(study) {
-  for (const engine::StudyPoint& p : study.points) {
-    max_robots_ = std::max(max_robots_, p.scenario.robots.starts.size());
-  }
+    : folder_(folder), csv_(study) {
   std::filesystem::create_directories(folder);
   runs_.open(folder + "/runs.csv.partial", std::ios::trunc);
   timing_.open(folder + "/timing.csv.partial", std::ios::trunc);
   if (!runs_ || !timing_) throw std::runtime_error(folder + ": cannot write run files");
-  std::string header = "point";
-  for (const std::string& axis : study.axes) header += "," + CsvField(axis);
-  header += ",algorithm,seed,run_seed";
-  for (const char* field :
-       {"collisions", "events", "robot_contacts", "min_separation", "path_length"}) {
-    for (size_t i = 1; i <= max_robots_; ++i)
-      header += std::string(",") + field + "_" + std::to_string(i);
-  }
-  header +=
-      ",total_collisions,total_events,robots_in_collision,final_position_error,final_objective,"
-      "coverage_complete,completion_iteration,obstacle_exit_iteration\n";
-  runs_ << header;
-  timing_ << "point,algorithm,seed,compute_seconds\n";
+  Put(runs_, runs_hash_, csv_.Header());
+  Put(timing_, timing_hash_, RunsCsv::TimingHeader());
 }
 
 void RunsWriter::Write(const engine::JobResult& r) {
-  const engine::RunSummary& s = r.summary;
-  std::string row = std::to_string(r.index.point);
-  for (const std::string& value : study_.points[r.index.point].axis_values)
-    row += "," + CsvField(value);
-  const char* algorithm = engine::AlgorithmName(study_.algorithms[r.index.algorithm]);
-  row += std::string(",") + algorithm + "," + std::to_string(r.index.seed_index) + "," +
-         std::to_string(r.run_seed);
-  auto per_robot = [&](const auto& values) {
-    for (size_t i = 0; i < max_robots_; ++i) {
-      row += ",";
-      if (i < values.size()) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(values[0])>, double>) {
-          row += FormatDouble(values[i]);
-        } else {
-          row += std::to_string(values[i]);
-        }
-      }
-    }
-  };
-  per_robot(s.collisions);
-  per_robot(s.events);
-  per_robot(s.robot_contacts);
-  per_robot(s.min_separation);
-  per_robot(s.path_length);
-  row += "," + std::to_string(s.total_collisions) + "," + std::to_string(s.total_events) + "," +
-         std::to_string(s.robots_in_collision) + "," + FormatDouble(s.final_position_error) + "," +
-         FormatDouble(s.final_objective) + "," + (s.coverage_complete ? "1" : "0") + "," +
-         std::to_string(s.completion_iteration) + "," + std::to_string(s.obstacle_exit_iteration) +
-         "\n";
-  runs_ << row;
-  timing_ << r.index.point << "," << algorithm << "," << r.index.seed_index << ","
-          << FormatDouble(s.compute_seconds) << "\n";
+  Put(runs_, runs_hash_, csv_.Row(r));
+  Put(timing_, timing_hash_, csv_.TimingRow(r));
+}
+
+void RunsWriter::Put(std::ofstream& out, Sha256& hash, const std::string& text) {
+  out << text;
+  hash.Add(text);
 }
 
 void RunsWriter::Finish() {
@@ -197,6 +152,7 @@ nlohmann::json SummaryJson(const SweepReport& r) {
       {"runs", r.info.runs},
       {"runs_per_second", r.info.wall_seconds > 0 ? r.info.runs / r.info.wall_seconds : 0.0},
       {"peak_resident_bytes", r.info.peak_resident_bytes},
+      {"shards", r.info.shards},
       {"compute_seconds_total", compute_total},
       {"host", HostName()},
       {"cpu", CpuModel()}};

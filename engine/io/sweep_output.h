@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "engine/aggregate.h"
+#include "engine/io/runs_csv.h"
+#include "engine/io/sha256.h"
 #include "engine/study.h"
 #include "engine/sweep.h"
 
@@ -25,13 +27,19 @@ class RunsWriter {
   void Write(const engine::JobResult& result);
   // Renames the files into place.
   void Finish();
+  // SHA-256 of what was written to runs.csv and timing.csv.
+  std::string RunsSha256() const { return runs_hash_.Hex(); }
+  std::string TimingSha256() const { return timing_hash_.Hex(); }
 
  private:
   std::string folder_;
-  const engine::Study& study_;
-  size_t max_robots_ = 0;
+  RunsCsv csv_;
   std::ofstream runs_;
   std::ofstream timing_;
+  Sha256 runs_hash_;
+  Sha256 timing_hash_;
+
+  void Put(std::ofstream& out, Sha256& hash, const std::string& text);
 };
 
 // Facts about how the sweep ran; excluded from determinism comparisons.
@@ -40,6 +48,7 @@ struct RunInfo {
   double wall_seconds = 0.0;
   size_t runs = 0;
   long long peak_resident_bytes = 0;  // of the whole process when the summary was written
+  size_t shards = 1;  // > 1: merged from shards (threads, peak: the largest; wall: the sum)
 };
 
 struct SweepReport {

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "engine/io/files.h"
+#include "engine/io/runs_csv.h"
 
 namespace mrcov {
 namespace {
@@ -70,32 +71,6 @@ Outcome Mrcov(const std::string& args, const fs::path& cwd) {
   return o;
 }
 
-// One CSV line split into fields; quoted fields may hold commas and doubled quotes.
-std::vector<std::string> CsvFields(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
 struct Csv {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
@@ -116,8 +91,8 @@ Csv ReadCsv(const fs::path& path) {
   csv.ends_with_newline = !text.empty() && text.back() == '\n';
   std::istringstream lines(text);
   std::string line;
-  if (std::getline(lines, line)) csv.header = CsvFields(line);
-  while (std::getline(lines, line)) csv.rows.push_back(CsvFields(line));
+  if (std::getline(lines, line)) csv.header = io::SplitCsvLine(line);
+  while (std::getline(lines, line)) csv.rows.push_back(io::SplitCsvLine(line));
   return csv;
 }
 

@@ -1,0 +1,199 @@
+#include "engine/io/runs_csv.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "engine/io/files.h"
+#include "engine/io/input_error.h"
+
+namespace mrcov::io {
+namespace {
+
+constexpr const char* kPerRobotFields[] = {"collisions", "events", "robot_contacts",
+                                           "min_separation", "path_length"};
+
+// Reads one field as T, whole: "nan", "inf" and "-inf" for doubles, as FormatDouble writes.
+template <typename T>
+T ReadField(const std::string& field, const std::string& where, const std::string& column) {
+  T value{};
+  const char* begin = field.data();
+  const char* end = begin + field.size();
+  std::from_chars_result r{};
+  if constexpr (std::is_same_v<T, double>) {
+    if (field == "nan") return std::numeric_limits<double>::quiet_NaN();
+    if (field == "inf") return std::numeric_limits<double>::infinity();
+    if (field == "-inf") return -std::numeric_limits<double>::infinity();
+    r = std::from_chars(begin, end, value, std::chars_format::general);
+  } else {
+    r = std::from_chars(begin, end, value);
+  }
+  if (field.empty() || r.ec != std::errc() || r.ptr != end) {
+    throw InputError(where, column, std::is_same_v<T, double> ? "a number" : "an integer",
+                     "\"" + field + "\"");
+  }
+  return value;
+}
+
+}  // namespace
+
+RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
+  for (const engine::StudyPoint& p : study.points) {
+    max_robots_ = std::max(max_robots_, p.scenario.robots.starts.size());
+  }
+  header_ = "point";
+  for (const std::string& axis : study.axes) header_ += "," + CsvField(axis);
+  header_ += ",algorithm,seed,run_seed";
+  for (const char* field : kPerRobotFields) {
+    for (size_t i = 1; i <= max_robots_; ++i) {
+      header_ += std::string(",") + field + "_" + std::to_string(i);
+    }
+  }
+  header_ +=
+      ",total_collisions,total_events,robots_in_collision,final_position_error,final_objective,"
+      "coverage_complete,completion_iteration,obstacle_exit_iteration";
+  columns_ = SplitCsvLine(header_);
+  header_ += "\n";
+}
+
+std::string RunsCsv::Row(const engine::JobResult& r) const {
+  const engine::RunSummary& s = r.summary;
+  std::string row = std::to_string(r.index.point);
+  for (const std::string& value : study_.points[r.index.point].axis_values) {
+    row += "," + CsvField(value);
+  }
+  row += std::string(",") + engine::AlgorithmName(study_.algorithms[r.index.algorithm]) + "," +
+         std::to_string(r.index.seed_index) + "," + std::to_string(r.run_seed);
+  auto per_robot = [&](const auto& values) {
+    for (size_t i = 0; i < max_robots_; ++i) {
+      row += ",";
+      if (i < values.size()) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(values[0])>, double>) {
+          row += FormatDouble(values[i]);
+        } else {
+          row += std::to_string(values[i]);
+        }
+      }
+    }
+  };
+  per_robot(s.collisions);
+  per_robot(s.events);
+  per_robot(s.robot_contacts);
+  per_robot(s.min_separation);
+  per_robot(s.path_length);
+  return row + "," + std::to_string(s.total_collisions) + "," + std::to_string(s.total_events) +
+         "," + std::to_string(s.robots_in_collision) + "," + FormatDouble(s.final_position_error) +
+         "," + FormatDouble(s.final_objective) + "," + (s.coverage_complete ? "1" : "0") + "," +
+         std::to_string(s.completion_iteration) + "," + std::to_string(s.obstacle_exit_iteration) +
+         "\n";
+}
+
+std::string RunsCsv::TimingHeader() { return "point,algorithm,seed,compute_seconds\n"; }
+
+std::string RunsCsv::TimingRow(const engine::JobResult& r) const {
+  return std::to_string(r.index.point) + "," +
+         engine::AlgorithmName(study_.algorithms[r.index.algorithm]) + "," +
+         std::to_string(r.index.seed_index) + "," + FormatDouble(r.summary.compute_seconds) + "\n";
+}
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const std::string& where,
+                                 const std::string& timing_line,
+                                 const std::string& timing_where) const {
+  engine::JobResult r;
+  r.job = job;
+  r.index = engine::JobAt(study_, job);
+  r.run_seed = engine::RunSeedOf(study_, r.index);
+  const std::vector<std::string> fields = SplitCsvLine(runs_line);
+  if (fields.size() != columns_.size()) {
+    throw InputError(where, "(row)", std::to_string(columns_.size()) + " fields",
+                     std::to_string(fields.size()));
+  }
+  const size_t n = study_.points[r.index.point].scenario.robots.starts.size();
+  size_t at = 1 + study_.axes.size() + 3;  // after point, the axes, algorithm, seed, run_seed
+  auto next = [&](auto parsed) {
+    using T = decltype(parsed);
+    const T value = ReadField<T>(fields[at], where, columns_[at]);
+    ++at;
+    return value;
+  };
+  engine::RunSummary& s = r.summary;
+  s.seed = r.run_seed;
+  auto per_robot = [&](auto& values) {
+    using T = typename std::decay_t<decltype(values)>::value_type;
+    for (size_t i = 0; i < max_robots_; ++i) {
+      if (i < n) {
+        values.push_back(next(T{}));
+      } else {
+        ++at;  // an empty column of a narrower point: checked by formatting the row again
+      }
+    }
+  };
+  per_robot(s.collisions);
+  per_robot(s.events);
+  per_robot(s.robot_contacts);
+  per_robot(s.min_separation);
+  per_robot(s.path_length);
+  s.total_collisions = next(int{});
+  s.total_events = next(int{});
+  s.robots_in_collision = next(int{});
+  s.final_position_error = next(double{});
+  s.final_objective = next(double{});
+  s.coverage_complete = next(int{}) != 0;
+  s.completion_iteration = next(int{});
+  s.obstacle_exit_iteration = next(int{});
+  const std::vector<std::string> timing = SplitCsvLine(timing_line);
+  if (timing.size() != 4) {
+    throw InputError(timing_where, "(row)", "4 fields", std::to_string(timing.size()));
+  }
+  s.compute_seconds = ReadField<double>(timing[3], timing_where, "compute_seconds");
+  // Everything else in the row, including which job it is, is checked by formatting it again.
+  const std::string job_name =
+      "job " + std::to_string(job) + " (point " + std::to_string(r.index.point) + ", " +
+      engine::AlgorithmName(study_.algorithms[r.index.algorithm]) + ", seed " +
+      std::to_string(r.index.seed_index) + ", run seed " + std::to_string(r.run_seed) + ")";
+  if (Row(r) != runs_line + "\n") {
+    throw InputError(where, "(row)", "the row of " + job_name + " as mrcov writes it",
+                     "\"" + runs_line + "\"");
+  }
+  if (TimingRow(r) != timing_line + "\n") {
+    throw InputError(timing_where, "(row)", "the timing row of " + job_name + " as mrcov writes it",
+                     "\"" + timing_line + "\"");
+  }
+  return r;
+}
+
+}  // namespace mrcov::io

@@ -1,0 +1,281 @@
+#include "engine/io/shards.h"
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "engine/io/files.h"
+#include "engine/io/input_error.h"
+#include "engine/io/json_reader.h"
+#include "engine/io/runs_csv.h"
+#include "engine/io/scenario_json.h"
+#include "engine/io/sha256.h"
+
+namespace mrcov::io {
+namespace {
+
+constexpr size_t kMaxShards = 1000000;
+
+// A whole unsigned decimal, or false.
+bool ReadUnsigned(const std::string& text, size_t& out) {
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, out);
+  return !text.empty() && r.ec == std::errc() && r.ptr == end;
+}
+
+// "shard-I-of-K" -> (I, K), or false for any other name.
+bool ParseShardFolderName(const std::string& name, Shard& shard) {
+  const std::string prefix = "shard-";
+  const size_t of = name.find("-of-");
+  if (name.rfind(prefix, 0) != 0 || of == std::string::npos) return false;
+  return ReadUnsigned(name.substr(prefix.size(), of - prefix.size()), shard.index) &&
+         ReadUnsigned(name.substr(of + 4), shard.count) && shard.index >= 1 &&
+         shard.index <= shard.count;
+}
+
+size_t ReadCount(JsonReader& reader, const char* key) {
+  const nlohmann::json& value = reader.Raw(key);
+  if (!value.is_number_unsigned()) reader.Fail(key, "a non-negative integer", value);
+  return value.get<size_t>();
+}
+
+ShardManifest ReadManifest(const std::string& file) {
+  const nlohmann::json j = ParseJson(ReadFile(file), file);
+  JsonReader top(j, file, "");
+  ShardManifest m;
+  top.Read("study", m.study);
+  top.Read("fingerprint", m.fingerprint);
+  JsonReader files = top.Object("sha256");
+  files.Read("runs.csv", m.runs_sha256);
+  files.Read("timing.csv", m.timing_sha256);
+  files.Finish();
+  JsonReader shard = top.Object("shard");
+  m.shard.index = ReadCount(shard, "index");
+  m.shard.count = ReadCount(shard, "count");
+  shard.Finish();
+  JsonReader jobs = top.Object("jobs");
+  m.jobs.begin = ReadCount(jobs, "begin");
+  m.jobs.end = ReadCount(jobs, "end");
+  m.study_jobs = ReadCount(jobs, "of");
+  jobs.Finish();
+  JsonReader info = top.Object("run_info");
+  info.Read("threads", m.threads);
+  info.Read("wall_seconds", m.wall_seconds);
+  double peak = 0.0;
+  info.Read("peak_resident_bytes", peak);
+  m.peak_resident_bytes = static_cast<long long>(peak);
+  info.Finish();
+  top.Finish();
+  return m;
+}
+
+std::string Describe(const Shard& s) {
+  return std::to_string(s.index) + "/" + std::to_string(s.count);
+}
+
+std::string RangeText(const engine::JobRange& r) {
+  return "jobs [" + std::to_string(r.begin) + ", " + std::to_string(r.end) + ")";
+}
+
+// Reads `path` line by line; a missing file is an InputError.
+class Lines {
+ public:
+  explicit Lines(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+    if (!in_) throw InputError(path + ": cannot be read");
+  }
+  // The next line without its newline; false at the end.
+  bool Next(std::string& line) {
+    if (!std::getline(in_, line)) return false;
+    ++number_;
+    hash_.Add(in_.eof() ? line : line + "\n");
+    return true;
+  }
+  std::string Where() const { return path_ + ":" + std::to_string(number_); }
+  // Reads to the end and checks the file's SHA-256 against its manifest's.
+  void CheckHash(const std::string& expected, const std::string& manifest) {
+    std::string line;
+    while (Next(line)) {
+    }
+    if (hash_.Hex() != expected) {
+      throw InputError(manifest, "sha256",
+                       "the SHA-256 of " + path_ + " as the shard wrote it (\"" + expected + "\")",
+                       "\"" + hash_.Hex() + "\": the file changed after the shard finished");
+    }
+  }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  size_t number_ = 0;
+  Sha256 hash_;
+};
+
+}  // namespace
+
+Shard ParseShard(const std::string& text) {
+  Shard s;
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos || !ReadUnsigned(text.substr(0, slash), s.index) ||
+      !ReadUnsigned(text.substr(slash + 1), s.count) || s.index < 1 || s.index > s.count ||
+      s.count > kMaxShards) {
+    throw InputError("command line: --shard: expected I/K with 1 <= I <= K <= " +
+                     std::to_string(kMaxShards) + ", found \"" + text + "\"");
+  }
+  return s;
+}
+
+engine::JobRange ShardJobs(size_t jobs, const Shard& shard) {
+  // Boundaries at floor(jobs * i / K), in a form that cannot overflow.
+  auto boundary = [&](size_t i) {
+    return jobs / shard.count * i + jobs % shard.count * i / shard.count;
+  };
+  return {boundary(shard.index - 1), boundary(shard.index)};
+}
+
+std::string ShardFolder(const std::string& study_folder, const Shard& shard) {
+  return study_folder + "/shard-" + std::to_string(shard.index) + "-of-" +
+         std::to_string(shard.count);
+}
+
+std::string StudyFingerprint(const engine::Study& study) {
+  nlohmann::json j;
+  j["name"] = study.name;
+  j["algorithms"] = nlohmann::json::array();
+  for (engine::Algorithm a : study.algorithms) j["algorithms"].push_back(engine::AlgorithmName(a));
+  j["seeds"] = {{"count", study.seed_count}, {"base", study.base_seed}};
+  j["axes"] = study.axes;
+  j["points"] = nlohmann::json::array();
+  for (const engine::StudyPoint& p : study.points) {
+    j["points"].push_back({{"values", p.axis_values}, {"scenario", ScenarioToJson(p.scenario)}});
+  }
+  return Sha256Hex(j.dump());
+}
+
+void WriteShardManifest(const std::string& folder, const ShardManifest& m) {
+  const nlohmann::json j = {
+      {"study", m.study},
+      {"fingerprint", m.fingerprint},
+      {"sha256", {{"runs.csv", m.runs_sha256}, {"timing.csv", m.timing_sha256}}},
+      {"shard", {{"index", m.shard.index}, {"count", m.shard.count}}},
+      {"jobs", {{"begin", m.jobs.begin}, {"end", m.jobs.end}, {"of", m.study_jobs}}},
+      {"run_info",
+       {{"threads", m.threads},
+        {"wall_seconds", m.wall_seconds},
+        {"peak_resident_bytes", m.peak_resident_bytes}}}};
+  WriteFileAtomically(folder + "/shard.json", j.dump(2) + "\n");
+}
+
+void RemoveShardManifest(const std::string& folder) {
+  std::filesystem::remove(folder + "/shard.json");
+}
+
+std::vector<ShardManifest> FindShards(const std::string& study_folder, const engine::Study& study) {
+  std::map<size_t, std::vector<size_t>> indices_by_count;
+  if (std::filesystem::is_directory(study_folder)) {
+    for (const auto& entry : std::filesystem::directory_iterator(study_folder)) {
+      Shard s;
+      if (entry.is_directory() && ParseShardFolderName(entry.path().filename().string(), s)) {
+        indices_by_count[s.count].push_back(s.index);
+      }
+    }
+  }
+  if (indices_by_count.empty()) {
+    throw InputError(study_folder + ": expected shard folders shard-I-of-K (from `mrcov sweep " +
+                     "--shard I/K`), found none");
+  }
+  if (indices_by_count.size() > 1) {
+    std::string counts;
+    for (const auto& [count, indices] : indices_by_count) {
+      counts += (counts.empty() ? "" : ", ") + std::to_string(count);
+    }
+    throw InputError(study_folder + ": expected the shards of one split, found shards of " +
+                     counts + ": remove the folders of the others");
+  }
+  const size_t count = indices_by_count.begin()->first;
+  const std::string fingerprint = StudyFingerprint(study);
+  const size_t jobs = engine::JobCount(study);
+  std::vector<ShardManifest> shards;
+  std::string missing;
+  for (size_t i = 1; i <= count; ++i) {
+    const Shard shard{i, count};
+    const std::string folder = ShardFolder(study_folder, shard);
+    const std::string file = folder + "/shard.json";
+    if (!std::filesystem::exists(file)) {
+      missing += (missing.empty() ? "" : ", ") + Describe(shard) +
+                 (std::filesystem::exists(folder) ? " (unfinished)" : "");
+      continue;
+    }
+    ShardManifest m = ReadManifest(file);
+    if (m.fingerprint != fingerprint) {
+      throw InputError(file, "fingerprint",
+                       "the fingerprint of study \"" + study.name + "\" as given (" + fingerprint +
+                           "): the same study file, changes and --seeds",
+                       "\"" + m.fingerprint + "\" (study \"" + m.study + "\")");
+    }
+    const engine::JobRange expected = ShardJobs(jobs, shard);
+    if (m.shard.index != i || m.shard.count != count || m.study_jobs != jobs ||
+        m.jobs.begin != expected.begin || m.jobs.end != expected.end) {
+      throw InputError(file, "jobs",
+                       "shard " + Describe(shard) + " of " + std::to_string(jobs) + " jobs, " +
+                           RangeText(expected),
+                       "shard " + Describe(m.shard) + " of " + std::to_string(m.study_jobs) +
+                           " jobs, " + RangeText(m.jobs));
+    }
+    shards.push_back(m);
+  }
+  if (!missing.empty()) {
+    throw InputError(study_folder + ": expected all " + std::to_string(count) +
+                     " shards finished, missing " + missing + ": run `mrcov sweep --shard I/" +
+                     std::to_string(count) + "` for each");
+  }
+  return shards;
+}
+
+void ReadShardRuns(const std::string& study_folder, const engine::Study& study,
+                   const std::vector<ShardManifest>& shards,
+                   const std::function<void(const engine::JobResult&)>& on_result) {
+  const RunsCsv csv(study);
+  for (const ShardManifest& m : shards) {
+    const std::string folder = ShardFolder(study_folder, m.shard);
+    Lines runs(folder + "/runs.csv");
+    Lines timing(folder + "/timing.csv");
+    std::string runs_line, timing_line;
+    if (!runs.Next(runs_line) || runs_line + "\n" != csv.Header()) {
+      throw InputError(runs.Where(), "(header)", "\"" + csv.Header().substr(0, 60) + "...\"",
+                       "\"" + runs_line.substr(0, 60) + "...\"");
+    }
+    if (!timing.Next(timing_line) || timing_line + "\n" != RunsCsv::TimingHeader()) {
+      throw InputError(timing.Where(), "(header)", "the timing.csv header",
+                       "\"" + timing_line + "\"");
+    }
+    for (size_t job = m.jobs.begin; job < m.jobs.end; ++job) {
+      if (!runs.Next(runs_line)) {
+        throw InputError(
+            runs.Where(), "(rows)",
+            std::to_string(m.jobs.end - m.jobs.begin) + " rows, one per job of the shard",
+            std::to_string(job - m.jobs.begin));
+      }
+      if (!timing.Next(timing_line)) {
+        throw InputError(
+            timing.Where(), "(rows)",
+            std::to_string(m.jobs.end - m.jobs.begin) + " rows, one per job of the shard",
+            std::to_string(job - m.jobs.begin));
+      }
+      on_result(csv.Parse(job, runs_line, runs.Where(), timing_line, timing.Where()));
+    }
+    if (runs.Next(runs_line)) {
+      throw InputError(
+          runs.Where(), "(rows)",
+          "the end of the file after " + std::to_string(m.jobs.end - m.jobs.begin) + " rows",
+          "\"" + runs_line.substr(0, 60) + "\"");
+    }
+    const std::string manifest = folder + "/shard.json";
+    runs.CheckHash(m.runs_sha256, manifest);
+    timing.CheckHash(m.timing_sha256, manifest);
+  }
+}
+
+}  // namespace mrcov::io
