@@ -62,6 +62,23 @@ void WriteResults(const std::string& folder, const engine::Study& study,
   std::fprintf(stderr, "%s: page %s\n", study.name.c_str(), page.c_str());
 }
 
+// "I/K" with 1 <= I <= K <= kMaxShards.
+io::Shard ParseShard(const std::string& text) {
+  const io::InputError bad("command line: --shard: expected I/K with 1 <= I <= K <= " +
+                           std::to_string(io::kMaxShards) + ", found \"" + text + "\"");
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos) throw bad;
+  io::Shard s;
+  try {
+    s = {ParseUnsigned(text.substr(0, slash), "--shard"),
+         ParseUnsigned(text.substr(slash + 1), "--shard")};
+  } catch (const io::InputError&) {
+    throw bad;
+  }
+  if (s.index < 1 || s.index > s.count || s.count > io::kMaxShards) throw bad;
+  return s;
+}
+
 struct Schedule {
   int threads = 0;
   const std::atomic<bool>* stop = nullptr;
@@ -74,11 +91,9 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   const std::string study_folder = a.out + "/" + study.name;
   const std::string folder =
       schedule.shard ? io::ShardFolder(study_folder, *schedule.shard) : study_folder;
-  if (schedule.shard) {
-    io::RemoveShardManifest(folder);
-  } else {
-    io::RemoveSummaries(folder);
-  }
+  // Summaries of an earlier sweep into the same folder would no longer match its runs.
+  io::RemoveSummaries(study_folder);
+  if (schedule.shard) io::RemoveShardManifest(folder);
   io::RunsWriter writer(folder, study);
   std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
   Progress progress(study.name);
@@ -102,10 +117,13 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
                study.name.c_str(), outcome.finished, wall, outcome.finished / wall, options.threads,
                folder.c_str());
   if (schedule.shard) {
-    io::WriteShardManifest(folder,
-                           {*schedule.shard, options.jobs, engine::JobCount(study), study.name,
-                            io::StudyFingerprint(study), writer.RunsSha256(), writer.TimingSha256(),
-                            options.threads, wall, io::PeakResidentBytes()});
+    io::ShardManifest manifest = io::ManifestOf(study, *schedule.shard);
+    manifest.runs_sha256 = writer.RunsSha256();
+    manifest.timing_sha256 = writer.TimingSha256();
+    manifest.threads = options.threads;
+    manifest.wall_seconds = wall;
+    manifest.peak_resident_bytes = io::PeakResidentBytes();
+    io::WriteShardManifest(folder, manifest);
     std::fprintf(stderr,
                  "%s: shard %zu of %zu done; once all are, `mrcov merge` with the same "
                  "study arguments and --out writes the summaries\n",
@@ -117,19 +135,30 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   return true;
 }
 
-// Merges the finished shards of one study into what the unsharded sweep writes.
-void MergeOne(const engine::Study& study, const StudyArguments& a) {
+// The shards of a study, every manifest and row checked; nothing written.
+std::vector<io::ShardManifest> CheckedShards(const engine::Study& study, const StudyArguments& a) {
   const std::string folder = a.out + "/" + study.name;
-  const std::vector<io::ShardManifest> shards = io::FindShards(folder, study);
-  // Every row is read and checked before anything is written.
+  std::vector<io::ShardManifest> shards = io::FindShards(folder, study);
   io::ReadShardRuns(folder, study, shards, [](const engine::JobResult&) {});
-  io::RemoveSummaries(folder);
+  return shards;
+}
+
+// Merges the checked shards of one study into what the unsharded sweep writes.
+void MergeOne(const engine::Study& study, const StudyArguments& a,
+              const std::vector<io::ShardManifest>& shards) {
+  const std::string folder = a.out + "/" + study.name;
   io::RunsWriter writer(folder, study);
   std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
-  io::ReadShardRuns(folder, study, shards, [&](const engine::JobResult& r) {
-    writer.Write(r);
-    cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
-  });
+  try {
+    io::ReadShardRuns(folder, study, shards, [&](const engine::JobResult& r) {
+      writer.Write(r);
+      cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
+    });
+  } catch (...) {
+    writer.Discard();  // a shard changed since it was checked: leave the folder as it was
+    throw;
+  }
+  io::RemoveSummaries(folder);
   writer.Finish();
   io::RunInfo info;
   info.runs = engine::JobCount(study);
@@ -150,7 +179,7 @@ void MergeOne(const engine::Study& study, const StudyArguments& a) {
 int SweepCommand(const std::vector<std::string>& args) {
   const StudyArguments a = ParseStudyArguments(args, "sweep", {"--shard"});
   Schedule schedule;
-  if (a.extra.count("--shard")) schedule.shard = io::ParseShard(a.extra.at("--shard"));
+  if (a.extra.count("--shard")) schedule.shard = ParseShard(a.extra.at("--shard"));
   // Every study is read and checked before the first run starts.
   const std::vector<engine::Study> studies = LoadStudies(a);
   schedule.threads = engine::EffectiveThreadCount(a.threads);
@@ -168,9 +197,10 @@ int SweepCommand(const std::vector<std::string>& args) {
 int MergeCommand(const std::vector<std::string>& args) {
   const StudyArguments a = ParseStudyArguments(args, "merge");
   const std::vector<engine::Study> studies = LoadStudies(a);
-  // Every study's shards are found and checked before the first is merged.
-  for (const engine::Study& study : studies) io::FindShards(a.out + "/" + study.name, study);
-  for (const engine::Study& study : studies) MergeOne(study, a);
+  // Every study's shards, manifests and rows, are checked before the first is merged.
+  std::vector<std::vector<io::ShardManifest>> shards;
+  for (const engine::Study& study : studies) shards.push_back(CheckedShards(study, a));
+  for (size_t s = 0; s < studies.size(); ++s) MergeOne(studies[s], a, shards[s]);
   return 0;
 }
 

@@ -37,4 +37,14 @@ long long PeakResidentBytes() {
   return static_cast<long long>(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
 }
 
+std::string InstructionSet() {
+#if defined(__AVX512F__)
+  return "avx512";
+#elif defined(__AVX2__)
+  return "avx2";
+#else
+  return "scalar";
+#endif
+}
+
 }  // namespace mrcov::io

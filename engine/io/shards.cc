@@ -1,5 +1,6 @@
 #include "engine/io/shards.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -10,14 +11,13 @@
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
+#include "engine/io/provenance.h"
 #include "engine/io/runs_csv.h"
 #include "engine/io/scenario_json.h"
 #include "engine/io/sha256.h"
 
 namespace mrcov::io {
 namespace {
-
-constexpr size_t kMaxShards = 1000000;
 
 // A whole unsigned decimal, or false.
 bool ReadUnsigned(const std::string& text, size_t& out) {
@@ -26,17 +26,33 @@ bool ReadUnsigned(const std::string& text, size_t& out) {
   return !text.empty() && r.ec == std::errc() && r.ptr == end;
 }
 
-// "shard-I-of-K" -> (I, K), or false for any other name.
+// "shard-I-of-K" as ShardFolder writes it -> (I, K); false for any other name.
 bool ParseShardFolderName(const std::string& name, Shard& shard) {
   const std::string prefix = "shard-";
   const size_t of = name.find("-of-");
   if (name.rfind(prefix, 0) != 0 || of == std::string::npos) return false;
-  return ReadUnsigned(name.substr(prefix.size(), of - prefix.size()), shard.index) &&
-         ReadUnsigned(name.substr(of + 4), shard.count) && shard.index >= 1 &&
-         shard.index <= shard.count;
+  if (!ReadUnsigned(name.substr(prefix.size(), of - prefix.size()), shard.index) ||
+      !ReadUnsigned(name.substr(of + 4), shard.count) || shard.index < 1 ||
+      shard.index > shard.count || shard.count > kMaxShards) {
+    return false;
+  }
+  return ShardFolder("", shard) == "/" + name;  // no leading zeros, no signs
 }
 
-size_t ReadCount(JsonReader& reader, const char* key) {
+// A string of 64 lowercase hex digits.
+bool IsSha256(const std::string& text) {
+  return text.size() == 64 && text.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+std::string RequiredString(JsonReader& reader, const char* key, bool sha256 = false) {
+  const nlohmann::json& value = reader.Raw(key);
+  if (!value.is_string() || (sha256 && !IsSha256(value.get<std::string>()))) {
+    reader.Fail(key, sha256 ? "a SHA-256 (64 lowercase hex digits)" : "a string", value);
+  }
+  return value.get<std::string>();
+}
+
+size_t RequiredCount(JsonReader& reader, const char* key) {
   const nlohmann::json& value = reader.Raw(key);
   if (!value.is_number_unsigned()) reader.Fail(key, "a non-negative integer", value);
   return value.get<size_t>();
@@ -46,20 +62,25 @@ ShardManifest ReadManifest(const std::string& file) {
   const nlohmann::json j = ParseJson(ReadFile(file), file);
   JsonReader top(j, file, "");
   ShardManifest m;
-  top.Read("study", m.study);
-  top.Read("fingerprint", m.fingerprint);
+  m.study = RequiredString(top, "study");
+  m.fingerprint = RequiredString(top, "fingerprint", true);
   JsonReader files = top.Object("sha256");
-  files.Read("runs.csv", m.runs_sha256);
-  files.Read("timing.csv", m.timing_sha256);
+  m.runs_sha256 = RequiredString(files, "runs.csv", true);
+  m.timing_sha256 = RequiredString(files, "timing.csv", true);
   files.Finish();
+  JsonReader build = top.Object("build");
+  m.version = RequiredString(build, "version");
+  m.commit = RequiredString(build, "commit");
+  m.instruction_set = RequiredString(build, "instruction_set");
+  build.Finish();
   JsonReader shard = top.Object("shard");
-  m.shard.index = ReadCount(shard, "index");
-  m.shard.count = ReadCount(shard, "count");
+  m.shard.index = RequiredCount(shard, "index");
+  m.shard.count = RequiredCount(shard, "count");
   shard.Finish();
   JsonReader jobs = top.Object("jobs");
-  m.jobs.begin = ReadCount(jobs, "begin");
-  m.jobs.end = ReadCount(jobs, "end");
-  m.study_jobs = ReadCount(jobs, "of");
+  m.jobs.begin = RequiredCount(jobs, "begin");
+  m.jobs.end = RequiredCount(jobs, "end");
+  m.study_jobs = RequiredCount(jobs, "of");
   jobs.Finish();
   JsonReader info = top.Object("run_info");
   info.Read("threads", m.threads);
@@ -93,14 +114,14 @@ class Lines {
     hash_.Add(in_.eof() ? line : line + "\n");
     return true;
   }
-  std::string Where() const { return path_ + ":" + std::to_string(number_); }
+  std::string Where() const { return path_ + ":" + std::to_string(std::max<size_t>(number_, 1)); }
   // Reads to the end and checks the file's SHA-256 against its manifest's.
-  void CheckHash(const std::string& expected, const std::string& manifest) {
+  void CheckHash(const std::string& expected, const std::string& manifest, const std::string& key) {
     std::string line;
     while (Next(line)) {
     }
     if (hash_.Hex() != expected) {
-      throw InputError(manifest, "sha256",
+      throw InputError(manifest, key,
                        "the SHA-256 of " + path_ + " as the shard wrote it (\"" + expected + "\")",
                        "\"" + hash_.Hex() + "\": the file changed after the shard finished");
     }
@@ -113,19 +134,25 @@ class Lines {
   Sha256 hash_;
 };
 
-}  // namespace
-
-Shard ParseShard(const std::string& text) {
-  Shard s;
-  const size_t slash = text.find('/');
-  if (slash == std::string::npos || !ReadUnsigned(text.substr(0, slash), s.index) ||
-      !ReadUnsigned(text.substr(slash + 1), s.count) || s.index < 1 || s.index > s.count ||
-      s.count > kMaxShards) {
-    throw InputError("command line: --shard: expected I/K with 1 <= I <= K <= " +
-                     std::to_string(kMaxShards) + ", found \"" + text + "\"");
-  }
-  return s;
+// The first line of `lines` must be `header` (with its newline); names the first column that
+// differs otherwise.
+void CheckHeader(Lines& lines, const std::string& header) {
+  std::string line;
+  const bool read = lines.Next(line);
+  if (read && line + "\n" == header) return;
+  const std::vector<std::string> want = SplitCsvLine(header.substr(0, header.size() - 1));
+  const std::vector<std::string> got = read ? SplitCsvLine(line) : std::vector<std::string>{};
+  size_t c = 0;
+  while (c < want.size() && c < got.size() && want[c] == got[c]) ++c;
+  throw InputError(lines.Where(), "(header)",
+                   c < want.size() ? "column " + std::to_string(c + 1) + " \"" + want[c] + "\""
+                                   : std::to_string(want.size()) + " columns",
+                   !read            ? "an empty file"
+                   : c < got.size() ? "\"" + got[c] + "\""
+                                    : std::to_string(got.size()) + " columns");
 }
+
+}  // namespace
 
 engine::JobRange ShardJobs(size_t jobs, const Shard& shard) {
   // Boundaries at floor(jobs * i / K), in a form that cannot overflow.
@@ -159,6 +186,8 @@ void WriteShardManifest(const std::string& folder, const ShardManifest& m) {
       {"study", m.study},
       {"fingerprint", m.fingerprint},
       {"sha256", {{"runs.csv", m.runs_sha256}, {"timing.csv", m.timing_sha256}}},
+      {"build",
+       {{"version", m.version}, {"commit", m.commit}, {"instruction_set", m.instruction_set}}},
       {"shard", {{"index", m.shard.index}, {"count", m.shard.count}}},
       {"jobs", {{"begin", m.jobs.begin}, {"end", m.jobs.end}, {"of", m.study_jobs}}},
       {"run_info",
@@ -166,6 +195,19 @@ void WriteShardManifest(const std::string& folder, const ShardManifest& m) {
         {"wall_seconds", m.wall_seconds},
         {"peak_resident_bytes", m.peak_resident_bytes}}}};
   WriteFileAtomically(folder + "/shard.json", j.dump(2) + "\n");
+}
+
+ShardManifest ManifestOf(const engine::Study& study, const Shard& shard) {
+  ShardManifest m;
+  m.shard = shard;
+  m.study_jobs = engine::JobCount(study);
+  m.jobs = ShardJobs(m.study_jobs, shard);
+  m.study = study.name;
+  m.fingerprint = StudyFingerprint(study);
+  m.version = MrcovVersion();
+  m.commit = GitCommit();
+  m.instruction_set = InstructionSet();
+  return m;
 }
 
 void RemoveShardManifest(const std::string& folder) {
@@ -197,15 +239,20 @@ std::vector<ShardManifest> FindShards(const std::string& study_folder, const eng
   const size_t count = indices_by_count.begin()->first;
   const std::string fingerprint = StudyFingerprint(study);
   const size_t jobs = engine::JobCount(study);
+  const ShardManifest own = ManifestOf(study, {1, count});
   std::vector<ShardManifest> shards;
+  constexpr size_t kMissingNamed = 10;
+  size_t n_missing = 0;
   std::string missing;
   for (size_t i = 1; i <= count; ++i) {
     const Shard shard{i, count};
     const std::string folder = ShardFolder(study_folder, shard);
     const std::string file = folder + "/shard.json";
     if (!std::filesystem::exists(file)) {
-      missing += (missing.empty() ? "" : ", ") + Describe(shard) +
-                 (std::filesystem::exists(folder) ? " (unfinished)" : "");
+      if (++n_missing <= kMissingNamed) {
+        missing += (missing.empty() ? "" : ", ") + Describe(shard) +
+                   (std::filesystem::exists(folder) ? " (unfinished)" : "");
+      }
       continue;
     }
     ShardManifest m = ReadManifest(file);
@@ -215,9 +262,20 @@ std::vector<ShardManifest> FindShards(const std::string& study_folder, const eng
                            "): the same study file, changes and --seeds",
                        "\"" + m.fingerprint + "\" (study \"" + m.study + "\")");
     }
+    if (m.version != own.version || m.commit != own.commit ||
+        m.instruction_set != own.instruction_set) {
+      throw InputError(file, "build",
+                       "a shard run by this binary (mrcov " + own.version + ", commit " +
+                           own.commit + ", " + own.instruction_set +
+                           "): other builds differ in the last bits of the results",
+                       "mrcov " + m.version + ", commit " + m.commit + ", " + m.instruction_set);
+    }
+    if (m.shard.index != i || m.shard.count != count) {
+      throw InputError(file, "shard", "shard " + Describe(shard) + " (its folder's name)",
+                       "shard " + Describe(m.shard));
+    }
     const engine::JobRange expected = ShardJobs(jobs, shard);
-    if (m.shard.index != i || m.shard.count != count || m.study_jobs != jobs ||
-        m.jobs.begin != expected.begin || m.jobs.end != expected.end) {
+    if (m.study_jobs != jobs || m.jobs.begin != expected.begin || m.jobs.end != expected.end) {
       throw InputError(file, "jobs",
                        "shard " + Describe(shard) + " of " + std::to_string(jobs) + " jobs, " +
                            RangeText(expected),
@@ -227,6 +285,9 @@ std::vector<ShardManifest> FindShards(const std::string& study_folder, const eng
     shards.push_back(m);
   }
   if (!missing.empty()) {
+    if (n_missing > kMissingNamed) {
+      missing += " and " + std::to_string(n_missing - kMissingNamed) + " more";
+    }
     throw InputError(study_folder + ": expected all " + std::to_string(count) +
                      " shards finished, missing " + missing + ": run `mrcov sweep --shard I/" +
                      std::to_string(count) + "` for each");
@@ -243,14 +304,8 @@ void ReadShardRuns(const std::string& study_folder, const engine::Study& study,
     Lines runs(folder + "/runs.csv");
     Lines timing(folder + "/timing.csv");
     std::string runs_line, timing_line;
-    if (!runs.Next(runs_line) || runs_line + "\n" != csv.Header()) {
-      throw InputError(runs.Where(), "(header)", "\"" + csv.Header().substr(0, 60) + "...\"",
-                       "\"" + runs_line.substr(0, 60) + "...\"");
-    }
-    if (!timing.Next(timing_line) || timing_line + "\n" != RunsCsv::TimingHeader()) {
-      throw InputError(timing.Where(), "(header)", "the timing.csv header",
-                       "\"" + timing_line + "\"");
-    }
+    CheckHeader(runs, csv.Header());
+    CheckHeader(timing, RunsCsv::TimingHeader());
     for (size_t job = m.jobs.begin; job < m.jobs.end; ++job) {
       if (!runs.Next(runs_line)) {
         throw InputError(
@@ -273,8 +328,8 @@ void ReadShardRuns(const std::string& study_folder, const engine::Study& study,
           "\"" + runs_line.substr(0, 60) + "\"");
     }
     const std::string manifest = folder + "/shard.json";
-    runs.CheckHash(m.runs_sha256, manifest);
-    timing.CheckHash(m.timing_sha256, manifest);
+    runs.CheckHash(m.runs_sha256, manifest, "sha256.runs.csv");
+    timing.CheckHash(m.timing_sha256, manifest, "sha256.timing.csv");
   }
 }
 

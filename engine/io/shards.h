@@ -19,8 +19,8 @@ struct Shard {
   size_t count = 1;
 };
 
-// "I/K" with 1 <= I <= K <= 1e6; InputError naming --shard otherwise.
-Shard ParseShard(const std::string& text);
+// At most this many shards: a merge keeps every manifest.
+inline constexpr size_t kMaxShards = 10000;
 
 // Shard `shard`'s jobs out of `jobs`: contiguous, in job order, sizes differing by at most one.
 engine::JobRange ShardJobs(size_t jobs, const Shard& shard);
@@ -39,6 +39,11 @@ struct ShardManifest {
   std::string fingerprint;
   std::string runs_sha256;    // of the shard's runs.csv
   std::string timing_sha256;  // of its timing.csv
+  // The binary that ran it: mrcov's version, commit and instruction set (io/provenance.h). A
+  // merge takes only shards of its own build, whose rows are what it would have written.
+  std::string version;
+  std::string commit;
+  std::string instruction_set;
   int threads = 0;
   double wall_seconds = 0.0;
   long long peak_resident_bytes = 0;
@@ -48,9 +53,13 @@ struct ShardManifest {
 void WriteShardManifest(const std::string& folder, const ShardManifest& manifest);
 void RemoveShardManifest(const std::string& folder);
 
+// The manifest of this binary for shard `shard` of `study` (the files' hashes and how it ran
+// left for the caller).
+ShardManifest ManifestOf(const engine::Study& study, const Shard& shard);
+
 // The shards of `study` under `study_folder`, in shard order, checked: one shard count, every
-// shard present and finished, each manifest naming this study and its own job range. Throws
-// InputError naming the folder or the manifest and what was expected otherwise.
+// shard present and finished, each manifest naming this study, its job range and this build.
+// Throws InputError naming the folder or the manifest and what was expected otherwise.
 std::vector<ShardManifest> FindShards(const std::string& study_folder, const engine::Study& study);
 
 // Every run of `shards`, in job order, read back from their runs.csv and timing.csv (see

@@ -74,8 +74,19 @@ void RunsWriter::Put(std::ofstream& out, Sha256& hash, const std::string& text) 
 void RunsWriter::Finish() {
   runs_.close();
   timing_.close();
+  if (!runs_ || !timing_) {
+    Discard();
+    throw std::runtime_error(folder_ + ": writing runs.csv or timing.csv failed (disk full?)");
+  }
   std::filesystem::rename(folder_ + "/runs.csv.partial", folder_ + "/runs.csv");
   std::filesystem::rename(folder_ + "/timing.csv.partial", folder_ + "/timing.csv");
+}
+
+void RunsWriter::Discard() {
+  runs_.close();
+  timing_.close();
+  std::filesystem::remove(folder_ + "/runs.csv.partial");
+  std::filesystem::remove(folder_ + "/timing.csv.partial");
 }
 
 nlohmann::json SummaryJson(const SweepReport& r) {

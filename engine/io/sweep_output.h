@@ -25,8 +25,10 @@ class RunsWriter {
  public:
   RunsWriter(const std::string& folder, const engine::Study& study);
   void Write(const engine::JobResult& result);
-  // Renames the files into place.
+  // Renames the files into place; throws std::runtime_error when a write failed.
   void Finish();
+  // Closes and removes the files written so far.
+  void Discard();
   // SHA-256 of what was written to runs.csv and timing.csv.
   std::string RunsSha256() const { return runs_hash_.Hex(); }
   std::string TimingSha256() const { return timing_hash_.Hex(); }

@@ -31,6 +31,19 @@ constexpr const char* kStudy = R"({
 })";
 constexpr size_t kJobs = 32;
 
+// timing.csv without its times: which job each row is.
+std::string JobColumns(const path& timing) {
+  std::string jobs;
+  const std::string text = test::ReadText(timing);
+  for (size_t at = 0; at < text.size();) {
+    const size_t end = text.find('\n', at);
+    const std::string line = text.substr(at, end - at);
+    jobs += line.substr(0, line.rfind(',')) + "\n";
+    at = end + 1;
+  }
+  return jobs;
+}
+
 json SummaryWithoutRunInfo(const path& folder) {
   json j = json::parse(test::ReadText(folder / "summary.json"));
   j.erase("run_info");
@@ -103,8 +116,7 @@ TEST(ShardCliTest, MergedShardsAreTheUnshardedSweepByteForByte) {
     EXPECT_EQ(info["runs"], kJobs);
     EXPECT_TRUE(test::fs::exists(merged / "index.html"));
     // timing.csv: the same rows, only the times differ.
-    const std::string timing = test::ReadText(merged / "timing.csv");
-    EXPECT_EQ(std::count(timing.begin(), timing.end(), '\n'), static_cast<long>(kJobs + 1));
+    EXPECT_EQ(JobColumns(merged / "timing.csv"), JobColumns(expected / "timing.csv"));
   }
 }
 
@@ -158,7 +170,7 @@ TEST(ShardCliTest, MergeRefusesMissingForeignOrAlteredShardsAndWritesNothing) {
   test::WriteText(runs, altered);
   p = merge(out);
   EXPECT_EQ(p.exit_code, 2);
-  EXPECT_NE(p.err.find("shard-2-of-2/shard.json: sha256: expected the SHA-256 of"),
+  EXPECT_NE(p.err.find("shard-2-of-2/shard.json: sha256.runs.csv: expected the SHA-256 of"),
             std::string::npos)
       << p.err;
   ExpectOnlyShards(out / "det");
@@ -186,16 +198,69 @@ TEST(ShardCliTest, MergeRefusesMissingForeignOrAlteredShardsAndWritesNothing) {
   EXPECT_NE(p.err.find("found shards of 2, 3"), std::string::npos) << p.err;
   ExpectOnlyShards(out / "det");
 
-  // Once the stray split is gone, the same folder merges.
+  // A shard of another build, and a manifest without a key.
   test::fs::remove_all(out / "det" / "shard-1-of-3");
+  const path manifest = out / "det" / "shard-2-of-2" / "shard.json";
+  const std::string written = test::ReadText(manifest);
+  json other = json::parse(written);
+  other["build"]["instruction_set"] = "elsewhere";
+  test::WriteText(manifest, other.dump(2));
+  p = merge(out);
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("shard-2-of-2/shard.json: build: expected a shard run by this binary"),
+            std::string::npos)
+      << p.err;
+  EXPECT_NE(p.err.find("found mrcov"), std::string::npos) << p.err;
+  other = json::parse(written);
+  other.erase("fingerprint");
+  test::WriteText(manifest, other.dump(2));
+  p = merge(out);
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("shard.json: fingerprint: expected a value, found nothing"),
+            std::string::npos)
+      << p.err;
+  ExpectOnlyShards(out / "det");
+
+  // Once the manifest is back, the same folder merges.
+  test::WriteText(manifest, written);
   p = merge(out);
   EXPECT_EQ(p.exit_code, 0) << p.err;
+
+  // Re-running a shard into a merged folder removes the now stale summaries at its start.
+  ASSERT_TRUE(test::fs::exists(out / "det" / "summary.json"));
+  RunShards(dir, out, 2, {1});
+  EXPECT_FALSE(test::fs::exists(out / "det" / "summary.json"));
+}
+
+TEST(ShardCliTest, ASuiteMergesOnlyWhenEveryStudysShardsAreSound) {
+  const path dir = test::TestDirectory();
+  test::WriteText(dir / "det.json", kStudy);
+  std::string second = kStudy;
+  second.replace(second.find("\"det\""), 5, "\"det2\"");
+  test::WriteText(dir / "det2.json", second);
+  test::WriteText(dir / "suite.json", R"({"name": "suite", "studies": ["det.json", "det2.json"]})");
+  const path out = dir / "out";
+  for (const char* shard : {"1/2", "2/2"}) {
+    const test::Process p = Mrcov(
+        dir, {"sweep", (dir / "suite.json").string(), "--shard", shard, "--out", out.string()});
+    ASSERT_EQ(p.exit_code, 0) << p.err;
+  }
+  // The second study's last shard altered: nothing is merged, not even the first study.
+  const path runs = out / "det2" / "shard-2-of-2" / "runs.csv";
+  std::string text = test::ReadText(runs);
+  text.insert(text.size() - 1, "0");
+  test::WriteText(runs, text);
+  test::Process p = Mrcov(dir, {"merge", (dir / "suite.json").string(), "--out", out.string()});
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("det2/shard-2-of-2/"), std::string::npos) << p.err;
+  ExpectOnlyShards(out / "det");
+  ExpectOnlyShards(out / "det2");
 }
 
 TEST(ShardCliTest, BadShardOptionExitsTwoAndWritesNothing) {
   const path dir = test::TestDirectory();
   test::WriteText(dir / "det.json", kStudy);
-  for (const char* shard : {"0/3", "4/3", "3", "a/b", "1/0", "1/3x", "", "1/2000000"}) {
+  for (const char* shard : {"0/3", "4/3", "3", "a/b", "1/0", "1/3x", "", "1/20000", "-1/3"}) {
     SCOPED_TRACE(shard);
     const test::Process p = Mrcov(dir, {"sweep", (dir / "det.json").string(), "--shard", shard,
                                         "--out", (dir / "out").string()});

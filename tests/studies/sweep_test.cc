@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -155,6 +156,32 @@ TEST(SweepTest, ResultsDoNotDependOnWhichOtherJobsRun) {
   other.base_seed = 8;
   const std::vector<JobResult> reseeded = Sweep(other, 2);
   EXPECT_NE(reseeded[0].run_seed, both[0].run_seed);
+}
+
+TEST(SweepTest, AJobRangeRunsThoseJobsOfTheWholeSweep) {
+  const Study study = SmallStudy(3);  // 12 jobs
+  const std::vector<JobResult> all = Sweep(study, 2);
+  const std::vector<Model> models = CompileStudy(study);
+  for (const JobRange range : {JobRange{0, 5}, JobRange{5, 12}, JobRange{7, 7}, JobRange{10, 99}}) {
+    SCOPED_TRACE("jobs [" + std::to_string(range.begin) + ", " + std::to_string(range.end) + ")");
+    std::vector<JobResult> part;
+    SweepOptions options;
+    options.jobs = range;
+    options.threads = 2;
+    options.chunk = 2;
+    options.on_result = [&](const JobResult& r) { part.push_back(r); };
+    const SweepOutcome outcome = RunSweep(study, models, options);
+    const size_t end = std::min<size_t>(range.end, all.size());
+    EXPECT_EQ(outcome.total, end - range.begin);
+    EXPECT_EQ(outcome.finished, end - range.begin);
+    EXPECT_TRUE(outcome.missing.empty());
+    ASSERT_EQ(part.size(), end - range.begin);
+    for (size_t i = 0; i < part.size(); ++i) {
+      EXPECT_EQ(part[i].job, range.begin + i);
+      EXPECT_EQ(part[i].run_seed, all[range.begin + i].run_seed);
+      ExpectSameRun(part[i].summary, all[range.begin + i].summary);
+    }
+  }
 }
 
 TEST(SweepTest, StoppedBeforeTheStartRunsNothing) {

@@ -1,0 +1,132 @@
+// runs.csv rows read back: every field, including infinities, NaN, negative zero and the empty
+// columns of a point with fewer robots than the widest, returns as written; a row of another
+// job, a damaged number or a missing field is refused naming the line and the column.
+
+#include "engine/io/runs_csv.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "engine/io/input_error.h"
+
+namespace mrcov::io {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Two points, the second with two robots fewer; a quoted axis value.
+engine::Study TwoPointStudy() {
+  engine::Study s;
+  s.name = "csv";
+  s.algorithms = {engine::Algorithm::kExisting, engine::Algorithm::kModified};
+  s.seed_count = 2;
+  s.base_seed = 11;
+  s.axes = {"robots.starts"};
+  s.points.resize(2);
+  s.points[0].axis_values = {"\"five, the reference\""};
+  s.points[1].axis_values = {"\"three\""};
+  s.points[1].scenario.robots.starts.resize(3);
+  return s;
+}
+
+engine::JobResult ResultOf(const engine::Study& study, size_t job) {
+  engine::JobResult r;
+  r.job = job;
+  r.index = engine::JobAt(study, job);
+  r.run_seed = engine::RunSeedOf(study, r.index);
+  engine::RunSummary& s = r.summary;
+  const size_t n = study.points[r.index.point].scenario.robots.starts.size();
+  s.seed = r.run_seed;
+  for (size_t i = 0; i < n; ++i) {
+    s.collisions.push_back(static_cast<int>(i * job));
+    s.events.push_back(static_cast<int>(i));
+    s.robot_contacts.push_back(static_cast<int>(job % 3));
+    s.min_separation.push_back(i == 0 ? kInf
+                                      : (i == 1 ? -0.0 : -1.0 / 3.0 * static_cast<double>(i)));
+    s.path_length.push_back(0.1 * static_cast<double>(i + job));
+  }
+  s.total_collisions = 17;
+  s.total_events = 4;
+  s.robots_in_collision = 2;
+  s.final_position_error = job % 2 ? std::nan("") : 1e-300;
+  s.final_objective = job % 2 ? -kInf : 2.5e12;
+  s.coverage_complete = job % 2 == 0;
+  s.completion_iteration = job % 2 ? -1 : 31;
+  s.obstacle_exit_iteration = -1;
+  s.compute_seconds = 0.001 * static_cast<double>(job + 1);
+  return r;
+}
+
+std::string WithoutNewline(const std::string& line) { return line.substr(0, line.size() - 1); }
+
+TEST(RunsCsvTest, RowsReadBackAsWritten) {
+  const engine::Study study = TwoPointStudy();
+  const RunsCsv csv(study);
+  for (size_t job = 0; job < engine::JobCount(study); ++job) {
+    SCOPED_TRACE("job " + std::to_string(job));
+    const engine::JobResult written = ResultOf(study, job);
+    const std::string row = csv.Row(written);
+    const engine::JobResult read =
+        csv.Parse(job, WithoutNewline(row), "runs.csv:2", WithoutNewline(csv.TimingRow(written)),
+                  "timing.csv:2");
+    EXPECT_EQ(csv.Row(read), row);
+    EXPECT_EQ(read.index.point, written.index.point);
+    EXPECT_EQ(read.run_seed, written.run_seed);
+    EXPECT_EQ(read.summary.collisions, written.summary.collisions);
+    EXPECT_EQ(read.summary.min_separation.size(), written.summary.min_separation.size());
+    EXPECT_TRUE(std::isinf(read.summary.min_separation[0]));
+    EXPECT_TRUE(std::signbit(read.summary.min_separation[1]));  // -0 stays -0
+    EXPECT_EQ(read.summary.path_length, written.summary.path_length);
+    EXPECT_EQ(std::isnan(read.summary.final_position_error),
+              std::isnan(written.summary.final_position_error));
+    EXPECT_EQ(read.summary.final_objective, written.summary.final_objective);
+    EXPECT_EQ(read.summary.compute_seconds, written.summary.compute_seconds);
+    EXPECT_EQ(read.summary.coverage_complete, written.summary.coverage_complete);
+  }
+}
+
+// The InputError of parsing `row` as job `job`.
+std::string ErrorOf(const engine::Study& study, size_t job, const std::string& row) {
+  const RunsCsv csv(study);
+  try {
+    csv.Parse(job, row, "runs.csv:9", WithoutNewline(csv.TimingRow(ResultOf(study, job))),
+              "timing.csv:9");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(RunsCsvTest, RefusesRowsThatAreNotTheJobs) {
+  const engine::Study study = TwoPointStudy();
+  const RunsCsv csv(study);
+  const std::string row = WithoutNewline(csv.Row(ResultOf(study, 5)));
+  // Another job's row: the seeds differ.
+  EXPECT_NE(ErrorOf(study, 6, row).find("runs.csv:9: (row): expected the row of job 6"),
+            std::string::npos)
+      << ErrorOf(study, 6, row);
+  // A field that is not a number, named by its column.
+  const std::string damaged = row.substr(0, row.rfind(',')) + ",x";
+  EXPECT_NE(ErrorOf(study, 5, damaged)
+                .find("runs.csv:9: obstacle_exit_iteration: expected an integer, found \"x\""),
+            std::string::npos)
+      << ErrorOf(study, 5, damaged);
+  // A field fewer.
+  const std::string short_row = row.substr(0, row.rfind(','));
+  EXPECT_NE(ErrorOf(study, 5, short_row).find("runs.csv:9: (row): expected"), std::string::npos)
+      << ErrorOf(study, 5, short_row);
+  // A value where the narrower point has an empty column.
+  std::string extra = row;
+  const size_t empty = extra.find(",,");
+  ASSERT_NE(empty, std::string::npos);
+  extra.insert(empty + 1, "0");
+  EXPECT_NE(ErrorOf(study, 5, extra).find("runs.csv:9: (row): expected the row of job 5"),
+            std::string::npos)
+      << ErrorOf(study, 5, extra);
+}
+
+}  // namespace
+}  // namespace mrcov::io
