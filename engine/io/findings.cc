@@ -80,7 +80,47 @@ Finding Rare(const std::string& id, const std::string& claim,
   return f;
 }
 
+// Table 4.9's claim on one (study, point), modified algorithm: robot 5 has more collisions than
+// every other robot, each pair tested.
+Finding RobotFiveCollidesMost(const Lookup& look, const std::string& study, size_t point,
+                              double level) {
+  Finding f = Make("start_08_robot5_most",
+                   "With the obstacle starting at [0, 8], robot 5 collides most (Table 4.9)");
+  f.level = level;
+  f.test = "one-sided Welch t-tests, robot 5 against each other robot (largest p reported)";
+  f.p_value = 0.0;
+  const ReferenceMetric& r5 = look.Metric(study, point, "modified", "collisions", 4);
+  bool most = true;
+  for (int robot = 0; robot < 4; ++robot) {
+    const ReferenceMetric& other = look.Metric(study, point, "modified", "collisions", robot);
+    f.p_value = std::max(f.p_value, engine::WelchGreaterPValue(r5.sample, other.sample));
+    most = most && r5.sample.mean > other.sample.mean;
+    f.evidence += (robot ? ", " : "") + Format("R%.0f %.3g", robot + 1.0, other.sample.mean);
+  }
+  f.evidence = Format("R5 %.3g vs ", r5.sample.mean) + f.evidence;
+  f.holds = f.p_value < f.level;
+  if (!f.holds) {
+    f.remark = most ? Format(
+                          "Robot 5 has the most collisions in these %.0f runs as well, but not "
+                          "significantly more than every other robot at this level.",
+                          static_cast<double>(r5.sample.n))
+                    : "Robot 5 does not have the most collisions in these runs.";
+  }
+  return f;
+}
+
 }  // namespace
+
+std::vector<Finding> EvaluateFollowUps(const ReportStudies& studies) {
+  const Lookup look(studies);
+  std::vector<Finding> findings;
+  for (const FollowUp& follow_up : kFollowUps) {
+    if (studies.count(follow_up.study) == 0) continue;
+    // The follow-ups' one finding so far; its test and level are the original's.
+    findings.push_back(RobotFiveCollidesMost(look, follow_up.study, 0, 1e-3));
+  }
+  return findings;
+}
 
 std::vector<Finding> EvaluateFindings(const ReportStudies& studies) {
   const Lookup look(studies);
@@ -116,24 +156,7 @@ std::vector<Finding> EvaluateFindings(const ReportStudies& studies) {
               look.Metric("safety_margin", 1, "modified", "total_collisions"), kStrong,
               "total collisions"));
 
-  {
-    // Robot 5 has more collisions than every other robot, each pair tested.
-    Finding f = Make("start_08_robot5_most",
-                     "With the obstacle starting at [0, 8], robot 5 collides most (Table 4.9)");
-    f.level = kLevel;
-    f.test = "one-sided Welch t-tests, robot 5 against each other robot (largest p reported)";
-    f.p_value = 0.0;
-    const ReferenceMetric& r5 = look.Metric("start_position", 2, "modified", "collisions", 4);
-    for (int robot = 0; robot < 4; ++robot) {
-      const ReferenceMetric& other =
-          look.Metric("start_position", 2, "modified", "collisions", robot);
-      f.p_value = std::max(f.p_value, engine::WelchGreaterPValue(r5.sample, other.sample));
-      f.evidence += (robot ? ", " : "") + Format("R%.0f %.3g", robot + 1.0, other.sample.mean);
-    }
-    f.evidence = Format("R5 %.3g vs ", r5.sample.mean) + f.evidence;
-    f.holds = f.p_value < f.level;
-    findings.push_back(f);
-  }
+  findings.push_back(RobotFiveCollidesMost(look, "start_position", 2, kLevel));
 
   findings.push_back(Rare(
       "start_23_none",

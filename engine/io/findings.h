@@ -21,12 +21,24 @@ struct Finding {
   double level = 0.0;    // the significance level the verdict uses
   std::string test;      // which test, in words
   std::string evidence;  // the numbers
+  std::string remark;    // for a finding that does not hold: what the numbers show instead
 };
+
+// A finding tested again on a study of its own, with more seeds that the report studies' runs
+// did not use (studies/<study>.json; its reference beside theirs, when it has been run).
+struct FollowUp {
+  const char* study;
+  const char* finding;  // Finding::id
+};
+inline constexpr FollowUp kFollowUps[] = {{"start_08_robot5", "start_08_robot5_most"}};
 
 // Bound on the fraction of runs with any collision for "VO avoids" findings.
 inline constexpr double kRareCollisionBound = 0.15;
 
 // Evaluates every finding; a study missing from `studies` is an InputError.
 std::vector<Finding> EvaluateFindings(const ReportStudies& studies);
+
+// The findings of the follow-up studies present in `studies`, in kFollowUps order.
+std::vector<Finding> EvaluateFollowUps(const ReportStudies& studies);
 
 }  // namespace mrcov::io

@@ -63,10 +63,10 @@ TEST(ReportFindings, HoldAsCalibrated) {
     EXPECT_TRUE(findings[id].holds) << Explain(findings[id]);
   }
 
-  // What the model shows where the report's claim does not reproduce (REPORT.md says why):
-  // with the obstacle starting at [0, 8], robot 5, which starts 7.4 units away, does not
-  // collide more than the others, and collisions stay rare (exact binomial test at level 1e-3
-  // of H1: fewer than 15% of runs collide).
+  // What the model shows where the report's claim does not reproduce at this seed count
+  // (REPORT.md and its follow-up study say more): with the obstacle starting at [0, 8], robot 5,
+  // which starts 7.4 units away, is not significantly the robot colliding most, and collisions
+  // stay rare (exact binomial test at level 1e-3 of H1: fewer than 15% of runs collide).
   const io::Finding& start_08 = findings["start_08_robot5_most"];
   EXPECT_FALSE(start_08.holds) << Explain(start_08);
   const io::ReferenceMetric* total =
