@@ -179,8 +179,9 @@ void Indexed(benchmark::State& state) {
                                          p.robot_y, cells.Ref());
         break;
       case IndexedRoute::kAuto:
-        h = kernels::AssignAndAccumulateIndexedAuto(&tiles, p.sample_x, p.sample_y, p.sample_weight,
-                                                    p.robot_x, p.robot_y, scratch, cells.Ref());
+        h = kernels::AssignAndAccumulateBy(kernels::FastestRoute(nullptr, tiles.n_samples, n),
+                                           {nullptr, &tiles, &scratch}, p.sample_x, p.sample_y,
+                                           p.sample_weight, p.robot_x, p.robot_y, cells.Ref());
         break;
     }
     benchmark::DoNotOptimize(h);
@@ -188,7 +189,9 @@ void Indexed(benchmark::State& state) {
   }
   Counters(state);
   if (kRoute == IndexedRoute::kAuto) {
-    state.SetLabel(kernels::IndexedRouteWins(tiles.n_samples, n) ? "indexed" : "brute force");
+    state.SetLabel(kernels::FastestRoute(nullptr, tiles.n_samples, n) == kernels::Route::kIndexed
+                       ? "indexed"
+                       : "brute force");
   }
 }
 

@@ -332,18 +332,4 @@ bool IndexedRouteWins(Index n_samples, Index n_robots) {
          static_cast<double>(n_samples) * static_cast<double>(n_robots) >= kIndexedMinPairs;
 }
 
-double AssignAndAccumulateIndexedAuto(const SampleTiles* tiles,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& sample_x,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& sample_y,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& sample_weight,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
-                                      IndexedScratch& scratch, CellMomentsRef cells) {
-  if (tiles && IndexedRouteWins(tiles->n_samples, robot_x.size())) {
-    scratch.robots.Build(robot_x, robot_y);
-    return AssignAndAccumulateIndexed(*tiles, scratch.robots, robot_x, robot_y, scratch, cells);
-  }
-  return AssignAndAccumulate(sample_x, sample_y, sample_weight, robot_x, robot_y, cells);
-}
-
 }  // namespace mrcov::kernels

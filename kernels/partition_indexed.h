@@ -83,7 +83,7 @@ struct IndexedScratch {
   }
   void Reserve(Eigen::Index n_robots, Eigen::Index max_tile);
 
-  RobotIndex robots;               // built by AssignAndAccumulateIndexedAuto
+  RobotIndex robots;               // built by AssignAndAccumulateBy (kernels/partition_route.h)
   Eigen::ArrayXi candidate;        // (n_robots) global indices, increasing
   Eigen::ArrayXd candidate_x;      // (n_robots)
   Eigen::ArrayXd candidate_y;      // (n_robots)
@@ -123,15 +123,5 @@ void AssignNearestIndexed(const SampleTiles& tiles, const RobotIndex& robots,
 inline constexpr Eigen::Index kIndexedMinRobots = 4;
 inline constexpr double kIndexedMinPairs = 1e4;  // S n
 bool IndexedRouteWins(Eigen::Index n_samples, Eigen::Index n_robots);
-
-// The indexed route when `tiles` is given and wins (building scratch.robots from the robots),
-// else AssignAndAccumulate. Allocates nothing.
-double AssignAndAccumulateIndexedAuto(const SampleTiles* tiles,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& sample_x,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& sample_y,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& sample_weight,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
-                                      const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
-                                      IndexedScratch& scratch, CellMomentsRef cells);
 
 }  // namespace mrcov::kernels

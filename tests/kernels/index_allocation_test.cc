@@ -6,6 +6,7 @@
 
 #include "engine/rng.h"
 #include "kernels/partition_indexed.h"
+#include "kernels/partition_route.h"
 #include "kernels/robot_index.h"
 #include "tests/support/allocation_counter.h"
 
@@ -56,7 +57,8 @@ TEST(IndexAllocation, PerStepFunctionsAllocateNothing) {
     robots.Build(rx, ry);
     AssignAndAccumulateIndexed(tiles, robots, rx, ry, scratch, cells);
     AssignNearestIndexed(tiles, robots, rx, ry, scratch, owner);
-    AssignAndAccumulateIndexedAuto(&tiles, sx, sy, w, rx, ry, scratch, cells);
+    AssignAndAccumulateBy(FastestRoute(nullptr, tiles.n_samples, rx.size()),
+                          {nullptr, &tiles, &scratch}, sx, sy, w, rx, ry, cells);
     counted += test_support::StopCountingAllocations();
   }
   EXPECT_EQ(counted, 0);

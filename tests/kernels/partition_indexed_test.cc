@@ -13,6 +13,7 @@
 
 #include "engine/rng.h"
 #include "kernels/partition.h"
+#include "kernels/partition_route.h"
 
 namespace mrcov::kernels {
 namespace {
@@ -290,8 +291,9 @@ TEST(PartitionIndexed, AutoChoosesAndMatchesBruteForce) {
     scratch.Reserve(n, tiles);
     Eigen::ArrayXd mass(n), mx(n), my(n), amass(n), amx(n), amy(n);
     const double h = AssignAndAccumulate(p.sx, p.sy, p.w, p.rx, p.ry, {mass, mx, my});
-    const double ah = AssignAndAccumulateIndexedAuto(&tiles, p.sx, p.sy, p.w, p.rx, p.ry, scratch,
-                                                     {amass, amx, amy});
+    const RouteData data{nullptr, &tiles, &scratch};
+    const double ah = AssignAndAccumulateBy(FastestRoute(nullptr, tiles.n_samples, n), data, p.sx,
+                                            p.sy, p.w, p.rx, p.ry, {amass, amx, amy});
     ExpectNear(ah, h, "objective", -1);
     for (Eigen::Index j = 0; j < n; ++j) ExpectNear(amass[j], mass[j], "mass", j);
     EXPECT_EQ(IndexedRouteWins(tiles.n_samples, n), n >= kIndexedMinRobots);  // S n >= 1e5 here
@@ -300,9 +302,9 @@ TEST(PartitionIndexed, AutoChoosesAndMatchesBruteForce) {
     MakeSampleTiles(p.sx.head(1000), p.sy.head(1000), p.w.head(1000), 128, few);
     EXPECT_FALSE(IndexedRouteWins(few.n_samples, 8));
     EXPECT_TRUE(IndexedRouteWins(few.n_samples, 12));
-    // Without tiles: brute force, bit for bit.
-    EXPECT_EQ(AssignAndAccumulateIndexedAuto(nullptr, p.sx, p.sy, p.w, p.rx, p.ry, scratch,
-                                             {amass, amx, amy}),
+    // Brute force by that route, bit for bit.
+    EXPECT_EQ(AssignAndAccumulateBy(Route::kBruteForce, data, p.sx, p.sy, p.w, p.rx, p.ry,
+                                    {amass, amx, amy}),
               h);
   }
 }
