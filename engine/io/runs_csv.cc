@@ -185,9 +185,16 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
       "job " + std::to_string(job) + " (point " + std::to_string(r.index.point) + ", " +
       engine::AlgorithmName(study_.algorithms[r.index.algorithm]) + ", seed " +
       std::to_string(r.index.seed_index) + ", run seed " + std::to_string(r.run_seed) + ")";
-  if (Row(r) != runs_line + "\n") {
-    throw InputError(where, "(row)", "the row of " + job_name + " as mrcov writes it",
-                     "\"" + runs_line + "\"");
+  const std::string row = Row(r);
+  if (row != runs_line + "\n") {
+    // Name the first field that differs from what this job's row would hold.
+    const std::vector<std::string> expected = SplitCsvLine(row.substr(0, row.size() - 1));
+    size_t c = 0;
+    while (c < expected.size() && expected[c] == fields[c]) ++c;
+    throw InputError(where, c < columns_.size() ? columns_[c] : "(row)",
+                     "\"" + (c < expected.size() ? expected[c] : "") + "\" (the row of " +
+                         job_name + " as mrcov writes it)",
+                     "\"" + (c < fields.size() ? fields[c] : "") + "\"");
   }
   if (TimingRow(r) != timing_line + "\n") {
     throw InputError(timing_where, "(row)", "the timing row of " + job_name + " as mrcov writes it",

@@ -104,9 +104,10 @@ TEST(RunsCsvTest, RefusesRowsThatAreNotTheJobs) {
   const engine::Study study = TwoPointStudy();
   const RunsCsv csv(study);
   const std::string row = WithoutNewline(csv.Row(ResultOf(study, 5)));
-  // Another job's row: the seeds differ.
-  EXPECT_NE(ErrorOf(study, 6, row).find("runs.csv:9: (row): expected the row of job 6"),
-            std::string::npos)
+  // Another job's row: named by the first field that differs.
+  EXPECT_NE(
+      ErrorOf(study, 6, row).find("runs.csv:9: algorithm: expected \"modified\" (the row of job 6"),
+      std::string::npos)
       << ErrorOf(study, 6, row);
   // A field that is not a number, named by its column.
   const std::string damaged = row.substr(0, row.rfind(',')) + ",x";
@@ -123,8 +124,9 @@ TEST(RunsCsvTest, RefusesRowsThatAreNotTheJobs) {
   const size_t empty = extra.find(",,");
   ASSERT_NE(empty, std::string::npos);
   extra.insert(empty + 1, "0");
-  EXPECT_NE(ErrorOf(study, 5, extra).find("runs.csv:9: (row): expected the row of job 5"),
-            std::string::npos)
+  EXPECT_NE(
+      ErrorOf(study, 5, extra).find("runs.csv:9: collisions_4: expected \"\" (the row of job 5"),
+      std::string::npos)
       << ErrorOf(study, 5, extra);
 }
 
