@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 option(MRCOV_NATIVE "Compile for the build machine's instruction set (-march=native)" ON)
 option(MRCOV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MRCOV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MRCOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Results must not depend on the compiler fusing multiply-adds differently in the scalar
 # reference and the vectorised kernels: contraction off, never -ffast-math.
@@ -23,6 +24,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(MRCOV_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(MRCOV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
