@@ -79,22 +79,19 @@ std::string MeanCell(const io::ReferenceMetric& m) {
 
 // The findings tested again by the follow-up studies whose references are present.
 std::string FollowUpSection(const io::ReportStudies& studies) {
-  const std::vector<io::Finding> follow_ups = io::EvaluateFollowUps(studies);
+  const std::vector<io::FollowUpFinding> follow_ups = io::EvaluateFollowUps(studies);
   if (follow_ups.empty()) return "";
   std::string md =
       "\n## Follow-ups\n\nFindings tested again on a study of their own, with more seeds than "
       "the report studies and none of theirs.\n\n"
       "| finding | study | verdict | test | p | evidence |\n|---|---|---|---|---:|---|\n";
-  size_t next = 0;
-  for (const io::FollowUp& f : io::kFollowUps) {
-    const auto it = studies.find(f.study);
-    if (it == studies.end()) continue;
-    const io::Finding& finding = follow_ups[next++];
-    md += "| " + finding.claim + " | `studies/" + f.study +
-          ".json`: " + std::to_string(it->second.seed_count) + " seeds, commit " +
-          it->second.commit + " | " + (finding.holds ? "**holds**" : "**does not reproduce**") +
-          " (level " + Scientific(finding.level) + ") | " + finding.test + " | " +
-          Scientific(finding.p_value) + " | " + finding.evidence + " |\n";
+  for (const auto& [study, finding] : follow_ups) {
+    const io::Reference& reference = studies.at(study);
+    md += "| " + finding.claim + " | `studies/" + study +
+          ".json`: " + std::to_string(reference.seed_count) + " seeds, commit " + reference.commit +
+          " | " + (finding.holds ? "**holds**" : "**does not reproduce**") + " (level " +
+          Scientific(finding.level) + ") | " + finding.test + " | " + Scientific(finding.p_value) +
+          " | " + finding.evidence + " |\n";
   }
   return md;
 }
@@ -110,9 +107,9 @@ int ReportCommand(const std::vector<std::string>& args) {
     studies[name] = io::LoadReference(folder + "/" + name + ".json");
   }
   const std::vector<io::Finding> findings = io::EvaluateFindings(studies);
-  for (const io::FollowUp& f : io::kFollowUps) {
-    const std::string file = folder + "/" + f.study + ".json";
-    if (std::filesystem::exists(file)) studies[f.study] = io::LoadReference(file);
+  for (const char* study : io::kFollowUpStudies) {
+    const std::string file = folder + "/" + study + ".json";
+    if (std::filesystem::exists(file)) studies[study] = io::LoadReference(file);
   }
 
   std::string md = "# mrcov against the report\n\n";

@@ -68,4 +68,18 @@ std::string FormatDouble(double value) {
   return std::string(buffer, result.ptr);
 }
 
+namespace {
+
+template <typename T>
+bool ParseWholeAs(std::string_view text, T& value) {
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  return !text.empty() && error == std::errc() && stop == end;
+}
+
+}  // namespace
+
+bool ParseWhole(std::string_view text, double& value) { return ParseWholeAs(text, value); }
+bool ParseWhole(std::string_view text, int& value) { return ParseWholeAs(text, value); }
+
 }  // namespace mrcov::io

@@ -3,6 +3,7 @@
 // over it only when complete, so a failed or interrupted write never leaves a partial file.
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -19,5 +20,10 @@ void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>
 
 // Shortest decimal text that reads back as the same double ("inf", "-inf", "nan" otherwise).
 std::string FormatDouble(double value);
+
+// The whole of `text` as a double (what FormatDouble writes, "inf" and "nan" included) or an
+// int; false when it is empty, not a number or has anything after it.
+bool ParseWhole(std::string_view text, double& value);
+bool ParseWhole(std::string_view text, int& value);
 
 }  // namespace mrcov::io

@@ -111,13 +111,13 @@ Finding RobotFiveCollidesMost(const Lookup& look, const std::string& study, size
 
 }  // namespace
 
-std::vector<Finding> EvaluateFollowUps(const ReportStudies& studies) {
+std::vector<FollowUpFinding> EvaluateFollowUps(const ReportStudies& studies) {
   const Lookup look(studies);
-  std::vector<Finding> findings;
-  for (const FollowUp& follow_up : kFollowUps) {
-    if (studies.count(follow_up.study) == 0) continue;
-    // The follow-ups' one finding so far; its test and level are the original's.
-    findings.push_back(RobotFiveCollidesMost(look, follow_up.study, 0, 1e-3));
+  std::vector<FollowUpFinding> findings;
+  for (const char* study : kFollowUpStudies) {
+    if (studies.count(study) == 0) continue;
+    // start_08_robot5: Table 4.9's test and level on the follow-up's one point.
+    findings.push_back({study, RobotFiveCollidesMost(look, study, 0, 1e-3)});
   }
   return findings;
 }

@@ -24,13 +24,15 @@ struct Finding {
   std::string remark;    // for a finding that does not hold: what the numbers show instead
 };
 
-// A finding tested again on a study of its own, with more seeds that the report studies' runs
-// did not use (studies/<study>.json; its reference beside theirs, when it has been run).
-struct FollowUp {
-  const char* study;
-  const char* finding;  // Finding::id
+// The follow-up studies: a finding tested again on a study of its own, with more seeds that the
+// report studies' runs did not use (studies/<name>.json; its reference beside theirs, when it
+// has been run). Today one: Table 4.9's obstacle start [0, 8] alone.
+inline constexpr const char* kFollowUpStudies[] = {"start_08_robot5"};
+
+struct FollowUpFinding {
+  std::string study;
+  Finding finding;
 };
-inline constexpr FollowUp kFollowUps[] = {{"start_08_robot5", "start_08_robot5_most"}};
 
 // Bound on the fraction of runs with any collision for "VO avoids" findings.
 inline constexpr double kRareCollisionBound = 0.15;
@@ -38,7 +40,7 @@ inline constexpr double kRareCollisionBound = 0.15;
 // Evaluates every finding; a study missing from `studies` is an InputError.
 std::vector<Finding> EvaluateFindings(const ReportStudies& studies);
 
-// The findings of the follow-up studies present in `studies`, in kFollowUps order.
-std::vector<Finding> EvaluateFollowUps(const ReportStudies& studies);
+// The findings of the follow-up studies present in `studies`, in kFollowUpStudies order.
+std::vector<FollowUpFinding> EvaluateFollowUps(const ReportStudies& studies);
 
 }  // namespace mrcov::io

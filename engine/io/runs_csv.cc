@@ -1,9 +1,6 @@
 #include "engine/io/runs_csv.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <limits>
 #include <type_traits>
 
 #include "engine/io/files.h"
@@ -15,22 +12,11 @@ namespace {
 constexpr const char* kPerRobotFields[] = {"collisions", "events", "robot_contacts",
                                            "min_separation", "path_length"};
 
-// Reads one field as T, whole: "nan", "inf" and "-inf" for doubles, as FormatDouble writes.
+// Reads one field as T, whole.
 template <typename T>
 T ReadField(const std::string& field, const std::string& where, const std::string& column) {
   T value{};
-  const char* begin = field.data();
-  const char* end = begin + field.size();
-  std::from_chars_result r{};
-  if constexpr (std::is_same_v<T, double>) {
-    if (field == "nan") return std::numeric_limits<double>::quiet_NaN();
-    if (field == "inf") return std::numeric_limits<double>::infinity();
-    if (field == "-inf") return -std::numeric_limits<double>::infinity();
-    r = std::from_chars(begin, end, value, std::chars_format::general);
-  } else {
-    r = std::from_chars(begin, end, value);
-  }
-  if (field.empty() || r.ec != std::errc() || r.ptr != end) {
+  if (!ParseWhole(field, value)) {
     throw InputError(where, column, std::is_same_v<T, double> ? "a number" : "an integer",
                      "\"" + field + "\"");
   }
@@ -181,10 +167,11 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   }
   s.compute_seconds = ReadField<double>(timing[3], timing_where, "compute_seconds");
   // Everything else in the row, including which job it is, is checked by formatting it again.
-  const std::string job_name =
-      "job " + std::to_string(job) + " (point " + std::to_string(r.index.point) + ", " +
-      engine::AlgorithmName(study_.algorithms[r.index.algorithm]) + ", seed " +
-      std::to_string(r.index.seed_index) + ", run seed " + std::to_string(r.run_seed) + ")";
+  auto job_name = [&] {
+    return "job " + std::to_string(job) + " (point " + std::to_string(r.index.point) + ", " +
+           engine::AlgorithmName(study_.algorithms[r.index.algorithm]) + ", seed " +
+           std::to_string(r.index.seed_index) + ", run seed " + std::to_string(r.run_seed) + ")";
+  };
   const std::string row = Row(r);
   if (row != runs_line + "\n") {
     // Name the first field that differs from what this job's row would hold.
@@ -193,11 +180,12 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
     while (c < expected.size() && expected[c] == fields[c]) ++c;
     throw InputError(where, c < columns_.size() ? columns_[c] : "(row)",
                      "\"" + (c < expected.size() ? expected[c] : "") + "\" (the row of " +
-                         job_name + " as mrcov writes it)",
+                         job_name() + " as mrcov writes it)",
                      "\"" + (c < fields.size() ? fields[c] : "") + "\"");
   }
   if (TimingRow(r) != timing_line + "\n") {
-    throw InputError(timing_where, "(row)", "the timing row of " + job_name + " as mrcov writes it",
+    throw InputError(timing_where, "(row)",
+                     "the timing row of " + job_name() + " as mrcov writes it",
                      "\"" + timing_line + "\"");
   }
   return r;

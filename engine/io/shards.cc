@@ -93,7 +93,7 @@ ShardManifest ReadManifest(const std::string& file) {
   return m;
 }
 
-std::string Describe(const Shard& s) {
+std::string ShardText(const Shard& s) {
   return std::to_string(s.index) + "/" + std::to_string(s.count);
 }
 
@@ -237,7 +237,6 @@ std::vector<ShardManifest> FindShards(const std::string& study_folder, const eng
                      counts + ": remove the folders of the others");
   }
   const size_t count = indices_by_count.begin()->first;
-  const std::string fingerprint = StudyFingerprint(study);
   const size_t jobs = engine::JobCount(study);
   const ShardManifest own = ManifestOf(study, {1, count});
   std::vector<ShardManifest> shards;
@@ -250,16 +249,16 @@ std::vector<ShardManifest> FindShards(const std::string& study_folder, const eng
     const std::string file = folder + "/shard.json";
     if (!std::filesystem::exists(file)) {
       if (++n_missing <= kMissingNamed) {
-        missing += (missing.empty() ? "" : ", ") + Describe(shard) +
+        missing += (missing.empty() ? "" : ", ") + ShardText(shard) +
                    (std::filesystem::exists(folder) ? " (unfinished)" : "");
       }
       continue;
     }
     ShardManifest m = ReadManifest(file);
-    if (m.fingerprint != fingerprint) {
+    if (m.fingerprint != own.fingerprint) {
       throw InputError(file, "fingerprint",
-                       "the fingerprint of study \"" + study.name + "\" as given (" + fingerprint +
-                           "): the same study file, changes and --seeds",
+                       "the fingerprint of study \"" + study.name + "\" as given (" +
+                           own.fingerprint + "): the same study file, changes and --seeds",
                        "\"" + m.fingerprint + "\" (study \"" + m.study + "\")");
     }
     if (m.version != own.version || m.commit != own.commit ||
@@ -271,15 +270,15 @@ std::vector<ShardManifest> FindShards(const std::string& study_folder, const eng
                        "mrcov " + m.version + ", commit " + m.commit + ", " + m.instruction_set);
     }
     if (m.shard.index != i || m.shard.count != count) {
-      throw InputError(file, "shard", "shard " + Describe(shard) + " (its folder's name)",
-                       "shard " + Describe(m.shard));
+      throw InputError(file, "shard", "shard " + ShardText(shard) + " (its folder's name)",
+                       "shard " + ShardText(m.shard));
     }
     const engine::JobRange expected = ShardJobs(jobs, shard);
     if (m.study_jobs != jobs || m.jobs.begin != expected.begin || m.jobs.end != expected.end) {
       throw InputError(file, "jobs",
-                       "shard " + Describe(shard) + " of " + std::to_string(jobs) + " jobs, " +
+                       "shard " + ShardText(shard) + " of " + std::to_string(jobs) + " jobs, " +
                            RangeText(expected),
-                       "shard " + Describe(m.shard) + " of " + std::to_string(m.study_jobs) +
+                       "shard " + ShardText(m.shard) + " of " + std::to_string(m.study_jobs) +
                            " jobs, " + RangeText(m.jobs));
     }
     shards.push_back(m);

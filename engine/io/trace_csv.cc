@@ -1,6 +1,5 @@
 #include "engine/io/trace_csv.h"
 
-#include <charconv>
 #include <string_view>
 #include <vector>
 
@@ -96,10 +95,7 @@ class RowReader {
   double Number() {
     const std::string_view text = fields_[next_];
     double value = 0.0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-      Fail("a number", Shown(text));
-    }
+    if (!ParseWhole(text, value)) Fail("a number", Shown(text));
     ++next_;
     return value;
   }
@@ -114,10 +110,7 @@ class RowReader {
   int Integer() {
     const std::string_view text = fields_[next_];
     int value = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-      Fail("an integer", Shown(text));
-    }
+    if (!ParseWhole(text, value)) Fail("an integer", Shown(text));
     ++next_;
     return value;
   }
