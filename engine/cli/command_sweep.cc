@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "engine/batch.h"
@@ -135,43 +136,53 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   return true;
 }
 
-// The shards of a study, every manifest and row checked; nothing written.
-std::vector<io::ShardManifest> CheckedShards(const engine::Study& study, const StudyArguments& a) {
-  const std::string folder = a.out + "/" + study.name;
-  std::vector<io::ShardManifest> shards = io::FindShards(folder, study);
-  io::ReadShardRuns(folder, study, shards, [](const engine::JobResult&) {});
-  return shards;
-}
+// One study of a merge: its shards, and its rows read into temporaries and cells.
+struct StudyMerge {
+  const engine::Study* study;
+  std::string folder;
+  std::vector<io::ShardManifest> shards;
+  std::unique_ptr<io::RunsWriter> writer;
+  std::vector<engine::Aggregate> cells;
+};
 
-// Merges the checked shards of one study into what the unsharded sweep writes.
-void MergeOne(const engine::Study& study, const StudyArguments& a,
-              const std::vector<io::ShardManifest>& shards) {
-  const std::string folder = a.out + "/" + study.name;
-  io::RunsWriter writer(folder, study);
-  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
+// Reads every shard of every study, in job order, into the studies' runs.csv and timing.csv
+// temporaries and cells; on a bad row of any study, discards all temporaries and rethrows.
+void ReadAllShards(std::vector<StudyMerge>& merges) {
   try {
-    io::ReadShardRuns(folder, study, shards, [&](const engine::JobResult& r) {
-      writer.Write(r);
-      cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
-    });
+    for (StudyMerge& m : merges) {
+      const engine::Study& study = *m.study;
+      m.writer = std::make_unique<io::RunsWriter>(m.folder, study);
+      m.cells = engine::EmptyCells(study);
+      io::ReadShardRuns(m.folder, study, m.shards, [&](const engine::JobResult& r) {
+        m.writer->Write(r);
+        m.cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
+      });
+    }
   } catch (...) {
-    writer.Discard();  // a shard changed since it was checked: leave the folder as it was
+    for (StudyMerge& m : merges) {
+      if (m.writer) m.writer->Discard();  // leave every folder as it was
+    }
     throw;
   }
-  io::RemoveSummaries(folder);
-  writer.Finish();
+}
+
+// Puts one study's merged rows in place and writes what the unsharded sweep writes.
+void FinishMerge(StudyMerge& m) {
+  const engine::Study& study = *m.study;
+  io::RemoveSummaries(m.folder);
+  m.writer->Finish();
   io::RunInfo info;
   info.runs = engine::JobCount(study);
-  info.shards = shards.size();
+  info.shards = m.shards.size();
   info.peak_resident_bytes = io::PeakResidentBytes();
-  for (const io::ShardManifest& m : shards) {
-    info.threads = std::max(info.threads, m.threads);
-    info.wall_seconds += m.wall_seconds;
-    info.peak_resident_bytes = std::max(info.peak_resident_bytes, m.peak_resident_bytes);
+  for (const io::ShardManifest& shard : m.shards) {
+    info.threads = std::max(info.threads, shard.threads);
+    info.wall_seconds += shard.wall_seconds;
+    info.peak_resident_bytes = std::max(info.peak_resident_bytes, shard.peak_resident_bytes);
   }
   std::fprintf(stderr, "%s: %zu runs merged from %zu shards into %s/\n", study.name.c_str(),
-               info.runs, shards.size(), folder.c_str());
-  WriteResults(folder, study, cells, info, engine::CompileStudy(study));
+               info.runs, m.shards.size(), m.folder.c_str());
+  WriteResults(m.folder, study, m.cells, info, engine::CompileStudy(study));
 }
 
 }  // namespace
@@ -197,10 +208,15 @@ int SweepCommand(const std::vector<std::string>& args) {
 int MergeCommand(const std::vector<std::string>& args) {
   const StudyArguments a = ParseStudyArguments(args, "merge");
   const std::vector<engine::Study> studies = LoadStudies(a);
-  // Every study's shards, manifests and rows, are checked before the first is merged.
-  std::vector<std::vector<io::ShardManifest>> shards;
-  for (const engine::Study& study : studies) shards.push_back(CheckedShards(study, a));
-  for (size_t s = 0; s < studies.size(); ++s) MergeOne(studies[s], a, shards[s]);
+  // Every study's manifests, then every row, are checked before any study's results are put
+  // in place: a bad shard anywhere leaves every folder as it was.
+  std::vector<StudyMerge> merges;
+  for (const engine::Study& study : studies) {
+    const std::string folder = a.out + "/" + study.name;
+    merges.push_back({&study, folder, io::FindShards(folder, study), nullptr, {}});
+  }
+  ReadAllShards(merges);
+  for (StudyMerge& m : merges) FinishMerge(m);
   return 0;
 }
 
