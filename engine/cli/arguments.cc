@@ -1,15 +1,13 @@
 #include "engine/cli/arguments.h"
 
-#include <charconv>
-
+#include "engine/io/files.h"
 #include "engine/io/input_error.h"
 
 namespace mrcov::cli {
 
 uint64_t ParseUnsigned(const std::string& text, const std::string& what) {
   uint64_t value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || text.empty()) {
+  if (!io::ParseWhole(text, value)) {
     throw io::InputError("command line: " + what + ": expected a non-negative integer, found \"" +
                          text + "\"");
   }

@@ -81,5 +81,6 @@ bool ParseWholeAs(std::string_view text, T& value) {
 
 bool ParseWhole(std::string_view text, double& value) { return ParseWholeAs(text, value); }
 bool ParseWhole(std::string_view text, int& value) { return ParseWholeAs(text, value); }
+bool ParseWhole(std::string_view text, uint64_t& value) { return ParseWholeAs(text, value); }
 
 }  // namespace mrcov::io

@@ -2,6 +2,7 @@
 // File input and output. Outputs are written to a temporary file beside the target and renamed
 // over it only when complete, so a failed or interrupted write never leaves a partial file.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -21,9 +22,10 @@ void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>
 // Shortest decimal text that reads back as the same double ("inf", "-inf", "nan" otherwise).
 std::string FormatDouble(double value);
 
-// The whole of `text` as a double (what FormatDouble writes, "inf" and "nan" included) or an
-// int; false when it is empty, not a number or has anything after it.
+// The whole of `text` as a double (what FormatDouble writes, "inf" and "nan" included), an int
+// or an unsigned; false when it is empty, not a number or has anything after it.
 bool ParseWhole(std::string_view text, double& value);
 bool ParseWhole(std::string_view text, int& value);
+bool ParseWhole(std::string_view text, uint64_t& value);
 
 }  // namespace mrcov::io

@@ -1,7 +1,6 @@
 #include "engine/io/shards.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,20 +18,13 @@
 namespace mrcov::io {
 namespace {
 
-// A whole unsigned decimal, or false.
-bool ReadUnsigned(const std::string& text, size_t& out) {
-  const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, out);
-  return !text.empty() && r.ec == std::errc() && r.ptr == end;
-}
-
 // "shard-I-of-K" as ShardFolder writes it -> (I, K); false for any other name.
 bool ParseShardFolderName(const std::string& name, Shard& shard) {
   const std::string prefix = "shard-";
   const size_t of = name.find("-of-");
   if (name.rfind(prefix, 0) != 0 || of == std::string::npos) return false;
-  if (!ReadUnsigned(name.substr(prefix.size(), of - prefix.size()), shard.index) ||
-      !ReadUnsigned(name.substr(of + 4), shard.count) || shard.index < 1 ||
+  if (!ParseWhole(name.substr(prefix.size(), of - prefix.size()), shard.index) ||
+      !ParseWhole(name.substr(of + 4), shard.count) || shard.index < 1 ||
       shard.index > shard.count || shard.count > kMaxShards) {
     return false;
   }
