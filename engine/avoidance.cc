@@ -1,6 +1,18 @@
 // Stage 5: Velocity Obstacle avoidance (MODEL.md §4 step 5, Appendix D).
+//
+// The choice is Appendix D's over every candidate and every threat: the free candidate nearest
+// to u*, ties to the lowest index, or with none free the latest first contact, then the widest
+// gap. It is computed only as far as it must be, and each shortcut gives the candidate the
+// full scoring gives, bit for bit:
+// - candidates are scored in groups of kCandidateGroup, nearest groups to u* first, until no
+//   unscored group can hold a nearer free candidate. u* is candidate 0, so when it is free its
+//   group is the only one scored;
+// - threats that no candidate can reach within the horizon leave every `free` flag unchanged:
+//   they are scored only when no candidate is free and the gaps decide.
 
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "engine/step.h"
 #include "kernels/polygon.h"
@@ -10,16 +22,34 @@
 namespace mrcov::engine {
 namespace {
 
+// The threats of one robot in the scratch threat arrays: obstacles in [0, obstacles), robots
+// in [obstacles, obstacles + robots). Each group holds its reachable threats first.
 struct ThreatCounts {
-  Eigen::Index obstacles = 0;  // threats [0, obstacles) are obstacles
-  Eigen::Index robots = 0;     // threats [obstacles, obstacles + robots) are robots
+  Eigen::Index obstacles = 0;
+  Eigen::Index robots = 0;
+  Eigen::Index reachable_obstacles = 0;  // threats [0, reachable_obstacles)
+  Eigen::Index reachable_robots = 0;     // threats [obstacles, obstacles + reachable_robots)
 };
 
-// Collects the threats of robot i within the safety margin into the scratch threat arrays,
-// obstacles first.
+// Whether threat (p, v, radius) can come within `radius` of the robot within t_lim at some
+// velocity of speed at most u_max: its closest approach is at least |p| - t_lim (|v| + u_max).
+// The margin of 1e-9 relative is far above the rounding of the kernel's distances (a few
+// 1e-16), so a threat called unreachable scores every candidate clear. Written so that a NaN
+// counts as reachable.
+bool Reachable(double px, double py, double vx, double vy, double radius, double t_lim,
+               double u_max) {
+  const double reach =
+      (radius + t_lim * (std::sqrt(vx * vx + vy * vy) + u_max)) * (1.0 + 1e-9) + 1e-300;
+  return !(px * px + py * py > reach * reach);
+}
+
+// Collects the threats of robot i within the safety margin into the scratch threat arrays.
 ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch,
                            Eigen::Index i) {
   const double margin2 = model.safety_margin * model.safety_margin;
+  // The fastest candidate: the polar set's outer ring (u* is clipped to v_max too), with room
+  // for the rounding of its cosines and sines.
+  const double u_max = model.speed_max * (1.0 + 1e-12);
   Eigen::Index count = 0;
   auto add = [&](double rx, double ry, double vx, double vy, double radius) {
     if (rx * rx + ry * ry >= margin2) return;
@@ -30,6 +60,26 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
     scratch.threat_radius[count] = radius;
     ++count;
   };
+  // Moves the reachable threats of [first, count) to its front; returns how many there are.
+  // The scores are minima and conjunctions over threats, so their order changes nothing.
+  auto reachable_first = [&](Eigen::Index first, double t_lim) {
+    Eigen::Index front = first;
+    for (Eigen::Index t = first; t < count; ++t) {
+      if (!Reachable(scratch.threat_rel_x[t], scratch.threat_rel_y[t], scratch.threat_vel_x[t],
+                     scratch.threat_vel_y[t], scratch.threat_radius[t], t_lim, u_max)) {
+        continue;
+      }
+      if (t != front) {
+        for (Eigen::ArrayXd* a :
+             {&scratch.threat_rel_x, &scratch.threat_rel_y, &scratch.threat_vel_x,
+              &scratch.threat_vel_y, &scratch.threat_radius}) {
+          std::swap((*a)[t], (*a)[front]);
+        }
+      }
+      ++front;
+    }
+    return front - first;
+  };
   for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
     if (!state.obstacle_active[o]) continue;
     add(state.observed_x[o] - state.x[i], state.observed_y[o] - state.y[i],
@@ -38,6 +88,7 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
   }
   ThreatCounts counts;
   counts.obstacles = count;
+  counts.reachable_obstacles = reachable_first(0, model.horizon);
   auto add_robot = [&](Eigen::Index j) {
     add(state.x[j] - state.x[i], state.y[j] - state.y[i], state.velocity_x[j], state.velocity_y[j],
         model.robot_radius[i] + model.robot_radius[j] + model.clearance);
@@ -54,16 +105,111 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
     }
   }
   counts.robots = count - counts.obstacles;
+  counts.reachable_robots = reachable_first(counts.obstacles, model.robot_horizon);
   return counts;
 }
 
-void Score(Scratch& scratch, Eigen::Index first, Eigen::Index count, double horizon,
-           kernels::CandidateScoresRef scores) {
-  const kernels::ThreatsRef threats{
-      scratch.threat_rel_x.segment(first, count), scratch.threat_rel_y.segment(first, count),
-      scratch.threat_vel_x.segment(first, count), scratch.threat_vel_y.segment(first, count),
-      scratch.threat_radius.segment(first, count)};
-  kernels::ScoreCandidates(scratch.candidate_x, scratch.candidate_y, threats, horizon, scores);
+// Candidates [first, first + count) against threats [threat, threat + threats) into the
+// same candidates' entries of `scores`.
+void Score(Scratch& scratch, Eigen::Index first, Eigen::Index count, Eigen::Index threat,
+           Eigen::Index threats, double horizon, kernels::CandidateScoresRef scores) {
+  const kernels::ThreatsRef against{
+      scratch.threat_rel_x.segment(threat, threats), scratch.threat_rel_y.segment(threat, threats),
+      scratch.threat_vel_x.segment(threat, threats), scratch.threat_vel_y.segment(threat, threats),
+      scratch.threat_radius.segment(threat, threats)};
+  const kernels::CandidateScoresRef out{scores.free.segment(first, count),
+                                        scores.gap.segment(first, count),
+                                        scores.first_contact.segment(first, count)};
+  if (count == kernels::kCandidateGroup) {
+    kernels::ScoreCandidateGroup(scratch.candidate_x.segment(first, count),
+                                 scratch.candidate_y.segment(first, count), against, horizon, out);
+  } else {
+    kernels::ScoreCandidates(scratch.candidate_x.segment(first, count),
+                             scratch.candidate_y.segment(first, count), against, horizon, out);
+  }
+}
+
+// Candidates [first, first + count) against the obstacle threats [0, obstacles) with the
+// obstacle horizon and the robot threats [robots_first, robots_first + robots) with the robot
+// horizon, merged (free of both, the smaller gap, the earlier contact), and against the bound:
+// a candidate that leaves the bound within the step is not free. Into scratch.candidate_*.
+void ScoreCandidates(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
+                     Eigen::Index first, Eigen::Index count, Eigen::Index obstacles,
+                     Eigen::Index robots_first, Eigen::Index robots) {
+  kernels::CandidateScoresRef scores{scratch.candidate_free, scratch.candidate_gap,
+                                     scratch.candidate_first_contact};
+  Score(scratch, first, count, 0, obstacles, model.horizon, scores);
+  auto segment = [&](auto& a) { return a.segment(first, count); };
+  if (robots > 0) {
+    Score(scratch, first, count, robots_first, robots, model.robot_horizon,
+          {scratch.robot_free, scratch.robot_gap, scratch.robot_first_contact});
+    segment(scratch.candidate_free) =
+        segment(scratch.candidate_free) && segment(scratch.robot_free);
+    segment(scratch.candidate_gap) = segment(scratch.candidate_gap).min(segment(scratch.robot_gap));
+    segment(scratch.candidate_first_contact) =
+        segment(scratch.candidate_first_contact).min(segment(scratch.robot_first_contact));
+  }
+  kernels::InsideAfterStep(model.bound, state.x[i], state.y[i], segment(scratch.candidate_x),
+                           segment(scratch.candidate_y), model.dt,
+                           segment(scratch.candidate_inside));
+  segment(scratch.candidate_free) =
+      segment(scratch.candidate_free) && segment(scratch.candidate_inside);
+}
+
+// The free candidate nearest to u* (ties to the lowest index) against the reachable threats,
+// or -1 when none is free, in which case every candidate has been scored.
+//
+// Groups are [g kCandidateGroup, (g + 1) kCandidateGroup), the last one shorter: scored alone,
+// a group gets the scores it gets among all candidates (kernels::ScoreCandidateGroup). The
+// group of u* (candidate 0, at distance 0) comes first; the others only when u* is not free.
+Eigen::Index NearestFreeCandidate(const Model& model, const State& state, Scratch& scratch,
+                                  Eigen::Index i, const ThreatCounts& threats) {
+  constexpr Eigen::Index kGroup = kernels::kCandidateGroup;
+  const Eigen::Index n = scratch.candidate_x.size();
+  const Eigen::Index groups = (n + kGroup - 1) / kGroup;
+  auto score_group = [&](Eigen::Index g) {
+    scratch.group_scored[g] = true;
+    ScoreCandidates(model, state, scratch, i, g * kGroup, std::min(kGroup, n - g * kGroup),
+                    threats.reachable_obstacles, threats.obstacles, threats.reachable_robots);
+  };
+  score_group(0);
+  if (scratch.candidate_free[0]) return 0;
+  // The squared distances ChooseCandidate compares, and each group's nearest.
+  scratch.candidate_d2 = (scratch.candidate_x - scratch.preferred_x[i]).square() +
+                         (scratch.candidate_y - scratch.preferred_y[i]).square();
+  for (Eigen::Index g = 0; g < groups; ++g) {
+    scratch.group_min_d2[g] =
+        scratch.candidate_d2.segment(g * kGroup, std::min(kGroup, n - g * kGroup)).minCoeff();
+    scratch.group_scored[g] = g == 0;
+  }
+  Eigen::Index best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  auto take_free = [&](Eigen::Index g) {
+    for (Eigen::Index c = g * kGroup; c < std::min(n, (g + 1) * kGroup); ++c) {
+      const double d2 = scratch.candidate_d2[c];
+      if (scratch.candidate_free[c] && (d2 < best_d2 || (d2 == best_d2 && c < best))) {
+        best = c;
+        best_d2 = d2;
+      }
+    }
+  };
+  take_free(0);
+  for (Eigen::Index pass = 1; pass < groups; ++pass) {
+    // The unscored group nearest to u*, the lowest on ties (a selection: few passes are made).
+    Eigen::Index g = -1;
+    for (Eigen::Index h = 1; h < groups; ++h) {
+      if (!scratch.group_scored[h] &&
+          (g < 0 || scratch.group_min_d2[h] < scratch.group_min_d2[g])) {
+        g = h;
+      }
+    }
+    const bool cannot_win = scratch.group_min_d2[g] > best_d2 ||
+                            (scratch.group_min_d2[g] == best_d2 && g * kGroup > best);
+    if (best >= 0 && cannot_win) break;  // nor can any group after it
+    score_group(g);
+    take_free(g);
+  }
+  return best;
 }
 
 }  // namespace
@@ -75,35 +221,25 @@ void Avoid(const Model& model, State& state, Scratch& scratch) {
   if (model.robots_are_threats && model.index_neighbours) {
     scratch.robot_index.Build(state.x, state.y, model.safety_margin);
   }
+  const Eigen::Index n_candidates = scratch.candidate_x.size();
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     const ThreatCounts threats = GatherThreats(model, state, scratch, i);
     if (threats.obstacles + threats.robots == 0) continue;
     // Candidate 0 is u*, candidate 1 is standing still, the rest is the fixed polar set.
     scratch.candidate_x[0] = scratch.preferred_x[i];
     scratch.candidate_y[0] = scratch.preferred_y[i];
-    kernels::CandidateScoresRef scores{scratch.candidate_free, scratch.candidate_gap,
-                                       scratch.candidate_first_contact};
-    // Obstacles and robots are scored with their own horizons, then merged: free of both,
-    // the smaller gap, the earlier contact.
-    Score(scratch, 0, threats.obstacles, model.horizon, scores);
-    if (threats.robots > 0) {
-      Score(scratch, threats.obstacles, threats.robots, model.robot_horizon,
-            {scratch.robot_free, scratch.robot_gap, scratch.robot_first_contact});
-      scores.free = scores.free && scratch.robot_free;
-      scores.gap = scores.gap.min(scratch.robot_gap);
-      scores.first_contact = scores.first_contact.min(scratch.robot_first_contact);
-    }
-    // A candidate that leaves the bound within the step is not free.
-    for (Eigen::Index c = 0; c < scratch.candidate_x.size(); ++c) {
-      if (scores.free[c] &&
-          !kernels::Contains(model.bound, state.x[i] + scratch.candidate_x[c] * model.dt,
-                             state.y[i] + scratch.candidate_y[c] * model.dt)) {
-        scores.free[c] = false;
+    Eigen::Index chosen = NearestFreeCandidate(model, state, scratch, i, threats);
+    if (chosen < 0) {
+      // No candidate is free: the first contacts and gaps decide, and every threat counts.
+      if (threats.reachable_obstacles < threats.obstacles ||
+          threats.reachable_robots < threats.robots) {
+        ScoreCandidates(model, state, scratch, i, 0, n_candidates, threats.obstacles,
+                        threats.obstacles, threats.robots);
       }
+      chosen = kernels::ChooseCandidate(
+          scratch.candidate_x, scratch.candidate_y, scratch.preferred_x[i], scratch.preferred_y[i],
+          {scratch.candidate_free, scratch.candidate_gap, scratch.candidate_first_contact});
     }
-    const Eigen::Index chosen =
-        kernels::ChooseCandidate(scratch.candidate_x, scratch.candidate_y, scratch.preferred_x[i],
-                                 scratch.preferred_y[i], scores);
     scratch.next_velocity_x[i] = scratch.candidate_x[chosen];
     scratch.next_velocity_y[i] = scratch.candidate_y[chosen];
   }

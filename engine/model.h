@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <memory>
 
+#include "engine/nominal_path.h"
 #include "engine/scenario.h"
 #include "kernels/density.h"
 #include "kernels/partition_route.h"
@@ -87,6 +88,11 @@ struct Model {
   Eigen::ArrayXd candidate_y;
 
   double epsilon = 0.0;
+
+  // Where the runs of a sweep find the model's nominal path (engine/nominal_path.h), shared by
+  // them and filled by the first; null (a model compiled alone): every run partitions itself.
+  // Set by CompileStudy where NominalPathApplies. Speed only: results are the same either way.
+  std::shared_ptr<NominalPathCache> nominal_path;
 };
 
 // Compiles a scenario that passed Validate(); throws std::invalid_argument otherwise.

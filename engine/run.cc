@@ -85,6 +85,7 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
 RunSummary Run(const Model& model, uint64_t seed, Trace* trace, StageProfile* profile) {
   const auto start = std::chrono::steady_clock::now();
   State state = MakeState(model, seed);
+  state.objective_each_step = trace != nullptr;  // else H at k = K alone, for the summary
   Scratch scratch = MakeScratch(model);
   Sense(model, state);
   PartitionAndGoals(model, state, scratch);

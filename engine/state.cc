@@ -64,6 +64,8 @@ State MakeState(const Model& model, uint64_t seed) {
   state.estimated_velocity_x.setZero(m);
   state.estimated_velocity_y.setZero(m);
 
+  if (model.nominal_path) state.nominal_path = model.nominal_path->Get(model);
+
   state.obstacle_rng = Rng(seed, Stream::kObstacleMotion);
   state.sensing_rng = Rng(seed, Stream::kSensing);
 
@@ -83,6 +85,10 @@ State MakeState(const Model& model, uint64_t seed) {
     }
   }
 
+  for (Eigen::ArrayXd* a : {&state.partitioned_x, &state.partitioned_y, &state.partitioned_goal_x,
+                            &state.partitioned_goal_y}) {
+    a->setZero(n);
+  }
   state.collisions.setZero(n);
   state.events.setZero(n);
   state.robot_contacts.setZero(n);
@@ -107,6 +113,11 @@ Scratch MakeScratch(const Model& model) {
   scratch.candidate_free.setConstant(c, false);
   scratch.candidate_gap.setZero(c);
   scratch.candidate_first_contact.setZero(c);
+  scratch.candidate_inside.setConstant(c, false);
+  scratch.candidate_d2.setZero(c);
+  const Eigen::Index groups = (c + kernels::kCandidateGroup - 1) / kernels::kCandidateGroup;
+  scratch.group_min_d2.setZero(groups);
+  scratch.group_scored.setConstant(groups, false);
   scratch.robot_free.setConstant(c, false);
   scratch.robot_gap.setZero(c);
   scratch.robot_first_contact.setZero(c);

@@ -4,12 +4,14 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 
 #include "engine/model.h"
 #include "engine/rng.h"
 #include "kernels/density.h"
 #include "kernels/partition_indexed.h"
 #include "kernels/robot_index.h"
+#include "kernels/velocity_obstacle.h"
 
 namespace mrcov::engine {
 
@@ -25,7 +27,9 @@ struct State {
   Eigen::ArrayXd velocity_x;    // (n_robots) the velocity applied in the last step
   Eigen::ArrayXd velocity_y;    // (n_robots)
   double position_error = 0.0;  // of x(k) against C(x(k))
-  double objective = 0.0;       // H(x(k)), eq. 3.10
+  double objective = 0.0;       // H(x(k)), eq. 3.10; NaN when not computed at this k
+  // Whether H is computed at every k (a trace shows it) or only at k = K (the summary's).
+  bool objective_each_step = true;
 
   Eigen::ArrayXd obstacle_x;                              // (n_obstacles) true position p(k)
   Eigen::ArrayXd obstacle_y;                              // (n_obstacles)
@@ -47,6 +51,21 @@ struct State {
   Eigen::ArrayXd sample_weight;  // (n_samples)
   // The same samples in tiles when the indexed route partitions them (see TilesOf).
   kernels::SampleTiles tiles;
+
+  // The last partition computed, for a step whose x(k) is bit for bit the same: robots at rest
+  // (Lloyd's iteration reaches a fixed point in floating point) repeat it. Static densities
+  // only; the samples are the run's for its whole length.
+  bool has_partition = false;
+  Eigen::ArrayXd partitioned_x;       // (n_robots) the x(k) it was computed for
+  Eigen::ArrayXd partitioned_y;       // (n_robots)
+  Eigen::ArrayXd partitioned_goal_x;  // (n_robots)
+  Eigen::ArrayXd partitioned_goal_y;  // (n_robots)
+  double partitioned_error = 0.0;
+  double partitioned_objective = 0.0;  // NaN when not computed
+
+  // The model's nominal path while x(k) is still on it (null once it has left, or without one):
+  // PartitionAndGoals takes the partition of x(k) from there.
+  std::shared_ptr<const NominalPath> nominal_path;
 
   Rng obstacle_rng;
   Rng sensing_rng;
@@ -72,9 +91,14 @@ struct Scratch {
   Eigen::ArrayXd next_velocity_y;  // (n_robots)
   Eigen::ArrayXd candidate_x;      // (n_candidates)
   Eigen::ArrayXd candidate_y;      // (n_candidates)
-  Eigen::Array<bool, Eigen::Dynamic, 1> candidate_free;  // (n_candidates)
-  Eigen::ArrayXd candidate_gap;                          // (n_candidates)
-  Eigen::ArrayXd candidate_first_contact;                // (n_candidates)
+  Eigen::Array<bool, Eigen::Dynamic, 1> candidate_free;    // (n_candidates)
+  Eigen::ArrayXd candidate_gap;                            // (n_candidates)
+  Eigen::ArrayXd candidate_first_contact;                  // (n_candidates)
+  Eigen::Array<bool, Eigen::Dynamic, 1> candidate_inside;  // (n_candidates) in bound after dt
+  Eigen::ArrayXd candidate_d2;                             // (n_candidates) squared distance to u*
+  // Avoid scores candidates in groups of kernels::kCandidateGroup, nearest to u* first.
+  Eigen::ArrayXd group_min_d2;                         // (n_groups) nearest candidate of the group
+  Eigen::Array<bool, Eigen::Dynamic, 1> group_scored;  // (n_groups)
   // Scores against the robot threats alone, merged into the ones above.
   Eigen::Array<bool, Eigen::Dynamic, 1> robot_free;  // (n_candidates)
   Eigen::ArrayXd robot_gap;                          // (n_candidates)

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 #include "kernels/density.h"
 #include "kernels/partition.h"
@@ -75,7 +76,65 @@ void Sense(const Model& model, State& state) {
   }
 }
 
+namespace {
+
+// Takes the partition of x(k) from the nominal path while x(k) is bit for bit the path's; on
+// the first step off it, forgets the path and returns false.
+bool PartitionFromNominalPath(const Model& model, State& state) {
+  const NominalPath& path = *state.nominal_path;
+  const auto bytes = static_cast<size_t>(model.n_robots) * sizeof(double);
+  if (state.k >= path.x.cols() || std::memcmp(state.x.data(), path.x.col(state.k).data(), bytes) ||
+      std::memcmp(state.y.data(), path.y.col(state.k).data(), bytes)) {
+    state.nominal_path.reset();
+    return false;
+  }
+  state.goal_x = path.goal_x.col(state.k);
+  state.goal_y = path.goal_y.col(state.k);
+  state.objective = path.objective[state.k];
+  state.position_error = path.position_error[state.k];
+  return true;
+}
+
+bool SamePositions(const State& state, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
+  const auto bytes = static_cast<size_t>(state.x.size()) * sizeof(double);
+  return std::memcmp(state.x.data(), x.data(), bytes) == 0 &&
+         std::memcmp(state.y.data(), y.data(), bytes) == 0;
+}
+
+// Repeats the last partition when x(k) is bit for bit the one it was computed for (and it has
+// the objective, if asked for).
+bool RepeatLastPartition(State& state, bool objective) {
+  if (!state.has_partition || (objective && std::isnan(state.partitioned_objective)) ||
+      !SamePositions(state, state.partitioned_x, state.partitioned_y)) {
+    return false;
+  }
+  state.goal_x = state.partitioned_goal_x;
+  state.goal_y = state.partitioned_goal_y;
+  state.objective = state.partitioned_objective;
+  state.position_error = state.partitioned_error;
+  return true;
+}
+
+void RememberPartition(State& state) {
+  state.has_partition = true;
+  state.partitioned_x = state.x;
+  state.partitioned_y = state.y;
+  state.partitioned_goal_x = state.goal_x;
+  state.partitioned_goal_y = state.goal_y;
+  state.partitioned_objective = state.objective;
+  state.partitioned_error = state.position_error;
+}
+
+}  // namespace
+
 void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
+  const bool objective = state.objective_each_step || state.k == model.iterations;
+  const bool reused = (state.nominal_path && PartitionFromNominalPath(model, state)) ||
+                      (!model.density_varies && RepeatLastPartition(state, objective));
+  if (reused) {
+    if (state.position_error >= model.epsilon) state.last_iteration_above_epsilon = state.k;
+    return;
+  }
   if (model.density_varies) {
     // The mixture's means drift: phi(q, t) is re-evaluated on the samples at t = k dt.
     const double t = state.k * model.dt;
@@ -93,10 +152,11 @@ void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
   kernels::CellMomentsRef cells{scratch.mass, scratch.moment_x, scratch.moment_y};
   state.objective = kernels::AssignAndAccumulateBy(
       model.partition_route, {model.grid_rows.get(), TilesOf(model, state), &scratch.indexed},
-      samples.x, samples.y, samples.weight, state.x, state.y, cells);
+      samples.x, samples.y, samples.weight, state.x, state.y, cells, objective);
   kernels::Centroids(cells, state.x, state.y, state.goal_x, state.goal_y);
   state.position_error = kernels::PositionError(state.x, state.y, state.goal_x, state.goal_y);
   if (state.position_error >= model.epsilon) state.last_iteration_above_epsilon = state.k;
+  if (!model.density_varies) RememberPartition(state);
 }
 
 void PreferredVelocity(const Model& model, State& state, Scratch& scratch) {

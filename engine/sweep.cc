@@ -13,8 +13,12 @@ std::vector<Model> CompileStudy(const Study& study) {
   std::vector<Model> models;
   models.reserve(study.points.size() * study.algorithms.size());
   for (const StudyPoint& point : study.points) {
-    for (Algorithm algorithm : study.algorithms)
+    for (Algorithm algorithm : study.algorithms) {
       models.push_back(Compile(point.scenario, algorithm));
+      if (NominalPathApplies(models.back())) {
+        models.back().nominal_path = std::make_shared<NominalPathCache>();
+      }
+    }
   }
   return models;
 }
@@ -81,6 +85,11 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
       } else {
         outcome.missing.push_back({job, job + 1});
       }
+    }
+    // A model whose jobs are all delivered needs its nominal path no more.
+    const auto seeds = static_cast<size_t>(study.seed_count);
+    for (size_t m = begin / seeds; m < end / seeds; ++m) {
+      if (models[m].nominal_path) models[m].nominal_path->Release();
     }
     if (options.stop && options.stop->load()) {
       if (end < last) {

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -255,12 +256,27 @@ void MakeSampleTiles(const Eigen::Ref<const Eigen::ArrayXd>& sample_x,
   }
   tiles.begin[n_tiles] = static_cast<int>(slot);
   SetTileWeights(sample_weight, tiles);
+  // The single-owner sums: the kernel's own, run with one robot (anywhere: every sample is its).
+  for (Eigen::ArrayXd* a : {&tiles.single_mass, &tiles.single_moment_x, &tiles.single_moment_y}) {
+    a->setZero(n_tiles);
+  }
+  const double origin = 0.0;
+  for (Index t = 0; t < n_tiles; ++t) {
+    const Index b = tiles.begin[t];
+    simd::Sums sums{&tiles.single_mass[t], &tiles.single_moment_x[t], &tiles.single_moment_y[t]};
+    simd::Fused(
+        simd::Problem<double>{tiles.x.data() + b, tiles.y.data() + b, tiles.weight.data() + b,
+                              tiles.begin[t + 1] - b, &origin, &origin, 1},
+        sums, /*objective=*/false);
+  }
+  tiles.single_sums_valid = true;
 }
 
 void SetTileWeights(const Eigen::Ref<const Eigen::ArrayXd>& sample_weight, SampleTiles& tiles) {
   for (Index i = 0; i < tiles.source.size(); ++i) {
     tiles.weight[i] = tiles.source[i] >= 0 ? sample_weight[tiles.source[i]] : 0.0;
   }
+  tiles.single_sums_valid = false;
 }
 
 Index MaxTileSlots(Index tile_size) {
@@ -281,31 +297,41 @@ void IndexedScratch::Reserve(Index n_robots, Index max_tile) {
 double AssignAndAccumulateIndexed(const SampleTiles& tiles, const RobotIndex& robots,
                                   const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
                                   const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
-                                  IndexedScratch& scratch, CellMomentsRef cells) {
+                                  IndexedScratch& scratch, CellMomentsRef cells, bool objective) {
   cells.mass.setZero();
   cells.moment_x.setZero();
   cells.moment_y.setZero();
   if (robot_x.size() == 0) return 0.0;
   eigen_assert(robots.n_points == robot_x.size());
-  double objective = 0.0;
+  double h = 0.0;
   int seed = 0;
   for (Index t = 0; t + 1 < tiles.begin.size(); ++t) {
     const Index k = FindCandidates(tiles, t, robots, robot_x, robot_y, scratch, seed);
+    // One candidate owns every sample of the tile (a finite robot: a NaN owns none), so its
+    // sums are the tile's single-owner sums.
+    if (k == 1 && !objective && tiles.single_sums_valid && std::isfinite(scratch.candidate_x[0]) &&
+        std::isfinite(scratch.candidate_y[0])) {
+      const int j = scratch.candidate[0];
+      cells.mass[j] += tiles.single_mass[t];
+      cells.moment_x[j] += tiles.single_moment_x[t];
+      cells.moment_y[j] += tiles.single_moment_y[t];
+      continue;
+    }
     scratch.tile_mass.head(k).setZero();
     scratch.tile_moment_x.head(k).setZero();
     scratch.tile_moment_y.head(k).setZero();
     simd::Sums sums{scratch.tile_mass.data(), scratch.tile_moment_x.data(),
                     scratch.tile_moment_y.data()};
-    simd::Fused(TileProblem(tiles, t, scratch, k), sums);
+    simd::Fused(TileProblem(tiles, t, scratch, k), sums, objective);
     for (Index c = 0; c < k; ++c) {
       const int j = scratch.candidate[c];
       cells.mass[j] += scratch.tile_mass[c];
       cells.moment_x[j] += scratch.tile_moment_x[c];
       cells.moment_y[j] += scratch.tile_moment_y[c];
     }
-    objective += sums.objective;
+    h += sums.objective;
   }
-  return objective;
+  return objective ? h : std::numeric_limits<double>::quiet_NaN();
 }
 
 void AssignNearestIndexed(const SampleTiles& tiles, const RobotIndex& robots,

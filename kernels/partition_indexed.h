@@ -51,6 +51,14 @@ struct SampleTiles {
   Eigen::ArrayXd max_y;   // (n_tiles)
   Eigen::Index n_samples = 0;
   Eigen::Index max_tile = 0;  // slots of the largest tile
+  // Each tile's sums when one robot owns all its samples, as the kernel adds them up (they do
+  // not depend on where the robot is): a tile with a single candidate takes these instead of a
+  // pass over its samples, when the objective is not asked for. Valid from MakeSampleTiles
+  // until SetTileWeights changes the weights (a drifting density: then every tile is summed).
+  Eigen::ArrayXd single_mass;      // (n_tiles)
+  Eigen::ArrayXd single_moment_x;  // (n_tiles)
+  Eigen::ArrayXd single_moment_y;  // (n_tiles)
+  bool single_sums_valid = false;
 };
 
 // Samples per tile for S samples and n robots: about one robot cell's worth of samples, S / n,
@@ -72,7 +80,8 @@ void MakeSampleTiles(const Eigen::Ref<const Eigen::ArrayXd>& sample_x,
                      const Eigen::Ref<const Eigen::ArrayXd>& sample_weight, Eigen::Index tile_size,
                      SampleTiles& tiles);
 
-// Refreshes the tiles' weights from the caller's sample order. Allocates nothing.
+// Refreshes the tiles' weights from the caller's sample order, which invalidates the single
+// owner sums. Allocates nothing.
 void SetTileWeights(const Eigen::Ref<const Eigen::ArrayXd>& sample_weight, SampleTiles& tiles);
 
 // Per-run buffers of the indexed route, sized once for n robots and one tile layout.
@@ -99,11 +108,13 @@ struct IndexedScratch {
 // AssignAndAccumulate on the samples `tiles` was built from, `robots` built from (robot_x,
 // robot_y) this iteration (finite coordinates; samples may be infinite, as for brute force).
 // Owners are brute force's exactly (see the header comment); sums within 1e-12 relative.
-// Overwrites `cells`; allocates nothing.
+// Overwrites `cells`; allocates nothing. Without `objective` it returns NaN instead of H, and
+// the cells' sums are the same bit for bit.
 double AssignAndAccumulateIndexed(const SampleTiles& tiles, const RobotIndex& robots,
                                   const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
                                   const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
-                                  IndexedScratch& scratch, CellMomentsRef cells);
+                                  IndexedScratch& scratch, CellMomentsRef cells,
+                                  bool objective = true);
 
 // The owners the indexed route assigns, in the caller's sample order (for the tests: they must
 // equal AssignNearest's). Allocates nothing.

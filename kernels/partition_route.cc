@@ -15,15 +15,15 @@ double AssignAndAccumulateBy(Route route, const RouteData& data,
                              const Eigen::Ref<const Eigen::ArrayXd>& sample_y,
                              const Eigen::Ref<const Eigen::ArrayXd>& sample_weight,
                              const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
-                             const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
-                             CellMomentsRef cells) {
+                             const Eigen::Ref<const Eigen::ArrayXd>& robot_y, CellMomentsRef cells,
+                             bool objective) {
   switch (route) {
     case Route::kGridRows:
       return AssignAndAccumulateGrid(*data.rows, sample_x, sample_y, robot_x, robot_y, cells);
     case Route::kIndexed:
       data.scratch->robots.Build(robot_x, robot_y);
       return AssignAndAccumulateIndexed(*data.tiles, data.scratch->robots, robot_x, robot_y,
-                                        *data.scratch, cells);
+                                        *data.scratch, cells, objective);
     case Route::kBruteForce:
       break;
   }

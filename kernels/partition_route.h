@@ -35,12 +35,15 @@ struct RouteData {
   IndexedScratch* scratch = nullptr;
 };
 
-// AssignAndAccumulate by `route`. Overwrites `cells`; allocates nothing.
+// AssignAndAccumulate by `route`. Overwrites `cells`; allocates nothing. Without `objective`
+// the indexed route may skip H and return NaN (the others compute it all the same); the cells'
+// sums do not change.
 double AssignAndAccumulateBy(Route route, const RouteData& data,
                              const Eigen::Ref<const Eigen::ArrayXd>& sample_x,
                              const Eigen::Ref<const Eigen::ArrayXd>& sample_y,
                              const Eigen::Ref<const Eigen::ArrayXd>& sample_weight,
                              const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
-                             const Eigen::Ref<const Eigen::ArrayXd>& robot_y, CellMomentsRef cells);
+                             const Eigen::Ref<const Eigen::ArrayXd>& robot_y, CellMomentsRef cells,
+                             bool objective = true);
 
 }  // namespace mrcov::kernels

@@ -254,8 +254,9 @@ inline void NearestGroup(const Problem<typename L::T>& p, Index s, typename L::V
 // minimum of the scalar loop. The last robot needs no equality test, and the others one
 // compare under the mask of the first: two compares per robot and no mask arithmetic, which
 // on this hardware costs as much as the compares themselves. Then three masked adds per robot
-// (w, and w * x, w * y as fused multiply-adds: one rounding instead of two).
-template <class L, int N>
+// (w, and w * x, w * y as fused multiply-adds: one rounding instead of two). Without
+// kObjective the objective is left out; the cells' sums are the same either way.
+template <class L, int N, bool kObjective>
 void FusedFewRobots(const Problem<typename L::T>& p, Index begin, Index end, Sums& out) {
   using V = typename L::V;
   using M = typename L::M;
@@ -287,7 +288,7 @@ void FusedFewRobots(const Problem<typename L::T>& p, Index begin, Index end, Sum
       pre[0] = d2[0];
       for (int j = 1; j < N; ++j) pre[j] = L::Min(d2[j], pre[j - 1]);
       const V best = pre[N - 1];
-      objective = L::AddProduct(objective, w, best);
+      if constexpr (kObjective) objective = L::AddProduct(objective, w, best);
       for (int j = 0; j < N; ++j) {
         M mine;
         if (j == 0) {
@@ -306,7 +307,7 @@ void FusedFewRobots(const Problem<typename L::T>& p, Index begin, Index end, Sum
       out.moment_x[j] += L::SumToDouble(moment_x[j]);
       out.moment_y[j] += L::SumToDouble(moment_y[j]);
     }
-    out.objective += L::SumToDouble(objective);
+    if constexpr (kObjective) out.objective += L::SumToDouble(objective);
   }
 }
 
@@ -357,22 +358,29 @@ void FusedManyRobots(const Problem<typename L::T>& p, Index begin, Index end,
   }
 }
 
-template <class L, int N>
+template <class L, int N, bool kObjective = true>
 void FusedFewDispatch(const Problem<typename L::T>& p, Index begin, Index end, Sums& out) {
   if constexpr (N <= kRegisterRobots) {
     if (p.n_robots == N) {
-      FusedFewRobots<L, N>(p, begin, end, out);
+      FusedFewRobots<L, N, kObjective>(p, begin, end, out);
     } else {
-      FusedFewDispatch<L, N + 1>(p, begin, end, out);
+      FusedFewDispatch<L, N + 1, kObjective>(p, begin, end, out);
     }
   }
 }
 
 // The fused kernel over all samples: the widest lanes for the bulk, scalar lanes for the tail.
-// Adds into `out`, which the caller zeroes.
+// Adds into `out`, which the caller zeroes. Without `objective`, up to kRegisterRobots robots,
+// out.objective is left as it is (more robots: the objective is computed all the same).
 template <typename T>
-void Fused(const Problem<T>& p, Sums& out) {
+void Fused(const Problem<T>& p, Sums& out, bool objective = true) {
   using L = BestLanes<T>;
+  if (p.n_robots <= kRegisterRobots && !objective) {
+    const Index bulk = p.n_samples - p.n_samples % L::kWidth;
+    FusedFewDispatch<L, 1, false>(p, 0, bulk, out);
+    FusedFewDispatch<ScalarLanes<T>, 1, false>(p, bulk, p.n_samples, out);
+    return;
+  }
   if (p.n_robots <= kRegisterRobots) {
     const Index bulk = p.n_samples - p.n_samples % L::kWidth;
     FusedFewDispatch<L, 1>(p, 0, bulk, out);

@@ -87,6 +87,18 @@ bool Contains(const ConvexPolygon& polygon, double qx, double qy) {
   return true;
 }
 
+void InsideAfterStep(const ConvexPolygon& polygon, double x, double y,
+                     const Eigen::Ref<const Eigen::ArrayXd>& vx,
+                     const Eigen::Ref<const Eigen::ArrayXd>& vy, double dt,
+                     Eigen::Ref<Eigen::Array<bool, Eigen::Dynamic, 1>> inside) {
+  inside.setConstant(true);
+  for (Eigen::Index v = 0; v < polygon.x.size(); ++v) {
+    // Contains's products and sum, element by element: the point first, then its projection.
+    inside = inside && !(polygon.normal_x[v] * (x + vx * dt) + polygon.normal_y[v] * (y + vy * dt) <
+                         polygon.offset[v]);
+  }
+}
+
 void ProjectInto(const ConvexPolygon& polygon, double& qx, double& qy) {
   if (Contains(polygon, qx, qy)) return;
   // Outside a convex polygon the closest point lies on the boundary: the best edge projection.

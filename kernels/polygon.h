@@ -30,6 +30,14 @@ ConvexPolygon MakeConvexPolygon(const Eigen::Ref<const Eigen::ArrayXd>& x,
 
 bool Contains(const ConvexPolygon& polygon, double qx, double qy);
 
+// inside[c] = Contains(polygon, x + vx[c] dt, y + vy[c] dt): where each velocity takes a point
+// in one step. Vectorised over c with the same roundings as Contains, so equal to it bit for
+// bit. Allocates nothing.
+void InsideAfterStep(const ConvexPolygon& polygon, double x, double y,
+                     const Eigen::Ref<const Eigen::ArrayXd>& vx,
+                     const Eigen::Ref<const Eigen::ArrayXd>& vy, double dt,
+                     Eigen::Ref<Eigen::Array<bool, Eigen::Dynamic, 1>> inside);
+
 // The closest point of the polygon to q (q itself when inside).
 void ProjectInto(const ConvexPolygon& polygon, double& qx, double& qy);
 

@@ -48,6 +48,19 @@ void ScoreCandidates(const Eigen::Ref<const Eigen::ArrayXd>& candidate_x,
                      const Eigen::Ref<const Eigen::ArrayXd>& candidate_y, const ThreatsRef& threats,
                      double t_lim, CandidateScoresRef scores);
 
+// Candidates in the groups that ScoreCandidateGroup scores: a whole number of vectors of doubles
+// for AVX-512, AVX2 and SSE alike.
+inline constexpr Eigen::Index kCandidateGroup = 8;
+
+// ScoreCandidates for kCandidateGroup candidates, without its loop over blocks. Equal to
+// ScoreCandidates on the same candidates bit for bit, and so to ScoreCandidates on any longer
+// array holding them at an offset that is a multiple of kCandidateGroup, outside the array's
+// last (n mod kCandidateGroup) entries: those are the only ones ScoreCandidates computes with
+// scalar operations, and its blocks (64 candidates) are whole groups.
+void ScoreCandidateGroup(const Eigen::Ref<const Eigen::ArrayXd>& candidate_x,
+                         const Eigen::Ref<const Eigen::ArrayXd>& candidate_y,
+                         const ThreatsRef& threats, double t_lim, CandidateScoresRef scores);
+
 // Appendix D with its `free` flag honoured: the free candidate nearest the preferred velocity
 // (ties to the lowest index); with none free, the latest first contact, then the largest gap.
 Eigen::Index ChooseCandidate(const Eigen::Ref<const Eigen::ArrayXd>& candidate_x,
