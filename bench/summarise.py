@@ -68,6 +68,35 @@ def split(name):
     return kernel, scalar, size
 
 
+def peer_figures(r):
+    """(seconds per iteration, its speed-up, KMeans.fit seconds, its speed-up, iterations used)
+    of a peers.json row. Rows from before the per-iteration fields: numpy's one call is its
+    iteration; scikit-learn's only figure is its 1-iteration fit."""
+    if "iteration_seconds" in r:
+        fit = r.get("fit_seconds")
+        return (r["iteration_seconds"], r.get("iteration_speedup"), fit,
+                r.get("fit_speedup") if fit is not None else None, r.get("iterations_used"))
+    if r["peer"] == "numpy":
+        return r["peer_seconds"], r["speedup"], None, None, 1
+    return None, None, r["peer_seconds"], r["speedup"], None
+
+
+def ms(seconds):
+    if seconds is None:
+        return ""
+    if seconds != seconds:
+        return "not timed"
+    return "%.4f" % (1e3 * seconds)
+
+
+def times(speedup, emphasis=""):
+    if speedup is None:
+        return ""
+    if speedup != speedup:
+        return "not timed"
+    return "%s%.1fx%s" % (emphasis, speedup, emphasis)
+
+
 def main():
     folder = sys.argv[1]
     markdown = sys.argv[sys.argv.index("--markdown") + 1] if "--markdown" in sys.argv else None
@@ -191,14 +220,25 @@ def main():
         print("\nPeers: " + message)
     if peers and peers.get("rows"):
         print()
-        print("Peers: one weighted Lloyd iteration on the same data (speed-up = peer time / mrcov time):")
-        print("  %-16s %8s %4s %11s %11s %9s" % ("peer", "S", "n", "peer ms", "mrcov ms", "speed-up"))
+        print("Peers: one weighted Lloyd iteration on the same data. Headline: time per iteration "
+              "(numpy: one call; scikit-learn: (fit of N iterations - fit of 1) / (N - 1); "
+              "mrcov: bench_peers' one iteration), speed-up = peer / mrcov per iteration.")
+        print("Second column: KMeans.fit, 1 iteration, with input validation (speed-up = fit / "
+              "mrcov per iteration). * = the long fit converged strictly, fewer iterations used.")
+        print("  %-16s %8s %4s %6s %12s %12s %9s %12s %9s" % (
+            "peer", "S", "n", "iters", "peer ms/it", "mrcov ms/it", "speed-up", "fit(1) ms",
+            "speed-up"))
         for r in peers["rows"]:
-            line = "  %-16s %8d %4d %11.3f %11.3f %8.1fx" % (
-                r["peer"], r["S"], r["n"], 1e3 * r["peer_seconds"], 1e3 * r["mrcov_seconds"], r["speedup"])
+            it, it_speedup, fit, fit_speedup, used = peer_figures(r)
+            missing = "n/a" if it is None else None  # a peers.json from before the per-iteration fields
+            used_text = "" if used is None else "%d%s" % (used, "*" if r.get("strict_convergence") else "")
+            line = "  %-16s %8d %4d %6s %12s %12.4f %9s %12s %9s" % (
+                r["peer"], r["S"], r["n"], used_text, missing or ms(it), 1e3 * r["mrcov_seconds"],
+                missing or times(it_speedup), ms(fit), times(fit_speedup))
             print(line)
-            pl.append("| %s | %d | %d | %.3f | %.3f | %.1fx |" % (
-                r["peer"], r["S"], r["n"], 1e3 * r["peer_seconds"], 1e3 * r["mrcov_seconds"], r["speedup"]))
+            pl.append("| %s | %d | %d | %s | %s | %.4f | %s | %s | %s |" % (
+                r["peer"], r["S"], r["n"], used_text, missing or ms(it), 1e3 * r["mrcov_seconds"],
+                missing or times(it_speedup, "**"), ms(fit), times(fit_speedup)))
     elif peers is None:
         print("\nPeers: not run (see bench/run's output)")
 
@@ -210,7 +250,10 @@ def main():
             f.write("\n".join(md) + "\n\n")
             f.write("\n".join("- " + r for r in rl) + "\n")
             if pl:
-                f.write("\n| peer | S | n | peer ms | mrcov ms | mrcov speed-up |\n| --- | ---: | ---: | ---: | ---: | ---: |\n")
+                f.write("\n| peer | S | n | iterations timed | peer ms per iteration | mrcov ms per "
+                        "iteration | mrcov speed-up per iteration | KMeans.fit, 1 iteration, with "
+                        "input validation (ms) | its speed-up |\n"
+                        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n")
                 f.write("\n".join(pl) + "\n")
 
 
