@@ -162,6 +162,75 @@ Index FindCandidates(const SampleTiles& tiles, Index t, const RobotIndex& grid,
   return k;
 }
 
+// FindCandidates for at most kFewRobots robots, without the grid: every robot's distances to
+// the box, and the second test against every robot instead of only the one achieving U. Any
+// robot a gives a valid second test (the header's argument holds for every a, with max_a for
+// U), so this keeps every robot the grid's search keeps but the ones another robot shuts out of
+// the whole box. Which non-owners a tile carries changes no sum: a robot owning no sample of
+// the tile is under no lane's mask, and adds zero to its cell.
+Index FindCandidatesAmongAll(const SampleTiles& tiles, Index t,
+                             const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
+                             const Eigen::Ref<const Eigen::ArrayXd>& robot_y,
+                             IndexedScratch& scratch) {
+  const double bx0 = tiles.min_x[t];
+  const double bx1 = tiles.max_x[t];
+  const double by0 = tiles.min_y[t];
+  const double by1 = tiles.max_y[t];
+  const Index n = robot_x.size();
+  double* min_d2 = scratch.gathered_min_d2.data();
+  double* max_d2 = scratch.gathered_max_d2.data();
+  double corner_d2[4][kFewRobots];
+  double u = std::numeric_limits<double>::infinity();
+  for (Index j = 0; j < n; ++j) {
+    const double rx = robot_x[j];
+    const double ry = robot_y[j];
+    const double ex = std::max(std::max(bx0 - rx, rx - bx1), 0.0);
+    const double ey = std::max(std::max(by0 - ry, ry - by1), 0.0);
+    min_d2[j] = ex * ex + ey * ey;
+    const double fx = std::max(std::abs(rx - bx0), std::abs(rx - bx1));
+    const double fy = std::max(std::abs(ry - by0), std::abs(ry - by1));
+    max_d2[j] = fx * fx + fy * fy;
+    u = std::min(u, max_d2[j]);
+    const double corner_x[4] = {bx0, bx1, bx0, bx1};
+    const double corner_y[4] = {by0, by0, by1, by1};
+    for (int c = 0; c < 4; ++c) {
+      const double dx = corner_x[c] - rx;
+      const double dy = corner_y[c] - ry;
+      corner_d2[c][j] = dx * dx + dy * dy;
+    }
+  }
+  const double bound = Bound(u);
+  Index k = 0;
+  for (Index j = 0; j < n; ++j) {
+    bool keep = min_d2[j] <= bound;
+    for (Index a = 0; a < n && keep; ++a) {
+      const double tolerance = kRelativeMargin * (max_d2[j] + max_d2[a]) + kAbsoluteMargin;
+      bool reaches = false;
+      for (int c = 0; c < 4; ++c)
+        reaches = reaches | (corner_d2[c][j] <= corner_d2[c][a] + tolerance);
+      keep = reaches;
+    }
+    if (!keep) continue;
+    scratch.candidate[k] = static_cast<int>(j);
+    scratch.candidate_x[k] = robot_x[j];
+    scratch.candidate_y[k] = robot_y[j];
+    ++k;
+  }
+  return k;
+}
+
+// The candidates of tile t, by whichever search suits the number of robots.
+Index TileCandidates(const SampleTiles& tiles, Index t, const RobotIndex& grid,
+                     const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
+                     const Eigen::Ref<const Eigen::ArrayXd>& robot_y, IndexedScratch& scratch,
+                     int& seed) {
+  if (robot_x.size() <= kFewRobots) {
+    return FindCandidatesAmongAll(tiles, t, robot_x, robot_y, scratch);
+  }
+  eigen_assert(grid.n_points == robot_x.size());
+  return FindCandidates(tiles, t, grid, robot_x, robot_y, scratch, seed);
+}
+
 simd::Problem<double> TileProblem(const SampleTiles& tiles, Index t, const IndexedScratch& scratch,
                                   Index k) {
   const Index b = tiles.begin[t];
@@ -302,11 +371,10 @@ double AssignAndAccumulateIndexed(const SampleTiles& tiles, const RobotIndex& ro
   cells.moment_x.setZero();
   cells.moment_y.setZero();
   if (robot_x.size() == 0) return 0.0;
-  eigen_assert(robots.n_points == robot_x.size());
   double h = 0.0;
   int seed = 0;
   for (Index t = 0; t + 1 < tiles.begin.size(); ++t) {
-    const Index k = FindCandidates(tiles, t, robots, robot_x, robot_y, scratch, seed);
+    const Index k = TileCandidates(tiles, t, robots, robot_x, robot_y, scratch, seed);
     // One candidate owns every sample of the tile (a finite robot: a NaN owns none), so its
     // sums are the tile's single-owner sums.
     if (k == 1 && !objective && tiles.single_sums_valid && std::isfinite(scratch.candidate_x[0]) &&
@@ -340,10 +408,9 @@ void AssignNearestIndexed(const SampleTiles& tiles, const RobotIndex& robots,
                           Eigen::Ref<Eigen::ArrayXi> owner) {
   static_assert(sizeof(int) == sizeof(int32_t));
   if (robot_x.size() == 0) return;
-  eigen_assert(robots.n_points == robot_x.size());
   int seed = 0;
   for (Index t = 0; t + 1 < tiles.begin.size(); ++t) {
-    const Index k = FindCandidates(tiles, t, robots, robot_x, robot_y, scratch, seed);
+    const Index k = TileCandidates(tiles, t, robots, robot_x, robot_y, scratch, seed);
     int32_t* local = reinterpret_cast<int32_t*>(scratch.tile_owner.data());
     simd::Nearest<double, false>(TileProblem(tiles, t, scratch, k), local);
     for (Index s = tiles.begin[t]; s < tiles.begin[t + 1]; ++s) {

@@ -105,11 +105,16 @@ struct IndexedScratch {
   Eigen::Array<uint64_t, Eigen::Dynamic, 1> mark;  // (n_robots / 64, rounded up) all zero
 };
 
+// Up to this many robots, a tile's candidates are found by testing every robot, without the
+// bucket grid (which `robots` then need not hold): cheaper than the grid for few robots, and
+// tighter (see FindCandidatesAmongAll in the source).
+inline constexpr Eigen::Index kFewRobots = 16;
+
 // AssignAndAccumulate on the samples `tiles` was built from, `robots` built from (robot_x,
-// robot_y) this iteration (finite coordinates; samples may be infinite, as for brute force).
-// Owners are brute force's exactly (see the header comment); sums within 1e-12 relative.
-// Overwrites `cells`; allocates nothing. Without `objective` it returns NaN instead of H, and
-// the cells' sums are the same bit for bit.
+// robot_y) this iteration (when there are more than kFewRobots) (finite coordinates; samples may be
+// infinite, as for brute force). Owners are brute force's exactly (see the header comment); sums
+// within 1e-12 relative. Overwrites `cells`; allocates nothing. Without `objective` it returns NaN
+// instead of H, and the cells' sums are the same bit for bit.
 double AssignAndAccumulateIndexed(const SampleTiles& tiles, const RobotIndex& robots,
                                   const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
                                   const Eigen::Ref<const Eigen::ArrayXd>& robot_y,

@@ -21,7 +21,7 @@ double AssignAndAccumulateBy(Route route, const RouteData& data,
     case Route::kGridRows:
       return AssignAndAccumulateGrid(*data.rows, sample_x, sample_y, robot_x, robot_y, cells);
     case Route::kIndexed:
-      data.scratch->robots.Build(robot_x, robot_y);
+      if (robot_x.size() > kFewRobots) data.scratch->robots.Build(robot_x, robot_y);
       return AssignAndAccumulateIndexed(*data.tiles, data.scratch->robots, robot_x, robot_y,
                                         *data.scratch, cells, objective);
     case Route::kBruteForce:

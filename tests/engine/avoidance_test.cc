@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/rng.h"
 #include "engine/step.h"
 #include "kernels/polygon.h"
 #include "kernels/velocity_obstacle.h"
@@ -193,6 +194,101 @@ TEST(Avoid, RobotOrderDoesNotChangeDecisions) {
     EXPECT_EQ(a.NextX(i), b.NextX(to_b[i])) << "robot " << i;
     EXPECT_EQ(a.NextY(i), b.NextY(to_b[i])) << "robot " << i;
   }
+}
+
+// Appendix D by the letter: every candidate scored against every threat within the margin
+// (obstacles with the obstacle horizon, robots with the robot horizon), the bound tested for
+// each free one, then ChooseCandidate. Avoid's shortcuts must give its choice bit for bit.
+// Returns whether some candidate was free.
+bool ReferenceChoice(const Model& m, const State& st, const Scratch& sc, Eigen::Index i, double& vx,
+                     double& vy) {
+  const Eigen::Index n = m.candidate_x.size();
+  Eigen::ArrayXd cx = m.candidate_x, cy = m.candidate_y;
+  cx[0] = sc.preferred_x[i];
+  cy[0] = sc.preferred_y[i];
+  Eigen::Array<bool, Eigen::Dynamic, 1> free =
+      Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(n, true);
+  Eigen::ArrayXd gap = Eigen::ArrayXd::Constant(n, INFINITY);
+  Eigen::ArrayXd first = Eigen::ArrayXd::Constant(n, INFINITY);
+  bool any_threat = false;
+  auto score = [&](double px, double py, double tvx, double tvy, double radius, double horizon) {
+    if (px * px + py * py >= m.safety_margin * m.safety_margin) return;
+    any_threat = true;
+    Eigen::ArrayXd rx(1), ry(1), wx(1), wy(1), r(1);
+    rx << px;
+    ry << py;
+    wx << tvx;
+    wy << tvy;
+    r << radius;
+    Eigen::Array<bool, Eigen::Dynamic, 1> f(n);
+    Eigen::ArrayXd g(n), fc(n);
+    kernels::ScoreCandidates(cx, cy, {rx, ry, wx, wy, r}, horizon, {f, g, fc});
+    free = free && f;
+    gap = gap.min(g);
+    first = first.min(fc);
+  };
+  for (Eigen::Index o = 0; o < m.n_obstacles; ++o) {
+    if (!st.obstacle_active[o]) continue;
+    score(st.observed_x[o] - st.x[i], st.observed_y[o] - st.y[i], st.estimated_velocity_x[o],
+          st.estimated_velocity_y[o], m.robot_radius[i] + m.obstacle_radius[o] + m.clearance,
+          m.horizon);
+  }
+  for (Eigen::Index j = 0; j < m.n_robots && m.robots_are_threats; ++j) {
+    if (j == i) continue;
+    score(st.x[j] - st.x[i], st.y[j] - st.y[i], st.velocity_x[j], st.velocity_y[j],
+          m.robot_radius[i] + m.robot_radius[j] + m.clearance, m.robot_horizon);
+  }
+  vx = sc.preferred_x[i];
+  vy = sc.preferred_y[i];
+  if (!any_threat) return true;
+  for (Eigen::Index c = 0; c < n; ++c) {
+    free[c] = free[c] && kernels::Contains(m.bound, st.x[i] + cx[c] * m.dt, st.y[i] + cy[c] * m.dt);
+  }
+  const Eigen::Index chosen =
+      kernels::ChooseCandidate(cx, cy, sc.preferred_x[i], sc.preferred_y[i], {free, gap, first});
+  vx = cx[chosen];
+  vy = cy[chosen];
+  return free.any();
+}
+
+// Random crowded states: robots and an obstacle anywhere in the bound, moving at random, with
+// preferred velocities at random; margins from 1 (few threats) to 20 (threats no candidate can
+// reach within the horizon, which Avoid leaves out until no candidate is free).
+TEST(Avoid, ChoosesWhatScoringEveryCandidateAgainstEveryThreatChooses) {
+  Rng rng(11, Stream::kSamples);
+  int blocked = 0, none_free = 0, decisions = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Scenario s;
+    const int n = 2 + trial % 7;
+    s.robots.starts.clear();
+    for (int r = 0; r < n; ++r) s.robots.starts.push_back({10 * rng.Uniform(), 10 * rng.Uniform()});
+    const double margins[] = {1, 5, 20, 40};
+    s.avoidance.safety_margin = margins[trial % 4];
+    s.avoidance.horizon = trial % 3 == 0 ? 2.0 : 10.0;
+    Rig t(s, Algorithm::kModified);
+    t.Obstacle(10 * rng.Uniform(), 10 * rng.Uniform());
+    t.state.estimated_velocity_x[0] = 0.2 * (2 * rng.Uniform() - 1);
+    t.state.estimated_velocity_y[0] = 0.2 * (2 * rng.Uniform() - 1);
+    for (int r = 0; r < n; ++r) {
+      t.state.velocity_x[r] = trial % 5 == 0 ? 0.0 : 1.5 * (2 * rng.Uniform() - 1);
+      t.state.velocity_y[r] = trial % 5 == 0 ? 0.0 : 1.5 * (2 * rng.Uniform() - 1);
+      const double speed = 1.5 * rng.Uniform(), angle = 6.283185307179586 * rng.Uniform();
+      t.Preferred(r, speed * std::cos(angle), speed * std::sin(angle));
+    }
+    Avoid(t.model, t.state, t.scratch);
+    for (int r = 0; r < n; ++r) {
+      double vx, vy;
+      const bool some_free = ReferenceChoice(t.model, t.state, t.scratch, r, vx, vy);
+      ASSERT_EQ(t.NextX(r), vx) << "trial " << trial << ", robot " << r;
+      ASSERT_EQ(t.NextY(r), vy) << "trial " << trial << ", robot " << r;
+      ++decisions;
+      blocked += (vx != t.scratch.preferred_x[r] || vy != t.scratch.preferred_y[r]) ? 1 : 0;
+      none_free += some_free ? 0 : 1;
+    }
+  }
+  // The cases the shortcuts must get right all occur.
+  EXPECT_GT(blocked, decisions / 20);
+  EXPECT_GT(none_free, 0);
 }
 
 }  // namespace

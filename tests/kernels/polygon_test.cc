@@ -8,6 +8,8 @@
 #include <initializer_list>
 #include <utility>
 
+#include "engine/rng.h"
+
 namespace mrcov::kernels {
 namespace {
 
@@ -161,6 +163,32 @@ TEST(Contains, Triangle) {
   const ConvexPolygon q = Polygon(Reversed(kTriangle));
   EXPECT_TRUE(Contains(q, 1.9, 1.9));
   EXPECT_FALSE(Contains(q, 2.1, 2.1));
+}
+
+// InsideAfterStep is Contains at x + v dt, bit for bit: random velocities from points inside,
+// on an edge and at a vertex, many of them landing on or a rounding away from an edge.
+TEST(InsideAfterStep, EqualsContainsAtEachStep) {
+  const ConvexPolygon square = Polygon(kSquareClockwise);
+  const ConvexPolygon triangle = Polygon(kTriangle);
+  engine::Rng rng(3, engine::Stream::kSamples);
+  const Eigen::Index n = 259;  // a vector tail too
+  Eigen::ArrayXd vx(n), vy(n);
+  Eigen::Array<bool, Eigen::Dynamic, 1> inside(n);
+  for (int trial = 0; trial < 200; ++trial) {
+    const ConvexPolygon& p = trial % 2 ? square : triangle;
+    const double x = trial % 3 == 0 ? p.x[0] : (trial % 3 == 1 ? 0.5 * (p.x[0] + p.x[1]) : 1.0);
+    const double y = trial % 3 == 0 ? p.y[0] : (trial % 3 == 1 ? 0.5 * (p.y[0] + p.y[1]) : 1.0);
+    for (Eigen::Index c = 0; c < n; ++c) {
+      vx[c] = 3 * (2 * rng.Uniform() - 1);
+      vy[c] = c % 4 == 0 ? 0.0 : 3 * (2 * rng.Uniform() - 1);  // along an axis-parallel edge
+    }
+    const double dt = trial % 5 == 0 ? 1.0 : 0.1 + rng.Uniform();
+    InsideAfterStep(p, x, y, vx, vy, dt, inside);
+    for (Eigen::Index c = 0; c < n; ++c) {
+      ASSERT_EQ(inside[c], Contains(p, x + vx[c] * dt, y + vy[c] * dt))
+          << "trial " << trial << ", velocity " << c;
+    }
+  }
 }
 
 void ExpectProjection(const ConvexPolygon& p, double qx, double qy, double ex, double ey) {

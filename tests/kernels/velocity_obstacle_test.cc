@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -345,6 +347,57 @@ TEST(ScoreCandidates, FirstContactIsWhereTheDistanceReachesTheRadius) {
     EXPECT_NEAR(std::hypot(t.rx[0] + tc * wx, t.ry[0] + tc * wy), t.radius[0], 1e-9);
   }
   EXPECT_GT(checked, 100);
+}
+
+}  // namespace
+}  // namespace mrcov::kernels
+
+namespace mrcov::kernels {
+namespace {
+
+// A group scored alone gets, bit for bit, the scores it gets among all candidates: every group
+// at an offset that is a multiple of kCandidateGroup, against random threats (the engine's
+// candidate set of 258, whose blocks of 64 and scalar tail the groups must match).
+TEST(ScoreCandidateGroup, EqualsTheGroupsScoresAmongAllCandidates) {
+  constexpr double kSpeedMax = 1.5;
+  engine::Rng rng(7, engine::Stream::kSamples);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Candidates c =
+        EngineCandidates(kSpeedMax * rng.Uniform(), -kSpeedMax * rng.Uniform(), kSpeedMax);
+    Threats t(1 + static_cast<Eigen::Index>(rng.Uniform() * 6));
+    for (Eigen::Index b = 0; b < t.rx.size(); ++b) {
+      t.rx[b] = -4 + 8 * rng.Uniform();
+      t.ry[b] = -4 + 8 * rng.Uniform();
+      t.vx[b] = kSpeedMax * (2 * rng.Uniform() - 1);
+      t.vy[b] = kSpeedMax * (2 * rng.Uniform() - 1);
+      t.radius[b] = rng.Uniform() < 0.5 ? 1.75 : 2.25;
+    }
+    const double horizon = rng.Uniform() < 0.5 ? 10.0 : 2.0;
+    Scores all = Score(c, t, horizon);
+    const Eigen::Index n = c.x.size();
+    for (Eigen::Index first = 0; first + kCandidateGroup <= n; first += kCandidateGroup) {
+      Scores group(kCandidateGroup);
+      ScoreCandidateGroup(c.x.segment(first, kCandidateGroup), c.y.segment(first, kCandidateGroup),
+                          t.Ref(), horizon, group.Ref());
+      for (Eigen::Index k = 0; k < kCandidateGroup; ++k) {
+        ASSERT_EQ(group.free[k], all.free[first + k]) << "trial " << trial << " c " << first + k;
+        ASSERT_EQ(std::bit_cast<uint64_t>(group.gap[k]),
+                  std::bit_cast<uint64_t>(all.gap[first + k]))
+            << "trial " << trial << " c " << first + k;
+        ASSERT_EQ(std::bit_cast<uint64_t>(group.first_contact[k]),
+                  std::bit_cast<uint64_t>(all.first_contact[first + k]))
+            << "trial " << trial << " c " << first + k;
+      }
+    }
+    // The last (n mod kCandidateGroup) candidates, scored alone, are the scalar tail.
+    const Eigen::Index tail = n % kCandidateGroup;
+    Scores rest = Score({c.x.tail(tail), c.y.tail(tail)}, t, horizon);
+    for (Eigen::Index k = 0; k < tail; ++k) {
+      ASSERT_EQ(std::bit_cast<uint64_t>(rest.gap[k]),
+                std::bit_cast<uint64_t>(all.gap[n - tail + k]));
+      ASSERT_EQ(rest.free[k], all.free[n - tail + k]);
+    }
+  }
 }
 
 }  // namespace

@@ -3,3 +3,4 @@
 mrcov_test(studies_test json_path_test.cc study_json_test.cc sweep_test.cc)
 mrcov_test(sweep_cli_test sweep_cli_test.cc)
 mrcov_test(shard_cli_test shard_cli_test.cc)
+mrcov_test(golden_runs_test golden_runs_test.cc)

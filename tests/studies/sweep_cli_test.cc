@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -306,11 +307,12 @@ int WaitFor(pid_t pid, double seconds) {
 }
 
 TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
-  // 2 algorithms (not in name order) x 400 seeds of the reference scenario: about 12 s of work
-  // on two cores, interrupted after 1.5 s.
+  // 2 algorithms (not in name order) x 100 000 seeds of the reference scenario, minutes of work
+  // on two cores, interrupted as soon as its first runs are on disk.
   const fs::path dir = TestDir();
   WriteText(dir / "intr.json", R"({"name": "intr", "algorithms": ["modified", "existing"],
-    "seeds": {"count": 400}})");
+    "seeds": {"count": 100000}})");
+  constexpr size_t kTotal = 200000;
   const fs::path folder = dir / "out" / "intr";
 
   // A complete sweep first leaves summaries that the interrupted one must remove.
@@ -320,7 +322,15 @@ TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
 
   const pid_t pid = Spawn({"sweep", "intr.json", "--threads", "2", "--out", "out"}, dir);
   ASSERT_GT(pid, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Waits (polling, up to a minute) for the first delivered runs: runs.csv.partial longer than
+  // its header line.
+  const fs::path partial = folder / "runs.csv.partial";
+  for (int poll = 0; poll < 3000; ++poll) {
+    std::error_code error;
+    const std::string text = fs::exists(partial, error) ? ReadText(partial) : std::string();
+    if (std::count(text.begin(), text.end(), '\n') > 1) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, WNOHANG), 0) << "the sweep ended before the interrupt";
   ASSERT_EQ(kill(pid, SIGINT), 0);
@@ -339,7 +349,7 @@ TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
   EXPECT_TRUE(csv.ends_with_newline);
   ASSERT_FALSE(csv.header.empty());
   EXPECT_GT(csv.rows.size(), 0u);
-  EXPECT_LT(csv.rows.size(), 800u);
+  EXPECT_LT(csv.rows.size(), kTotal);
   const size_t point = csv.Column("point"), algorithm = csv.Column("algorithm"),
                seed = csv.Column("seed");
   const std::map<std::string, int> order = {{"modified", 0}, {"existing", 1}};
@@ -355,7 +365,8 @@ TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
   }
 
   // Stderr says how many finished and which runs are missing, adding up to the total.
-  const std::string finished = std::to_string(csv.rows.size()) + " of 800 runs finished";
+  const std::string finished =
+      std::to_string(csv.rows.size()) + " of " + std::to_string(kTotal) + " runs finished";
   EXPECT_NE(err.find("interrupted"), std::string::npos) << err;
   EXPECT_NE(err.find(finished), std::string::npos) << err;
   EXPECT_NE(err.find("no summary written"), std::string::npos) << err;
@@ -369,7 +380,7 @@ TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
     if (line.find(" runs from point ") == std::string::npos) continue;
     missing += std::stoul(line);
   }
-  EXPECT_EQ(missing, 800u - csv.rows.size()) << err;
+  EXPECT_EQ(missing, kTotal - csv.rows.size()) << err;
 }
 
 TEST(SweepCliTest, ValidatePrintsJobCountsAndRunsNothing) {

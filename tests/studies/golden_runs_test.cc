@@ -1,0 +1,57 @@
+// The golden hashes: runs.csv of every report study at 200 seeds, byte for byte what it was when
+// tests/studies/golden_runs.txt recorded it for this build's instruction set. Any change of
+// results fails here, however small (the sums of AVX-512, AVX2 and scalar builds differ in their
+// last bits, so each instruction set has hashes of its own; one without is skipped).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "engine/io/provenance.h"
+#include "engine/io/sha256.h"
+#include "tests/cli/process.h"
+
+namespace mrcov {
+namespace {
+
+namespace fs = std::filesystem;
+
+// study -> SHA-256 of its runs.csv, for one instruction set.
+std::map<std::string, std::string> RecordedHashes(const std::string& instruction_set) {
+  std::ifstream in(fs::path(MRCOV_SOURCE_DIR) / "tests/studies/golden_runs.txt");
+  std::map<std::string, std::string> hashes;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string isa, study, hash;
+    fields >> isa >> study >> hash;
+    if (isa == instruction_set) hashes[study] = hash;
+  }
+  return hashes;
+}
+
+TEST(GoldenRuns, ReportStudiesAt200SeedsAreUnchanged) {
+  const std::map<std::string, std::string> recorded = RecordedHashes(io::InstructionSet());
+  if (recorded.empty()) {
+    GTEST_SKIP() << "no golden hashes recorded for instruction set " << io::InstructionSet();
+  }
+  const fs::path dir = test::TestDirectory();
+  const test::Process p =
+      test::RunMrcov({"sweep", std::string(MRCOV_SOURCE_DIR) + "/studies/report.json", "--seeds",
+                      "200", "--out", dir.string()},
+                     dir);
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_EQ(recorded.size(), 5u);
+  for (const auto& [study, hash] : recorded) {
+    EXPECT_EQ(io::Sha256Hex(test::ReadText(dir / study / "runs.csv")), hash)
+        << study << ": runs.csv differs from the recorded one";
+  }
+}
+
+}  // namespace
+}  // namespace mrcov
