@@ -10,6 +10,7 @@
 // - threats that no candidate can reach within the horizon leave every `free` flag unchanged:
 //   they are scored only when no candidate is free and the gaps decide.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -109,51 +110,73 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
   return counts;
 }
 
-// Candidates [first, first + count) against threats [threat, threat + threats) into the
-// same candidates' entries of `scores`.
-void Score(Scratch& scratch, Eigen::Index first, Eigen::Index count, Eigen::Index threat,
-           Eigen::Index threats, double horizon, kernels::CandidateScoresRef scores) {
-  const kernels::ThreatsRef against{
-      scratch.threat_rel_x.segment(threat, threats), scratch.threat_rel_y.segment(threat, threats),
-      scratch.threat_vel_x.segment(threat, threats), scratch.threat_vel_y.segment(threat, threats),
-      scratch.threat_radius.segment(threat, threats)};
-  const kernels::CandidateScoresRef out{scores.free.segment(first, count),
-                                        scores.gap.segment(first, count),
-                                        scores.first_contact.segment(first, count)};
-  if (count == kernels::kCandidateGroup) {
-    kernels::ScoreCandidateGroup(scratch.candidate_x.segment(first, count),
-                                 scratch.candidate_y.segment(first, count), against, horizon, out);
-  } else {
-    kernels::ScoreCandidates(scratch.candidate_x.segment(first, count),
-                             scratch.candidate_y.segment(first, count), against, horizon, out);
-  }
+kernels::ThreatsRef ThreatSegment(const Scratch& scratch, Eigen::Index first, Eigen::Index count) {
+  return {scratch.threat_rel_x.segment(first, count), scratch.threat_rel_y.segment(first, count),
+          scratch.threat_vel_x.segment(first, count), scratch.threat_vel_y.segment(first, count),
+          scratch.threat_radius.segment(first, count)};
 }
 
-// Candidates [first, first + count) against the obstacle threats [0, obstacles) with the
-// obstacle horizon and the robot threats [robots_first, robots_first + robots) with the robot
-// horizon, merged (free of both, the smaller gap, the earlier contact), and against the bound:
-// a candidate that leaves the bound within the step is not free. Into scratch.candidate_*.
-void ScoreCandidates(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
-                     Eigen::Index first, Eigen::Index count, Eigen::Index obstacles,
-                     Eigen::Index robots_first, Eigen::Index robots) {
-  kernels::CandidateScoresRef scores{scratch.candidate_free, scratch.candidate_gap,
-                                     scratch.candidate_first_contact};
-  Score(scratch, first, count, 0, obstacles, model.horizon, scores);
-  auto segment = [&](auto& a) { return a.segment(first, count); };
+// Every candidate against the obstacle threats [0, obstacles) with the obstacle horizon and the
+// robot threats [robots_first, robots_first + robots) with the robot horizon, merged (free of
+// both, the smaller gap, the earlier contact), and against the bound: a candidate that leaves
+// the bound within the step is not free. Into scratch.candidate_*.
+void ScoreAllCandidates(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
+                        Eigen::Index obstacles, Eigen::Index robots_first, Eigen::Index robots) {
+  kernels::ScoreCandidates(
+      scratch.candidate_x, scratch.candidate_y, ThreatSegment(scratch, 0, obstacles), model.horizon,
+      {scratch.candidate_free, scratch.candidate_gap, scratch.candidate_first_contact});
   if (robots > 0) {
-    Score(scratch, first, count, robots_first, robots, model.robot_horizon,
-          {scratch.robot_free, scratch.robot_gap, scratch.robot_first_contact});
-    segment(scratch.candidate_free) =
-        segment(scratch.candidate_free) && segment(scratch.robot_free);
-    segment(scratch.candidate_gap) = segment(scratch.candidate_gap).min(segment(scratch.robot_gap));
-    segment(scratch.candidate_first_contact) =
-        segment(scratch.candidate_first_contact).min(segment(scratch.robot_first_contact));
+    kernels::ScoreCandidates(scratch.candidate_x, scratch.candidate_y,
+                             ThreatSegment(scratch, robots_first, robots), model.robot_horizon,
+                             {scratch.robot_free, scratch.robot_gap, scratch.robot_first_contact});
+    scratch.candidate_free = scratch.candidate_free && scratch.robot_free;
+    scratch.candidate_gap = scratch.candidate_gap.min(scratch.robot_gap);
+    scratch.candidate_first_contact =
+        scratch.candidate_first_contact.min(scratch.robot_first_contact);
   }
-  kernels::InsideAfterStep(model.bound, state.x[i], state.y[i], segment(scratch.candidate_x),
-                           segment(scratch.candidate_y), model.dt,
-                           segment(scratch.candidate_inside));
-  segment(scratch.candidate_free) =
-      segment(scratch.candidate_free) && segment(scratch.candidate_inside);
+  kernels::InsideAfterStep(model.bound, state.x[i], state.y[i], scratch.candidate_x,
+                           scratch.candidate_y, model.dt, scratch.candidate_inside);
+  scratch.candidate_free = scratch.candidate_free && scratch.candidate_inside;
+}
+
+// The same for the candidates of one group, [first, first + count): one pass over both sets of
+// threats, and the bound tested for the free ones only (Contains, which InsideAfterStep equals).
+void ScoreGroup(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
+                Eigen::Index first, Eigen::Index count, Eigen::Index obstacles,
+                Eigen::Index robots_first, Eigen::Index robots) {
+  const kernels::CandidateScoresRef out{scratch.candidate_free.segment(first, count),
+                                        scratch.candidate_gap.segment(first, count),
+                                        scratch.candidate_first_contact.segment(first, count)};
+  const kernels::ThreatsRef obstacle_threats = ThreatSegment(scratch, 0, obstacles);
+  const kernels::ThreatsRef robot_threats = ThreatSegment(scratch, robots_first, robots);
+  if (count == kernels::kCandidateGroup) {
+    kernels::ScoreCandidateGroup(scratch.candidate_x.segment(first, count),
+                                 scratch.candidate_y.segment(first, count), obstacle_threats,
+                                 model.horizon, out, &robot_threats, model.robot_horizon);
+  } else {
+    // The short last group: the scalar tail of ScoreCandidates, as among all candidates.
+    kernels::ScoreCandidates(scratch.candidate_x.segment(first, count),
+                             scratch.candidate_y.segment(first, count), obstacle_threats,
+                             model.horizon, out);
+    kernels::ScoreCandidates(
+        scratch.candidate_x.segment(first, count), scratch.candidate_y.segment(first, count),
+        robot_threats, model.robot_horizon,
+        {scratch.robot_free.segment(first, count), scratch.robot_gap.segment(first, count),
+         scratch.robot_first_contact.segment(first, count)});
+    for (Eigen::Index c = first; c < first + count; ++c) {
+      scratch.candidate_free[c] = scratch.candidate_free[c] && scratch.robot_free[c];
+      scratch.candidate_gap[c] = std::min(scratch.candidate_gap[c], scratch.robot_gap[c]);
+      scratch.candidate_first_contact[c] =
+          std::min(scratch.candidate_first_contact[c], scratch.robot_first_contact[c]);
+    }
+  }
+  for (Eigen::Index c = first; c < first + count; ++c) {
+    if (scratch.candidate_free[c] &&
+        !kernels::Contains(model.bound, state.x[i] + scratch.candidate_x[c] * model.dt,
+                           state.y[i] + scratch.candidate_y[c] * model.dt)) {
+      scratch.candidate_free[c] = false;
+    }
+  }
 }
 
 // The free candidate nearest to u* (ties to the lowest index) against the reachable threats,
@@ -169,17 +192,23 @@ Eigen::Index NearestFreeCandidate(const Model& model, const State& state, Scratc
   const Eigen::Index groups = (n + kGroup - 1) / kGroup;
   auto score_group = [&](Eigen::Index g) {
     scratch.group_scored[g] = true;
-    ScoreCandidates(model, state, scratch, i, g * kGroup, std::min(kGroup, n - g * kGroup),
-                    threats.reachable_obstacles, threats.obstacles, threats.reachable_robots);
+    ScoreGroup(model, state, scratch, i, g * kGroup, std::min(kGroup, n - g * kGroup),
+               threats.reachable_obstacles, threats.obstacles, threats.reachable_robots);
   };
   score_group(0);
   if (scratch.candidate_free[0]) return 0;
   // The squared distances ChooseCandidate compares, and each group's nearest.
-  scratch.candidate_d2 = (scratch.candidate_x - scratch.preferred_x[i]).square() +
-                         (scratch.candidate_y - scratch.preferred_y[i]).square();
+  const double ux = scratch.preferred_x[i];
+  const double uy = scratch.preferred_y[i];
   for (Eigen::Index g = 0; g < groups; ++g) {
-    scratch.group_min_d2[g] =
-        scratch.candidate_d2.segment(g * kGroup, std::min(kGroup, n - g * kGroup)).minCoeff();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index c = g * kGroup; c < std::min(n, (g + 1) * kGroup); ++c) {
+      const double dx = scratch.candidate_x[c] - ux;
+      const double dy = scratch.candidate_y[c] - uy;
+      scratch.candidate_d2[c] = dx * dx + dy * dy;
+      nearest = std::min(nearest, scratch.candidate_d2[c]);
+    }
+    scratch.group_min_d2[g] = nearest;
     scratch.group_scored[g] = g == 0;
   }
   Eigen::Index best = -1;
@@ -233,8 +262,8 @@ void Avoid(const Model& model, State& state, Scratch& scratch) {
       // No candidate is free: the first contacts and gaps decide, and every threat counts.
       if (threats.reachable_obstacles < threats.obstacles ||
           threats.reachable_robots < threats.robots) {
-        ScoreCandidates(model, state, scratch, i, 0, n_candidates, threats.obstacles,
-                        threats.obstacles, threats.robots);
+        ScoreAllCandidates(model, state, scratch, i, threats.obstacles, threats.obstacles,
+                           threats.robots);
       }
       chosen = kernels::ChooseCandidate(
           scratch.candidate_x, scratch.candidate_y, scratch.preferred_x[i], scratch.preferred_y[i],

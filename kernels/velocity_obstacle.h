@@ -56,10 +56,13 @@ inline constexpr Eigen::Index kCandidateGroup = 8;
 // ScoreCandidates on the same candidates bit for bit, and so to ScoreCandidates on any longer
 // array holding them at an offset that is a multiple of kCandidateGroup, outside the array's
 // last (n mod kCandidateGroup) entries: those are the only ones ScoreCandidates computes with
-// scalar operations, and its blocks (64 candidates) are whole groups.
+// scalar operations, and its blocks (64 candidates) are whole groups. With `more`, a second
+// set of threats with a horizon of its own counts too, as two ScoreCandidates merged would
+// (free of both, the smaller gap, the earlier contact).
 void ScoreCandidateGroup(const Eigen::Ref<const Eigen::ArrayXd>& candidate_x,
                          const Eigen::Ref<const Eigen::ArrayXd>& candidate_y,
-                         const ThreatsRef& threats, double t_lim, CandidateScoresRef scores);
+                         const ThreatsRef& threats, double t_lim, CandidateScoresRef scores,
+                         const ThreatsRef* more = nullptr, double more_t_lim = 0.0);
 
 // Appendix D with its `free` flag honoured: the free candidate nearest the preferred velocity
 // (ties to the lowest index); with none free, the latest first contact, then the largest gap.
