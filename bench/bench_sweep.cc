@@ -1,13 +1,14 @@
-// Sweep layer: the reference study (studies/existing_vs_modified.json, both algorithms) run by
-// the oneTBB runner at 1 and 2 threads, each result folded into its cell's aggregate in job
-// order as `mrcov sweep` does (files aside). Counters: runs/s of wall time (the 2-thread rate
-// over the 1-thread rate is the parallel speed-up bench/summarise.py prints), busy and
-// ms_per_run.
+// Sweep layer: the report suite (studies/report.json: the five studies of the report's chapter
+// 4) run by the oneTBB runner at 1 and 2 threads, study after study, each result folded into
+// its cell's aggregate in job order as `mrcov sweep` does (files aside). Counters: runs/s of
+// wall time (the 2-thread rate over the 1-thread rate is the parallel speed-up
+// bench/summarise.py prints), busy and ms_per_run.
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include "bench/bench_common.h"
@@ -19,22 +20,27 @@
 namespace mrcov::bench {
 namespace {
 
-// Seeds per algorithm in one benchmark iteration: 2 x 200 runs of 2.5 ms (existing) and 13 ms
-// (modified), about 3 s on one thread, so that the last run to finish idles the other thread
-// for under 1% of the sweep.
+// Seeds per study in one benchmark iteration: 5 studies, 2800 runs, as `./scripts/main` runs
+// them; a few seconds on one thread, so that the last run to finish idles the other thread for
+// a negligible part of the sweep.
 constexpr int kSeedsPerIteration = 200;
 
-// The reference study at kSeedsPerIteration seeds, compiled.
-struct ReferenceSweep {
+// One study of the suite at kSeedsPerIteration seeds, compiled.
+struct CompiledStudy {
   engine::Study study;
   std::vector<engine::Model> models;
 };
+using ReferenceSweep = std::vector<CompiledStudy>;
 
 ReferenceSweep LoadReferenceSweep() {
-  ReferenceSweep r{io::LoadStudy(MRCOV_SOURCE_DIR "/studies/existing_vs_modified.json"), {}};
-  r.study.seed_count = kSeedsPerIteration;
-  r.models = engine::CompileStudy(r.study);
-  return r;
+  ReferenceSweep suite;
+  for (const std::string& file : io::StudyFilesOf(MRCOV_SOURCE_DIR "/studies/report.json")) {
+    CompiledStudy c{io::LoadStudy(file), {}};
+    c.study.seed_count = kSeedsPerIteration;
+    c.models = engine::CompileStudy(c.study);
+    suite.push_back(std::move(c));
+  }
+  return suite;
 }
 
 struct SweepTiming {
@@ -43,20 +49,23 @@ struct SweepTiming {
   double run_seconds = 0.0;  // the runs' own compute time, summed
 };
 
-// One sweep on `threads` threads, every result folded into its cell's aggregate in job order.
-SweepTiming TimedSweep(const ReferenceSweep& r, int threads) {
-  engine::SweepOptions options;
-  options.threads = threads;
-  std::vector<engine::Aggregate> cells = engine::EmptyCells(r.study);
+// The suite's sweeps on `threads` threads, every result folded into its cell's aggregate in job
+// order.
+SweepTiming TimedSweep(const ReferenceSweep& suite, int threads) {
   SweepTiming timing;
-  options.on_result = [&](const engine::JobResult& result) {
-    cells[result.index.point * r.study.algorithms.size() + result.index.algorithm].Add(
-        result.summary);
-    timing.run_seconds += result.summary.compute_seconds;
-  };
   const auto start = std::chrono::steady_clock::now();
-  timing.runs = engine::RunSweep(r.study, r.models, options).finished;
-  benchmark::DoNotOptimize(cells.data());
+  for (const CompiledStudy& r : suite) {
+    engine::SweepOptions options;
+    options.threads = threads;
+    std::vector<engine::Aggregate> cells = engine::EmptyCells(r.study);
+    options.on_result = [&](const engine::JobResult& result) {
+      cells[result.index.point * r.study.algorithms.size() + result.index.algorithm].Add(
+          result.summary);
+      timing.run_seconds += result.summary.compute_seconds;
+    };
+    timing.runs += engine::RunSweep(r.study, r.models, options).finished;
+    benchmark::DoNotOptimize(cells.data());
+  }
   timing.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return timing;
@@ -99,7 +108,7 @@ void SweepSpeedUp(benchmark::State& state) {
 }
 
 BENCHMARK(Sweep)
-    ->Name("Sweep/existing_vs_modified")
+    ->Name("Sweep/report")
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)
@@ -107,7 +116,7 @@ BENCHMARK(Sweep)
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(SweepSpeedUp)
-    ->Name("Sweep/existing_vs_modified/paired")
+    ->Name("Sweep/report/paired")
     ->Iterations(3)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

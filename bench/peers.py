@@ -72,11 +72,13 @@ def load(path):
     parts = {}
     at = 0
     for name, size in [("x", s), ("y", s), ("w", s), ("rx", n), ("ry", n), ("gx", n),
-                       ("gy", n), ("seconds", 1), ("seconds_f32", 1)]:
+                       ("gy", n), ("seconds", 1), ("seconds_f32", 1),
+                       ("seconds_brute_force", 1)]:
         parts[name] = body[at:at + size]
         at += size
     parts["seconds"] = float(parts["seconds"][0])
     parts["seconds_f32"] = float(parts["seconds_f32"][0])
+    parts["seconds_brute_force"] = float(parts["seconds_brute_force"][0])
     return int(s), int(n), parts
 
 
@@ -223,6 +225,9 @@ def main():
             m, m32 = d["seconds"], d["seconds_f32"]
             row = dict({"peer": name, "S": s, "n": n}, **row)
             row.update({"mrcov_seconds": m, "mrcov_f32_seconds": m32,
+                        "mrcov_brute_force_seconds": d["seconds_brute_force"],
+                        "iteration_speedup_brute_force":
+                            row["iteration_seconds"] / d["seconds_brute_force"],
                         "speedup": row["peer_seconds"] / m,
                         "speedup_f32": row["peer_seconds"] / m32,
                         "iteration_speedup": row["iteration_seconds"] / m,
@@ -257,8 +262,11 @@ def main():
                 "iterations when the long fit converged strictly at n_iter_long. "
                 "fit_seconds (= peer_seconds for sklearn): KMeans.fit with max_iter=1, "
                 "including its input validation, centring and final label pass. "
-                "mrcov_seconds: bench_peers' best time of one float64 fused assignment + "
-                "accumulation and centroids, one thread. Speed-ups = peer seconds / mrcov "
+                "mrcov_seconds: bench_peers' best time of one float64 Lloyd iteration as the "
+                "engine computes it (the partition route auto chooses, without H; its tiling "
+                "done once per sample set beforehand) and centroids, one thread; "
+                "mrcov_brute_force_seconds: the same by the vectorised brute force with H; "
+                "mrcov_f32_seconds: the float32 brute force. Speed-ups = peer seconds / mrcov "
                 "seconds. sklearn uses its default OpenMP threads, sklearn-1thread one"}
     with open(out_path, "w") as f:
         json.dump({"context": meta, "rows": rows}, f, indent=1)

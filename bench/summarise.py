@@ -188,12 +188,12 @@ def main():
             rl.append(line.strip())
 
     sweep = {b["name"]: b for b in runs(load(folder, "bench_sweep.json"))}
-    one = sweep.get("Sweep/existing_vs_modified/threads:1/real_time")
-    two = sweep.get("Sweep/existing_vs_modified/threads:2/real_time")
+    one = sweep.get("Sweep/report/threads:1/real_time")
+    two = sweep.get("Sweep/report/threads:2/real_time")
     paired = sorted(b["speedup"] for b in (load(folder, "bench_sweep.json") or {}).get("benchmarks", [])
                     if b.get("run_type") == "iteration" and "paired" in b["name"] and "speedup" in b)
     if one and two:
-        rl.append("sweep of the reference study: %.1f runs/s on 1 thread, %.1f on 2 (best "
+        rl.append("sweep of the report suite (5 studies x 200 seeds): %.1f runs/s on 1 thread, %.1f on 2 (best "
                   "repetitions); threads busy in runs %.1f%% and %.1f%%, a run's compute time "
                   "%.2f ms on 1 thread and %.2f ms on 2" % (
                       one["runs/s"], two["runs/s"], 100 * one.get("busy", 0),
@@ -222,23 +222,29 @@ def main():
         print()
         print("Peers: one weighted Lloyd iteration on the same data. Headline: time per iteration "
               "(numpy: one call; scikit-learn: (fit of N iterations - fit of 1) / (N - 1); "
-              "mrcov: bench_peers' one iteration), speed-up = peer / mrcov per iteration.")
-        print("Second column: KMeans.fit, 1 iteration, with input validation (speed-up = fit / "
+              "mrcov: the engine's iteration, the route `auto` chooses, without H, its tiling "
+              "done once beforehand), speed-up = peer / mrcov per iteration. Same algorithm: "
+              "mrcov's vectorised brute force (every sample against every robot, with H).")
+        print("Last column: KMeans.fit, 1 iteration, with input validation (speed-up = fit / "
               "mrcov per iteration). * = the long fit converged strictly, fewer iterations used.")
-        print("  %-16s %8s %4s %6s %12s %12s %9s %12s %9s" % (
-            "peer", "S", "n", "iters", "peer ms/it", "mrcov ms/it", "speed-up", "fit(1) ms",
-            "speed-up"))
+        print("  %-16s %8s %4s %6s %12s %12s %9s %11s %9s %12s %9s" % (
+            "peer", "S", "n", "iters", "peer ms/it", "mrcov ms/it", "speed-up", "brute ms/it",
+            "speed-up", "fit(1) ms", "speed-up"))
         for r in peers["rows"]:
             it, it_speedup, fit, fit_speedup, used = peer_figures(r)
             missing = "n/a" if it is None else None  # a peers.json from before the per-iteration fields
             used_text = "" if used is None else "%d%s" % (used, "*" if r.get("strict_convergence") else "")
-            line = "  %-16s %8d %4d %6s %12s %12.4f %9s %12s %9s" % (
+            brute = r.get("mrcov_brute_force_seconds")
+            brute_speedup = it / brute if (brute and it) else None
+            line = "  %-16s %8d %4d %6s %12s %12.4f %9s %11s %9s %12s %9s" % (
                 r["peer"], r["S"], r["n"], used_text, missing or ms(it), 1e3 * r["mrcov_seconds"],
-                missing or times(it_speedup), ms(fit), times(fit_speedup))
+                missing or times(it_speedup), ms(brute), times(brute_speedup), ms(fit),
+                times(fit_speedup))
             print(line)
-            pl.append("| %s | %d | %d | %s | %s | %.4f | %s | %s | %s |" % (
+            pl.append("| %s | %d | %d | %s | %s | %.4f | %s | %s | %s | %s | %s |" % (
                 r["peer"], r["S"], r["n"], used_text, missing or ms(it), 1e3 * r["mrcov_seconds"],
-                missing or times(it_speedup, "**"), ms(fit), times(fit_speedup)))
+                missing or times(it_speedup, "**"), ms(brute), times(brute_speedup), ms(fit),
+                times(fit_speedup)))
     elif peers is None:
         print("\nPeers: not run (see bench/run's output)")
 
@@ -251,9 +257,10 @@ def main():
             f.write("\n".join("- " + r for r in rl) + "\n")
             if pl:
                 f.write("\n| peer | S | n | iterations timed | peer ms per iteration | mrcov ms per "
-                        "iteration | mrcov speed-up per iteration | KMeans.fit, 1 iteration, with "
-                        "input validation (ms) | its speed-up |\n"
-                        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n")
+                        "iteration (engine route) | mrcov speed-up per iteration | mrcov brute "
+                        "force ms per iteration (same algorithm) | its speed-up | KMeans.fit, 1 "
+                        "iteration, with input validation (ms) | its speed-up |\n"
+                        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n")
                 f.write("\n".join(pl) + "\n")
 
 

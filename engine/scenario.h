@@ -18,6 +18,8 @@ struct DensityComponent {
   Vec2 sigma = {2.0, 2.0};          // standard deviations along x and y, > 0
   double rho = 0.0;                 // correlation, |rho| < 1
   Vec2 mean_velocity = {0.0, 0.0};  // drift per time unit (the report's Appendix C)
+
+  bool operator==(const DensityComponent&) const = default;
 };
 
 enum class SampleKind { kGrid, kUniform };
@@ -38,6 +40,8 @@ struct SamplesDef {
   std::array<int, 2> grid_cells = {100, 100};  // grid: cells along x and y over the bounding box
   int uniform_count = 10000;                   // uniform: points drawn once per run
   PartitionRoute partition = PartitionRoute::kAuto;
+
+  bool operator==(const SamplesDef&) const = default;
 };
 
 struct RobotsDef {
@@ -45,6 +49,8 @@ struct RobotsDef {
   double speed_max = 1.5;  // per time unit
   double gain = 0.4;       // u* = gain (C_i - x_i) / dt (Table 4.1)
   std::vector<Vec2> starts = {{0.2, 0.4}, {0.4, 0.5}, {0.8, 0.3}, {0.2, 0.6}, {0.7, 0.65}};
+
+  bool operator==(const RobotsDef&) const = default;
 };
 
 struct ObstacleDef {
@@ -56,6 +62,8 @@ struct ObstacleDef {
   // Whether contact with the obstacle still counts after its nominal path has left the bound
   // and it has stopped; MODEL.md calls it "no longer a threat", so by default it is gone.
   bool collides_after_exit = false;
+
+  bool operator==(const ObstacleDef&) const = default;
 };
 
 enum class VelocityEstimator { kFiniteDifference, kLeastSquares };
@@ -66,12 +74,16 @@ struct SensingDef {
   double position_noise = 0.0;
   VelocityEstimator velocity_estimator = VelocityEstimator::kFiniteDifference;
   int window = 5;  // least squares: number of most recent observations fitted
+
+  bool operator==(const SensingDef&) const = default;
 };
 
 struct PatrolDef {
   double radius = 0.5;           // r_patrol
   double speed = 0.5;            // v_patrol, tangent speed
   double settle_fraction = 0.1;  // K_settle = settle_fraction * K
+
+  bool operator==(const PatrolDef&) const = default;
 };
 
 enum class AvoidanceMethod { kVelocityObstacle };
@@ -88,10 +100,14 @@ struct AvoidanceDef {
   int speeds = 8;                  // candidate grid: speeds in (0, v_max] ...
   int headings = 32;               // ... times headings
   bool robots_are_threats = true;  // other robots count as moving obstacles too
+
+  bool operator==(const AvoidanceDef&) const = default;
 };
 
 struct CoverageDef {
   double epsilon = 0.05;  // coverage is complete once the position error stays below this
+
+  bool operator==(const CoverageDef&) const = default;
 };
 
 struct Scenario {
@@ -106,6 +122,8 @@ struct Scenario {
   PatrolDef patrol;
   AvoidanceDef avoidance;
   CoverageDef coverage;
+
+  bool operator==(const Scenario&) const = default;
 };
 
 // The two algorithms of the report (MODEL.md §4): `existing` is Lloyd's algorithm alone,

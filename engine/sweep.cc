@@ -39,6 +39,26 @@ uint64_t RunSeedOf(const Study& study, const JobIndex& index) {
                        static_cast<uint64_t>(index.seed_index));
 }
 
+const RunMemo::Runs* RunMemo::RunsOf(const Model& model) const {
+  for (const std::unique_ptr<Entry>& e : entries_) {
+    if (e->algorithm == model.algorithm && e->scenario == model.scenario) return &e->runs;
+  }
+  return nullptr;
+}
+
+void RunMemo::Add(const Model& model, uint64_t run_seed, const RunSummary& summary) {
+  if (runs_ >= kMaxRuns) return;
+  Entry* entry = nullptr;
+  for (const std::unique_ptr<Entry>& e : entries_) {
+    if (e->algorithm == model.algorithm && e->scenario == model.scenario) entry = e.get();
+  }
+  if (!entry) {
+    entries_.push_back(std::make_unique<Entry>(Entry{model.scenario, model.algorithm, {}}));
+    entry = entries_.back().get();
+  }
+  runs_ += entry->runs.emplace(run_seed, summary).second ? 1 : 0;
+}
+
 SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
                       const SweepOptions& options) {
   SweepOutcome outcome;
@@ -47,6 +67,11 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
   outcome.total = last - first;
   const size_t chunk = std::max<size_t>(options.chunk, 1);
   std::vector<std::optional<JobResult>> slots(std::min(chunk, outcome.total));
+  // Each model's runs made before, looked up once.
+  std::vector<const RunMemo::Runs*> earlier(models.size(), nullptr);
+  for (size_t m = 0; m < models.size() && options.earlier; ++m) {
+    earlier[m] = options.earlier->RunsOf(models[m]);
+  }
   std::atomic<size_t> done{0};
   std::mutex progress_mutex;
   using Clock = std::chrono::steady_clock;
@@ -60,9 +85,11 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
       result.job = job;
       result.index = JobAt(study, job);
       result.run_seed = RunSeedOf(study, result.index);
-      const Model& model =
-          models[result.index.point * study.algorithms.size() + result.index.algorithm];
-      result.summary = Run(model, result.run_seed);
+      const size_t m = result.index.point * study.algorithms.size() + result.index.algorithm;
+      const RunMemo::Runs* made = earlier[m];
+      const auto found = made ? made->find(result.run_seed) : RunMemo::Runs::const_iterator{};
+      result.summary =
+          made && found != made->end() ? found->second : Run(models[m], result.run_seed);
       slots[job - begin] = std::move(result);
       const size_t finished = done.fetch_add(1) + 1;
       if (options.on_progress && progress_mutex.try_lock()) {

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "engine/aggregate.h"
@@ -29,6 +31,29 @@ struct JobRange {
   size_t end = 0;
 };
 
+// Runs made by earlier sweeps of the same process (the studies of a suite before this one), by
+// model and run seed. A run is a pure function of (scenario, algorithm, run seed), so a job
+// whose scenario, algorithm and run seed were run before takes that summary instead of running
+// again: the report suite's studies share a point (the reference scenario) and its seeds.
+class RunMemo {
+ public:
+  using Runs = std::unordered_map<uint64_t, RunSummary>;
+  // The runs recorded for the model's scenario and algorithm, by run seed; null when none.
+  const Runs* RunsOf(const Model& model) const;
+  // Records a run, while fewer than kMaxRuns are kept.
+  void Add(const Model& model, uint64_t run_seed, const RunSummary& summary);
+  static constexpr size_t kMaxRuns = 100000;
+
+ private:
+  struct Entry {
+    Scenario scenario;
+    Algorithm algorithm;
+    Runs runs;
+  };
+  std::vector<std::unique_ptr<Entry>> entries_;
+  size_t runs_ = 0;
+};
+
 struct SweepOptions {
   // The jobs to run (clipped to the study's): all of them, or one shard's.
   JobRange jobs = {0, std::numeric_limits<size_t>::max()};
@@ -39,6 +64,8 @@ struct SweepOptions {
   std::function<void(const JobResult&)> on_result;
   // Called from a worker now and then (at most every 0.2 s) with the finished count.
   std::function<void(size_t done, size_t total)> on_progress;
+  // Runs made before, taken instead of running them again (unchanged during the sweep).
+  const RunMemo* earlier = nullptr;
 };
 
 struct SweepOutcome {

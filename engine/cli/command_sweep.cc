@@ -86,8 +86,10 @@ struct Schedule {
   std::optional<io::Shard> shard;
 };
 
-// Runs one study, or one shard of it; returns false when it was interrupted.
-bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedule& schedule) {
+// Runs one study, or one shard of it, taking from `memo` the runs earlier studies made and
+// adding its own when `record` (more studies follow); returns false when it was interrupted.
+bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedule& schedule,
+              engine::RunMemo& memo, bool record) {
   const std::vector<engine::Model> models = engine::CompileStudy(study);
   const std::string study_folder = a.out + "/" + study.name;
   const std::string folder =
@@ -102,12 +104,20 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   if (schedule.shard) options.jobs = io::ShardJobs(engine::JobCount(study), *schedule.shard);
   options.threads = schedule.threads;
   options.stop = schedule.stop;
+  std::vector<engine::JobResult> made;  // for the memo, added once the sweep is over
   options.on_result = [&](const engine::JobResult& r) {
     writer.Write(r);
-    cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
+    const size_t m = r.index.point * study.algorithms.size() + r.index.algorithm;
+    cells[m].Add(r.summary);
+    if (record && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
   };
   options.on_progress = [&](size_t done, size_t total) { progress.Update(done, total); };
+  options.earlier = &memo;
   const engine::SweepOutcome outcome = engine::RunSweep(study, models, options);
+  for (const engine::JobResult& r : made) {
+    memo.Add(models[r.index.point * study.algorithms.size() + r.index.algorithm], r.run_seed,
+             r.summary);
+  }
   writer.Finish();
   const double wall = progress.Elapsed();
   if (!outcome.missing.empty()) {
@@ -199,8 +209,9 @@ int SweepCommand(const std::vector<std::string>& args) {
                  schedule.threads);
   }
   schedule.stop = StopOnInterrupt();
-  for (const engine::Study& study : studies) {
-    if (!SweepOne(study, a, schedule)) return 130;
+  engine::RunMemo memo;
+  for (size_t s = 0; s < studies.size(); ++s) {
+    if (!SweepOne(studies[s], a, schedule, memo, s + 1 < studies.size())) return 130;
   }
   return 0;
 }

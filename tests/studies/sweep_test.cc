@@ -262,6 +262,38 @@ TEST(SweepTest, InterruptedSweepAccountsForEveryJob) {
   }
 }
 
+// A memo of runs made before hands out exactly those runs, and only for the same scenario,
+// algorithm and run seed: a job it holds is not run again (its compute time is the one
+// recorded), every other job is.
+TEST(SweepTest, RunsMadeBeforeAreTakenForTheSameScenarioAlgorithmAndSeed) {
+  const Study study = SmallStudy(6);
+  const std::vector<JobResult> plain = Sweep(study, 2);
+  const std::vector<Model> models = CompileStudy(study);
+  RunMemo memo;
+  for (const JobResult& r : plain) {
+    if (r.index.seed_index % 2 != 0) continue;  // every other seed only
+    RunSummary marked = r.summary;
+    marked.compute_seconds = -1.0;  // tells a memo hit from a run
+    memo.Add(models[r.index.point * study.algorithms.size() + r.index.algorithm], r.run_seed,
+             marked);
+  }
+  std::vector<JobResult> results;
+  SweepOptions options;
+  options.threads = 2;
+  options.earlier = &memo;
+  options.on_result = [&](const JobResult& r) { results.push_back(r); };
+  RunSweep(study, models, options);
+  ExpectSameResults(plain, results);
+  for (const JobResult& r : results) {
+    EXPECT_EQ(r.summary.compute_seconds < 0, r.index.seed_index % 2 == 0) << "job " << r.job;
+  }
+  // Another scenario with the same seeds takes nothing.
+  Study other = study;
+  for (StudyPoint& p : other.points) p.scenario.iterations = 41;
+  const std::vector<Model> other_models = CompileStudy(other);
+  for (const Model& m : other_models) EXPECT_EQ(memo.RunsOf(m), nullptr);
+}
+
 TEST(SweepTest, ProgressReportsTheFinalCount) {
   const Study study = SmallStudy(2);
   const std::vector<Model> models = CompileStudy(study);
