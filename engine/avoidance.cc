@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <utility>
 
@@ -191,7 +192,6 @@ Eigen::Index NearestFreeCandidate(const Model& model, const State& state, Scratc
   const Eigen::Index n = scratch.candidate_x.size();
   const Eigen::Index groups = (n + kGroup - 1) / kGroup;
   auto score_group = [&](Eigen::Index g) {
-    scratch.group_scored[g] = true;
     ScoreGroup(model, state, scratch, i, g * kGroup, std::min(kGroup, n - g * kGroup),
                threats.reachable_obstacles, threats.obstacles, threats.reachable_robots);
   };
@@ -209,7 +209,6 @@ Eigen::Index NearestFreeCandidate(const Model& model, const State& state, Scratc
       nearest = std::min(nearest, scratch.candidate_d2[c]);
     }
     scratch.group_min_d2[g] = nearest;
-    scratch.group_scored[g] = g == 0;
   }
   Eigen::Index best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
@@ -223,17 +222,17 @@ Eigen::Index NearestFreeCandidate(const Model& model, const State& state, Scratc
     }
   };
   take_free(0);
-  for (Eigen::Index pass = 1; pass < groups; ++pass) {
-    // The unscored group nearest to u*, the lowest on ties (a selection: few passes are made).
-    Eigen::Index g = -1;
-    for (Eigen::Index h = 1; h < groups; ++h) {
-      if (!scratch.group_scored[h] &&
-          (g < 0 || scratch.group_min_d2[h] < scratch.group_min_d2[g])) {
-        g = h;
-      }
-    }
-    const bool cannot_win = scratch.group_min_d2[g] > best_d2 ||
-                            (scratch.group_min_d2[g] == best_d2 && g * kGroup > best);
+  // The other groups from a heap, nearest to u* first and the lowest on ties, until none can
+  // hold a nearer free candidate (group minima are never NaN: NaN distances are skipped).
+  std::pair<double, Eigen::Index>* heap = scratch.group_heap.data();
+  size_t size = 0;
+  for (Eigen::Index g = 1; g < groups; ++g) heap[size++] = {scratch.group_min_d2[g], g};
+  const std::greater<std::pair<double, Eigen::Index>> later;
+  std::make_heap(heap, heap + size, later);
+  while (size > 0) {
+    std::pop_heap(heap, heap + size, later);
+    const auto [nearest, g] = heap[--size];
+    const bool cannot_win = nearest > best_d2 || (nearest == best_d2 && g * kGroup > best);
     if (best >= 0 && cannot_win) break;  // nor can any group after it
     score_group(g);
     take_free(g);
@@ -250,7 +249,6 @@ void Avoid(const Model& model, State& state, Scratch& scratch) {
   if (model.robots_are_threats && model.index_neighbours) {
     scratch.robot_index.Build(state.x, state.y, model.safety_margin);
   }
-  const Eigen::Index n_candidates = scratch.candidate_x.size();
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     const ThreatCounts threats = GatherThreats(model, state, scratch, i);
     if (threats.obstacles + threats.robots == 0) continue;

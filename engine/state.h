@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "engine/model.h"
 #include "engine/rng.h"
@@ -97,8 +99,8 @@ struct Scratch {
   Eigen::Array<bool, Eigen::Dynamic, 1> candidate_inside;  // (n_candidates) in bound after dt
   Eigen::ArrayXd candidate_d2;                             // (n_candidates) squared distance to u*
   // Avoid scores candidates in groups of kernels::kCandidateGroup, nearest to u* first.
-  Eigen::ArrayXd group_min_d2;                         // (n_groups) nearest candidate of the group
-  Eigen::Array<bool, Eigen::Dynamic, 1> group_scored;  // (n_groups)
+  Eigen::ArrayXd group_min_d2;  // (n_groups) nearest candidate of the group
+  std::vector<std::pair<double, Eigen::Index>> group_heap;  // (n_groups) groups yet to score
   // Scores against the robot threats alone, merged into the ones above.
   Eigen::Array<bool, Eigen::Dynamic, 1> robot_free;  // (n_candidates)
   Eigen::ArrayXd robot_gap;                          // (n_candidates)
