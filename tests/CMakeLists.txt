@@ -2,7 +2,10 @@
 include(GoogleTest)
 
 # mrcov_test(name sources...): a test program linked against the whole engine, told where the
-# mrcov binary and the source tree are, registered test by test with CTest.
+# mrcov binary and the source tree are, registered test by test with CTest under the tier
+# MRCOV_TEST_TIER names (a CTest label: unit by default; statistical for the regression tests on
+# the statistics, cluster for sharded sweeps and their merge), so that `ctest -L TIER` runs one.
+set(MRCOV_TEST_TIER unit)
 function(mrcov_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE mrcov_io GTest::gtest_main)
@@ -10,7 +13,7 @@ function(mrcov_test name)
                                              MRCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MRCOV_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
   add_dependencies(${name} mrcov)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${MRCOV_TEST_TIER})
 endfunction()
 
 foreach(layer kernels engine io cli plot studies stats findings bench)
