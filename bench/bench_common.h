@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the benchmark programs: the sizes of issue 5 and the throughput counters.
+// Shared by the benchmark programs: the benchmark sizes and the throughput counters.
 
 #include <benchmark/benchmark.h>
 

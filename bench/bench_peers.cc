@@ -1,4 +1,4 @@
-// The mrcov side of the peers' comparison (bench/peers.py): writes each dataset of issue 5
+// The mrcov side of the peers' comparison (bench/peers.py): writes each dataset
 // (S in {1e4, 1e5, 1e6} samples, n in {5, 50} robots) to a binary file, runs one weighted Lloyd
 // iteration on it (assignment + accumulation, then centroids, eqs. 3.2-3.4) and writes the
 // centroids and the time beside the data, so that the peers run on exactly the same samples,

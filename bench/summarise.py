@@ -213,6 +213,13 @@ def main():
                                           large["peak_resident_bytes"] / 1e6, large["runs"],
                                           large["peak_resident_bytes"] / small["peak_resident_bytes"]))
         print("  " + rl[-1])
+    if memory and len(memory.get("point_rows", [])) == 2:
+        small, large = memory["point_rows"]
+        rl.append("sweep memory in grid points: peak resident %.1f MB at %d points, %.1f MB at %d "
+                  "points (target: at most 100 MB at 2000)" % (
+                      small["peak_resident_bytes"] / 1e6, small["points"],
+                      large["peak_resident_bytes"] / 1e6, large["points"]))
+        print("  " + rl[-1])
 
     peers = load(folder, "peers.json")
     pl = []

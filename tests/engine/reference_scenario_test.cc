@@ -1,4 +1,4 @@
-// The reference scenario's headline results (issue 2, MODEL.md §5 study 4.2): the baseline
+// The reference scenario's headline results (MODEL.md §5 study 4.2): the baseline
 // collides and covers, the VO does not collide. 20 seeds per algorithm, about 40 ms a run.
 
 #include <gtest/gtest.h>
