@@ -1,7 +1,8 @@
 // Engine layer: one full engine::Step (MODEL.md §4, all eight stages) on the reference model
 // and on variants with n = 50 and 500 robots, for both algorithms. Each benchmark steps through
 // whole runs (K = 500 steps, state reset outside the timing), so a step is the average step of
-// a run. Counters: steps/s, robot-steps/s, and the microseconds per step of each stage.
+// a run (H computed at k = K only, as in a run without a trace; a model compiled alone, without
+// the nominal path a sweep gives it). Counters: steps/s, robot-steps/s, and the microseconds per step of each stage.
 
 #include <benchmark/benchmark.h>
 
@@ -26,6 +27,7 @@ void Step(benchmark::State& bench_state) {
       bench_state.range(1) == 0 ? engine::Algorithm::kExisting : engine::Algorithm::kModified;
   const engine::Model model = engine::Compile(ReferenceWithRobots(n), algorithm);
   engine::State state = engine::MakeState(model, 1);
+  state.objective_each_step = false;  // as in a run without a trace: H at k = K only
   engine::Scratch scratch = engine::MakeScratch(model);
   engine::PartitionAndGoals(model, state, scratch);
   engine::StageProfile profile;
@@ -35,6 +37,7 @@ void Step(benchmark::State& bench_state) {
     if (state.k == model.iterations) {
       bench_state.PauseTiming();
       state = engine::MakeState(model, ++seed);
+      state.objective_each_step = false;
       engine::PartitionAndGoals(model, state, scratch);
       bench_state.ResumeTiming();
     }
