@@ -255,10 +255,13 @@ void Avoid(const Model& model, State& state, Scratch& scratch) {
     // Candidate 0 is u*, candidate 1 is standing still, the rest is the fixed polar set.
     scratch.candidate_x[0] = scratch.preferred_x[i];
     scratch.candidate_y[0] = scratch.preferred_y[i];
-    Eigen::Index chosen = NearestFreeCandidate(model, state, scratch, i, threats);
+    // The shortcuts assume a finite u* of speed at most v_max; any other is scored in full.
+    const bool finite =
+        std::isfinite(scratch.preferred_x[i]) && std::isfinite(scratch.preferred_y[i]);
+    Eigen::Index chosen = finite ? NearestFreeCandidate(model, state, scratch, i, threats) : -1;
     if (chosen < 0) {
       // No candidate is free: the first contacts and gaps decide, and every threat counts.
-      if (threats.reachable_obstacles < threats.obstacles ||
+      if (!finite || threats.reachable_obstacles < threats.obstacles ||
           threats.reachable_robots < threats.robots) {
         ScoreAllCandidates(model, state, scratch, i, threats.obstacles, threats.obstacles,
                            threats.robots);

@@ -19,6 +19,7 @@ using Index = Eigen::Index;
 // Tiles are cut and padded to multiples of the kernel's group of vectors (4 vectors of lanes),
 // the unit below which it falls back to scalar lanes.
 constexpr Index kGroup = 4 * simd::BestLanes<double>::kWidth;
+static_assert(kFewRobots <= simd::kRegisterRobots, "see kFewRobots in the header");
 
 // The candidate bound's safety margin, relative and absolute (see the header comment: rounding
 // moves the chain of inequalities by about 2e-15 relative; the absolute term keeps the bound a

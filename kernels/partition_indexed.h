@@ -107,8 +107,12 @@ struct IndexedScratch {
 
 // Up to this many robots, a tile's candidates are found by testing every robot, without the
 // bucket grid (which `robots` then need not hold): cheaper than the grid for few robots, and
-// tighter (see FindCandidatesAmongAll in the source).
-inline constexpr Eigen::Index kFewRobots = 16;
+// tighter (see FindCandidatesAmongAll in the source). No more than the fused kernel keeps in
+// registers (kRegisterRobots in partition_simd.h): a tile's sums do not depend on which robots
+// owning none of its samples are among its candidates as long as the kernel takes the same
+// path, and with more robots a tighter set could move a tile from the scatter path (separate
+// multiply and add) to the register path (fused multiply-add), changing the last bits.
+inline constexpr Eigen::Index kFewRobots = 8;
 
 // AssignAndAccumulate on the samples `tiles` was built from, `robots` built from (robot_x,
 // robot_y) this iteration (when there are more than kFewRobots) (finite coordinates; samples may be

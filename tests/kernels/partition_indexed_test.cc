@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "engine/rng.h"
 #include "kernels/partition.h"
 #include "kernels/partition_route.h"
+#include "kernels/partition_simd.h"  // internal: the kernel the indexed route runs on each tile
 
 namespace mrcov::kernels {
 namespace {
@@ -306,6 +309,81 @@ TEST(PartitionIndexed, AutoChoosesAndMatchesBruteForce) {
     EXPECT_EQ(AssignAndAccumulateBy(Route::kBruteForce, data, p.sx, p.sy, p.w, p.rx, p.ry,
                                     {amass, amx, amy}),
               h);
+  }
+}
+
+}  // namespace
+}  // namespace mrcov::kernels
+
+namespace mrcov::kernels {
+namespace {
+
+// The cells' sums are the same bit for bit whether H is computed or not: without it, tiles with
+// a single candidate take their precomputed single-owner sums, and the others run the kernel
+// without the objective. Few robots (the search among all robots) and many (the bucket grid).
+TEST(IndexedPartition, SumsWithoutTheObjectiveAreTheSameBits) {
+  for (Eigen::Index n : {1, 2, 3, 5, 8, 9, 40}) {
+    SCOPED_TRACE(testing::Message() << n << " robots");
+    Problem p = UniformSamples(90 + n, 20000);
+    UniformRobots(91 + n, n, 0.0, 10.0, p);
+    SampleTiles tiles;
+    MakeSampleTiles(p.sx, p.sy, p.w, DefaultTileSize(p.sx.size(), n), tiles);
+    ASSERT_TRUE(tiles.single_sums_valid);
+    IndexedScratch scratch;
+    scratch.Reserve(n, tiles);
+    RobotIndex robots;
+    robots.Reserve(n);
+    robots.Build(p.rx, p.ry);
+    Eigen::ArrayXd mass(n), mx(n), my(n), mass2(n), mx2(n), my2(n);
+    const double h = AssignAndAccumulateIndexed(tiles, robots, p.rx, p.ry, scratch, {mass, mx, my});
+    const double none = AssignAndAccumulateIndexed(tiles, robots, p.rx, p.ry, scratch,
+                                                   {mass2, mx2, my2}, /*objective=*/false);
+    EXPECT_TRUE(std::isfinite(h));
+    EXPECT_TRUE(std::isnan(none));
+    for (Eigen::Index j = 0; j < n; ++j) {
+      EXPECT_EQ(std::bit_cast<uint64_t>(mass2[j]), std::bit_cast<uint64_t>(mass[j])) << j;
+      EXPECT_EQ(std::bit_cast<uint64_t>(mx2[j]), std::bit_cast<uint64_t>(mx[j])) << j;
+      EXPECT_EQ(std::bit_cast<uint64_t>(my2[j]), std::bit_cast<uint64_t>(my[j])) << j;
+    }
+    // A drifting density's new weights invalidate the precomputed sums.
+    SetTileWeights(p.w, tiles);
+    EXPECT_FALSE(tiles.single_sums_valid);
+  }
+}
+
+// The register kernel's sums for the robots that own samples do not depend on which robots
+// owning none are among its robots (up to kRegisterRobots): the premise of every candidate
+// search of the indexed route, whose sets differ in such robots only.
+TEST(IndexedPartition, RobotsOwningNoSampleChangeNoSum) {
+  Problem p = UniformSamples(5, 4096);
+  UniformRobots(6, 3, 0.0, 10.0, p);
+  Eigen::ArrayXd rx(8), ry(8);
+  // Robots 0, 2 and 5 are the problem's; the others far away, owning nothing.
+  rx << p.rx[0], 1e3, p.rx[1], 2e3, -1e3, p.rx[2], 3e3, 1e4;
+  ry << p.ry[0], 1e3, p.ry[1], -2e3, 5e2, p.ry[2], 3e3, 1e4;
+  for (bool objective : {true, false}) {
+    double few_sums[3][3] = {};
+    simd::Sums few{few_sums[0], few_sums[1], few_sums[2]};
+    simd::Fused(simd::Problem<double>{p.sx.data(), p.sy.data(), p.w.data(), p.sx.size(),
+                                      p.rx.data(), p.ry.data(), 3},
+                few, objective);
+    double all_sums[3][8] = {};
+    simd::Sums all{all_sums[0], all_sums[1], all_sums[2]};
+    simd::Fused(simd::Problem<double>{p.sx.data(), p.sy.data(), p.w.data(), p.sx.size(), rx.data(),
+                                      ry.data(), 8},
+                all, objective);
+    const int at[3] = {0, 2, 5};
+    for (int sum = 0; sum < 3; ++sum) {
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_EQ(std::bit_cast<uint64_t>(all_sums[sum][at[j]]),
+                  std::bit_cast<uint64_t>(few_sums[sum][j]))
+            << "sum " << sum << ", robot " << j;
+      }
+      for (int j : {1, 3, 4, 6, 7}) EXPECT_EQ(all_sums[sum][j], 0.0) << "far robot " << j;
+    }
+    if (objective) {
+      EXPECT_EQ(std::bit_cast<uint64_t>(all.objective), std::bit_cast<uint64_t>(few.objective));
+    }
   }
 }
 

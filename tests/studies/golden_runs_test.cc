@@ -35,18 +35,23 @@ std::map<std::string, std::string> RecordedHashes(const std::string& instruction
   return hashes;
 }
 
-TEST(GoldenRuns, ReportStudiesAt200SeedsAreUnchanged) {
+TEST(GoldenRuns, ReportStudiesAndVariantsAreUnchanged) {
   const std::map<std::string, std::string> recorded = RecordedHashes(io::InstructionSet());
   if (recorded.empty()) {
     GTEST_SKIP() << "no golden hashes recorded for instruction set " << io::InstructionSet();
   }
   const fs::path dir = test::TestDirectory();
-  const test::Process p =
-      test::RunMrcov({"sweep", std::string(MRCOV_SOURCE_DIR) + "/studies/report.json", "--seeds",
-                      "200", "--out", dir.string()},
-                     dir);
-  ASSERT_EQ(p.exit_code, 0) << p.err;
-  EXPECT_EQ(recorded.size(), 5u);
+  const std::string source = MRCOV_SOURCE_DIR;
+  const test::Process report = test::RunMrcov(
+      {"sweep", source + "/studies/report.json", "--seeds", "200", "--out", dir.string()}, dir);
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  for (const char* variant : {"robots_12", "robots_60", "uniform", "drift"}) {
+    const test::Process p = test::RunMrcov(
+        {"sweep", source + "/tests/studies/golden/" + variant + ".json", "--out", dir.string()},
+        dir);
+    ASSERT_EQ(p.exit_code, 0) << variant << ": " << p.err;
+  }
+  EXPECT_EQ(recorded.size(), 9u);
   for (const auto& [study, hash] : recorded) {
     EXPECT_EQ(io::Sha256Hex(test::ReadText(dir / study / "runs.csv")), hash)
         << study << ": runs.csv differs from the recorded one";
