@@ -31,10 +31,16 @@ void CompileDensity(const Scenario& s, Model& m) {
   m.density_varies = (m.density_drift_x != 0.0).any() || (m.density_drift_y != 0.0).any();
 }
 
-void CompileSamples(const Scenario& s, Model& m) {
+// The grid samples with their weights, or `shared`'s (a model of the same samples, or null).
+void CompileSamples(const Scenario& s, const Model* shared, Model& m) {
   m.sample_kind = s.samples.kind;
   if (s.samples.kind == SampleKind::kUniform) {
     m.n_samples = s.samples.uniform_count;
+    return;
+  }
+  if (shared) {
+    m.n_samples = shared->n_samples;
+    m.grid_samples = shared->grid_samples;
     return;
   }
   kernels::SamplePoints grid =
@@ -43,23 +49,33 @@ void CompileSamples(const Scenario& s, Model& m) {
   if (m.n_samples == 0) {
     throw std::invalid_argument("samples.grid_cells: no grid cell centre falls inside the bound");
   }
-  m.sample_x = std::move(grid.x);
-  m.sample_y = std::move(grid.y);
-  m.sample_weight.resize(m.n_samples);
-  kernels::EvaluateDensity(m.density, m.sample_x, m.sample_y, m.sample_weight);
-  m.sample_weight *= m.bound_area / static_cast<double>(m.n_samples);
+  auto samples = std::make_shared<WeightedSamples>();
+  samples->x = std::move(grid.x);
+  samples->y = std::move(grid.y);
+  samples->weight.resize(m.n_samples);
+  kernels::EvaluateDensity(m.density, samples->x, samples->y, samples->weight);
+  samples->weight *= m.bound_area / static_cast<double>(m.n_samples);
+  m.grid_samples = std::move(samples);
+}
+
+// The rows of the grid samples, or null when they form none: `shared`'s when it kept them.
+std::shared_ptr<const kernels::GridRows> GridRowsOf(const Model* shared, const Model& m) {
+  if (shared && shared->grid_rows) return shared->grid_rows;
+  auto rows = std::make_shared<kernels::GridRows>();
+  const WeightedSamples& samples = *m.grid_samples;
+  if (!kernels::MakeGridRows(samples.x, samples.y, samples.weight, *rows)) return nullptr;
+  return rows;
 }
 
 // Resolves samples.partition for the compiled samples and robots and builds what the route
-// needs once.
-void CompilePartition(const Scenario& s, Model& m) {
+// needs once, or takes it from `shared` (a model of the same samples).
+void CompilePartition(const Scenario& s, const Model* shared, Model& m) {
   const bool grid = m.sample_kind == SampleKind::kGrid;
-  std::shared_ptr<kernels::GridRows> rows;
+  std::shared_ptr<const kernels::GridRows> rows;
   if (grid && !m.density_varies &&
       (s.samples.partition == PartitionRoute::kAuto ||
        s.samples.partition == PartitionRoute::kGridRows)) {
-    rows = std::make_shared<kernels::GridRows>();
-    if (!kernels::MakeGridRows(m.sample_x, m.sample_y, m.sample_weight, *rows)) rows.reset();
+    rows = GridRowsOf(shared, m);
   }
   switch (s.samples.partition) {
     case PartitionRoute::kAuto:
@@ -79,11 +95,15 @@ void CompilePartition(const Scenario& s, Model& m) {
   if (m.partition_route == kernels::Route::kGridRows) m.grid_rows = std::move(rows);
   if (m.partition_route != kernels::Route::kIndexed) return;
   m.tile_size = kernels::DefaultTileSize(m.n_samples, m.n_robots);
-  if (grid) {
-    auto tiles = std::make_shared<kernels::SampleTiles>();
-    kernels::MakeSampleTiles(m.sample_x, m.sample_y, m.sample_weight, m.tile_size, *tiles);
-    m.sample_tiles = std::move(tiles);
+  if (!grid) return;
+  if (shared && shared->sample_tiles && shared->tile_size == m.tile_size) {
+    m.sample_tiles = shared->sample_tiles;
+    return;
   }
+  auto tiles = std::make_shared<kernels::SampleTiles>();
+  const WeightedSamples& samples = *m.grid_samples;
+  kernels::MakeSampleTiles(samples.x, samples.y, samples.weight, m.tile_size, *tiles);
+  m.sample_tiles = std::move(tiles);
 }
 
 void CompileCandidates(const AvoidanceDef& a, double speed_max, Model& m) {
@@ -104,11 +124,17 @@ void CompileCandidates(const AvoidanceDef& a, double speed_max, Model& m) {
 
 }  // namespace
 
-Model Compile(const Scenario& s, Algorithm algorithm) {
+bool SameSamples(const Scenario& a, const Scenario& b) {
+  return a.bound == b.bound && a.density == b.density && a.samples == b.samples;
+}
+
+Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   if (std::optional<Problem> problem = Validate(s)) {
     throw std::invalid_argument(problem->path + ": expected " + problem->expected + ", found " +
                                 problem->found);
   }
+  const Model* shared =
+      like && like->grid_samples && SameSamples(s, like->scenario) ? like : nullptr;
   Model m;
   m.scenario = s;
   m.algorithm = algorithm;
@@ -125,7 +151,7 @@ Model Compile(const Scenario& s, Algorithm algorithm) {
   m.bound_area = kernels::SignedArea(m.bound.x, m.bound.y);
 
   CompileDensity(s, m);
-  CompileSamples(s, m);
+  CompileSamples(s, shared, m);
 
   m.n_robots = static_cast<Eigen::Index>(s.robots.starts.size());
   m.robot_radius.setConstant(m.n_robots, s.robots.radius);
@@ -138,7 +164,7 @@ Model Compile(const Scenario& s, Algorithm algorithm) {
   }
   m.speed_max = s.robots.speed_max;
   m.gain = s.robots.gain;
-  CompilePartition(s, m);
+  CompilePartition(s, shared, m);
 
   m.n_obstacles = static_cast<Eigen::Index>(s.obstacles.size());
   for (Eigen::ArrayXd* a : {&m.obstacle_radius, &m.obstacle_start_x, &m.obstacle_start_y,

@@ -18,6 +18,13 @@ namespace mrcov::engine {
 // all-pairs loop is faster (1.5 against 1.0 G pairs/s), at 500 the grid (12 against 1.2 G).
 inline constexpr Eigen::Index kIndexNeighboursFrom = 100;
 
+// Grid samples with their weights, computed once and never changed.
+struct WeightedSamples {
+  Eigen::ArrayXd x;       // (n_samples)
+  Eigen::ArrayXd y;       // (n_samples)
+  Eigen::ArrayXd weight;  // (n_samples) phi(q) A / S
+};
+
 struct Model {
   Scenario scenario;  // the source, kept for provenance and output
   Algorithm algorithm = Algorithm::kModified;
@@ -36,10 +43,10 @@ struct Model {
   SampleKind sample_kind = SampleKind::kGrid;
   Eigen::Index n_samples = 0;
   // Grid samples are identical for every run and computed here, with their weights when the
-  // density is static. Uniform samples are drawn per run and these stay empty.
-  Eigen::ArrayXd sample_x;       // (n_samples)
-  Eigen::ArrayXd sample_y;       // (n_samples)
-  Eigen::ArrayXd sample_weight;  // (n_samples) phi(q) A / S
+  // density is static. Uniform samples are drawn per run and this stays null. The largest part
+  // of a model (with the tiles below, about 0.5 MB at 100 x 100 cells), so models of the same
+  // samples share them (Compile's `like`).
+  std::shared_ptr<const WeightedSamples> grid_samples;
   // How PartitionAndGoals computes the partition (samples.partition, `auto` resolved), and the
   // route's set-up shared by every run: the grid rows with their weights' prefix sums (grid
   // walk), or the grid samples in tiles (indexed route; uniform samples are tiled per run).
@@ -95,7 +102,14 @@ struct Model {
   std::shared_ptr<NominalPathCache> nominal_path;
 };
 
-// Compiles a scenario that passed Validate(); throws std::invalid_argument otherwise.
-Model Compile(const Scenario& scenario, Algorithm algorithm);
+// Whether two scenarios give the same grid samples and weights: the same bound, density and
+// samples fields.
+bool SameSamples(const Scenario& a, const Scenario& b);
+
+// Compiles a scenario that passed Validate(); throws std::invalid_argument otherwise. `like`, a
+// model compiled before: when its scenario has SameSamples, the grid samples and rows are
+// `like`'s, shared rather than computed again, and so are the tiles when the tile size is the
+// same. The model is the same either way.
+Model Compile(const Scenario& scenario, Algorithm algorithm, const Model* like = nullptr);
 
 }  // namespace mrcov::engine

@@ -30,9 +30,9 @@ void DrawUniformSamples(const Model& model, uint64_t seed, State& state) {
 SampleView Samples(const Model& model, const State& state) {
   const bool own_points = model.sample_kind == SampleKind::kUniform;
   const bool own_weights = own_points || model.density_varies;
-  return {own_points ? state.sample_x : model.sample_x,
-          own_points ? state.sample_y : model.sample_y,
-          own_weights ? state.sample_weight : model.sample_weight};
+  return {own_points ? state.sample_x : model.grid_samples->x,
+          own_points ? state.sample_y : model.grid_samples->y,
+          own_weights ? state.sample_weight : model.grid_samples->weight};
 }
 
 const kernels::SampleTiles* TilesOf(const Model& model, const State& state) {

@@ -8,13 +8,35 @@
 #include "engine/rng.h"
 
 namespace mrcov::engine {
+namespace {
+
+// The first of `models` compiled from a scenario with the same samples and robot count as
+// `scenario` (so the same tiles too), or null.
+const Model* ModelOfSameSamples(const std::vector<Model>& models, const std::vector<size_t>& firsts,
+                                const Scenario& scenario) {
+  for (size_t m : firsts) {
+    const Scenario& other = models[m].scenario;
+    if (SameSamples(other, scenario) &&
+        other.robots.starts.size() == scenario.robots.starts.size()) {
+      return &models[m];
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 std::vector<Model> CompileStudy(const Study& study) {
   std::vector<Model> models;
   models.reserve(study.points.size() * study.algorithms.size());
+  // Points share their samples where they can: a study of thousands of points would otherwise
+  // hold thousands of copies of the same samples (about 0.5 MB each).
+  std::vector<size_t> firsts;  // the models that compiled their own samples
   for (const StudyPoint& point : study.points) {
     for (Algorithm algorithm : study.algorithms) {
-      models.push_back(Compile(point.scenario, algorithm));
+      const Model* like = ModelOfSameSamples(models, firsts, point.scenario);
+      if (!like) firsts.push_back(models.size());
+      models.push_back(Compile(point.scenario, algorithm, like));
       if (NominalPathApplies(models.back())) {
         models.back().nominal_path = std::make_shared<NominalPathCache>();
       }
@@ -73,6 +95,12 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
     earlier[m] = options.earlier->RunsOf(models[m]);
   }
   std::atomic<size_t> done{0};
+  // Each model's jobs still to run: the last to finish drops the model's nominal path, which
+  // would otherwise stay until its chunk is delivered (a chunk of 1024 one-seed models holds
+  // 90 MB of them).
+  const auto seeds = static_cast<size_t>(study.seed_count);
+  std::vector<std::atomic<size_t>> jobs_left(models.size());
+  for (size_t job = first; job < last; ++job) ++jobs_left[job / seeds];
   std::mutex progress_mutex;
   using Clock = std::chrono::steady_clock;
   Clock::time_point last_progress = Clock::now();
@@ -90,6 +118,9 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
       const auto found = made ? made->find(result.run_seed) : RunMemo::Runs::const_iterator{};
       result.summary =
           made && found != made->end() ? found->second : Run(models[m], result.run_seed);
+      if (jobs_left[m].fetch_sub(1) == 1 && models[m].nominal_path) {
+        models[m].nominal_path->Release();
+      }
       slots[job - begin] = std::move(result);
       const size_t finished = done.fetch_add(1) + 1;
       if (options.on_progress && progress_mutex.try_lock()) {
@@ -112,11 +143,6 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
       } else {
         outcome.missing.push_back({job, job + 1});
       }
-    }
-    // A model whose jobs are all delivered needs its nominal path no more.
-    const auto seeds = static_cast<size_t>(study.seed_count);
-    for (size_t m = begin / seeds; m < end / seeds; ++m) {
-      if (models[m].nominal_path) models[m].nominal_path->Release();
     }
     if (options.stop && options.stop->load()) {
       if (end < last) {

@@ -64,9 +64,9 @@ int PlotCommand(const std::vector<std::string>& args) {
           "command line: plot: a study folder takes no --scenario, --algorithm or --out "
           "(the page is drawn into it)");
     }
-    const FileList files = RedrawStudyPage(trace_path);
+    const std::vector<std::string> files = RedrawStudyPage(trace_path);
     std::printf("mrcov plot: %zu files written:\n", files.size());
-    for (const auto& file : files) std::printf("  %s\n", file.first.c_str());
+    for (const std::string& file : files) std::printf("  %s\n", file.c_str());
     return 0;
   }
   const std::optional<std::string> scenario_path = a.Value("--scenario");

@@ -52,13 +52,16 @@ void ReportMissing(const engine::Study& study, const engine::SweepOutcome& outco
 }
 
 // The end of a complete sweep, sharded or not: the summaries, their tables on stdout, and the
-// study page.
+// study page (drawn from summary.json: the cells are dropped first).
 void WriteResults(const std::string& folder, const engine::Study& study,
-                  const std::vector<engine::Aggregate>& cells, const io::RunInfo& info,
+                  std::vector<engine::Aggregate> cells, const io::RunInfo& info,
                   const std::vector<engine::Model>& models) {
-  const io::SweepReport report{study, cells, info};
-  io::WriteSummaries(folder, report);
-  std::cout << io::SummaryMarkdown(report) << "\n";
+  {
+    const io::SweepReport report{study, cells, info};
+    io::WriteSummaries(folder, report);
+    std::cout << io::SummaryMarkdown(report) << "\n";
+  }
+  cells = {};
   const std::string page = WriteStudyPage(folder, study, models);
   std::fprintf(stderr, "%s: page %s\n", study.name.c_str(), page.c_str());
 }
@@ -141,7 +144,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
                  study.name.c_str(), schedule.shard->index, schedule.shard->count);
     return true;
   }
-  WriteResults(study_folder, study, cells,
+  WriteResults(study_folder, study, std::move(cells),
                {options.threads, wall, outcome.finished, io::PeakResidentBytes()}, models);
   return true;
 }
@@ -192,7 +195,7 @@ void FinishMerge(StudyMerge& m) {
   }
   std::fprintf(stderr, "%s: %zu runs merged from %zu shards into %s/\n", study.name.c_str(),
                info.runs, m.shards.size(), m.folder.c_str());
-  WriteResults(m.folder, study, m.cells, info, engine::CompileStudy(study));
+  WriteResults(m.folder, study, std::move(m.cells), info, engine::CompileStudy(study));
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <optional>
 
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
@@ -12,6 +14,7 @@
 #include "engine/io/trace_csv.h"
 #include "engine/plot/replay.h"
 #include "engine/plot/svg.h"
+#include "engine/run.h"
 #include "engine/sweep.h"
 
 namespace mrcov::cli {
@@ -147,171 +150,226 @@ table.summary th:first-child { text-align: left; }
 </style>
 )CSS";
 
+using TraceOf = std::function<engine::Trace(size_t cell, const engine::Model& model)>;
+
+// Runs `read`, turning a JSON error into an InputError naming `file`.
+template <typename Read>
+auto Guarded(const std::string& file, Read read) {
+  try {
+    return read();
+  } catch (const json::exception& e) {
+    throw io::InputError(file + ": expected a complete summary.json written by mrcov sweep (" +
+                         e.what() + ")");
+  }
+}
+
+// One element of summary.json's "results" as plot data, but for its point and algorithm
+// (checked once the algorithms are known).
+plot::SweepCell CellFromResult(const json& result, size_t r, const std::string& file) {
+  plot::SweepCell cell = Guarded(file, [&] {
+    plot::SweepCell c;
+    c.runs = result.at("runs").get<int64_t>();
+    for (const json& m : result.at("metrics")) {
+      plot::CellMetric metric;
+      metric.name = m.at("name").get<std::string>();
+      metric.robot = m.at("robot").is_null() ? -1 : m.at("robot").get<int>() - 1;
+      metric.n = m.at("n").get<int64_t>();
+      metric.mean = NumberOr(m.at("mean"));
+      if (m.at("ci95").is_array()) {
+        metric.ci_low = NumberOr(m.at("ci95").at(0));
+        metric.ci_high = NumberOr(m.at("ci95").at(1));
+      }
+      if (m.contains("any_fraction")) {
+        metric.any_fraction = NumberOr(m.at("any_fraction"));
+        metric.any_low = NumberOr(m.at("any_ci95").at(0));
+        metric.any_high = NumberOr(m.at("any_ci95").at(1));
+      }
+      if (metric.name == "collisions" && metric.robot >= 0) ++c.n_robots;
+      c.metrics.push_back(std::move(metric));
+    }
+    return c;
+  });
+  if (!result.contains("total_collisions_histogram")) {
+    throw io::InputError(file, "results[" + std::to_string(r) + "].total_collisions_histogram",
+                         "the histogram of total collisions (written since mrcov draws "
+                         "study pages; run the sweep again)",
+                         "nothing");
+  }
+  cell.collision_histogram = io::ParseReferenceCell(result, file).total_collisions_histogram;
+  return cell;
+}
+
+// summary.json's algorithms as the engine's; InputError on another name.
+std::vector<engine::Algorithm> AlgorithmsOf(const plot::SweepData& d, const std::string& file) {
+  std::vector<engine::Algorithm> algorithms;
+  for (const std::string& name : d.algorithms) {
+    engine::Algorithm algorithm{};
+    if (!engine::ParseAlgorithm(name, algorithm)) {
+      throw io::InputError(file, "algorithms", "\"existing\" or \"modified\"", json(name).dump());
+    }
+    algorithms.push_back(algorithm);
+  }
+  return algorithms;
+}
+
+// Every point's scenario; InputError on a missing or bad one.
+std::vector<engine::Scenario> ScenariosOf(const StudySummary& summary, const std::string& file) {
+  std::vector<engine::Scenario> scenarios;
+  for (size_t p = 0; p < summary.scenarios.size(); ++p) {
+    const std::string path = "points[" + std::to_string(p) + "].scenario";
+    if (summary.scenarios[p].empty()) {
+      throw io::InputError(file, path, "the point's scenario", "nothing");
+    }
+    scenarios.push_back(io::ScenarioFromJson(json::parse(summary.scenarios[p]), file, path));
+  }
+  return scenarios;
+}
+
+// figures/<name>.svg and index.html under `folder`, into `files`, drawn from the summary and,
+// one (point, algorithm) at a time, the model of the point's scenario and the trace `trace_of`
+// gives for it. Deterministic.
+void AddStudyPage(const std::string& folder, const StudySummary& summary, const TraceOf& trace_of,
+                  io::FileBatch& files) {
+  const std::string file = (fs::path(folder) / "summary.json").string();
+  const plot::SweepData& d = summary.data;
+  const std::vector<engine::Algorithm> algorithms = AlgorithmsOf(d, file);
+  const std::vector<engine::Scenario> scenarios = ScenariosOf(summary, file);
+  std::ostream& html = files.Open((fs::path(folder) / "index.html").string());
+  const std::string description = summary.head.at("study").value("description", std::string());
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>"
+       << Escape("mrcov study: " + d.study) << "</title>\n"
+       << plot::PageStyle() << kStudyStyle << "</head>\n<body>\n<h1>"
+       << Escape("mrcov study: " + d.study) << "</h1>\n";
+  if (!description.empty()) html << "<p class=\"description\">" << Escape(description) << "</p>\n";
+  html << "<h2>Provenance</h2>\n" << Provenance(summary.head, d);
+  html << "<h2>Summary</h2>\n" << SummaryTables(d);
+  html << "<h2>Figures</h2>\n<div class=\"mrcov-figures\">\n";
+  plot::DrawSweepFigures(d, [&](const plot::NamedFigure& figure) {
+    files.Write((fs::path(folder) / "figures" / (figure.name + ".svg")).string(), figure.svg);
+    html << "<figure class=\"mrcov-figure\" data-figure=\"" << figure.name << "\">\n"
+         << figure.svg << "<figcaption>" << Escape(figure.caption) << "</figcaption>\n</figure>\n";
+  });
+  html << "</div>\n<h2>Representative runs</h2>\n<p>Seed index 0 of every grid point and "
+          "algorithm, replayed: play/pause and the time slider under each.</p>\n"
+          "<div class=\"mrcov-study-replays\">\n";
+  // Each model is compiled like the one before, whose samples it shares when it can.
+  std::optional<engine::Model> previous;
+  for (size_t c = 0; c < d.cells.size(); ++c) {
+    const plot::SweepCell& cell = d.cells[c];
+    const std::string& algorithm = d.algorithms[cell.algorithm];
+    engine::Model model = engine::Compile(scenarios[cell.point], algorithms[cell.algorithm],
+                                          previous ? &*previous : nullptr);
+    const engine::Trace trace = trace_of(c, model);
+    html << "<section class=\"mrcov-study-replay\">\n<h3>"
+         << Escape(d.point_labels[cell.point] + ", " + algorithm + ", seed index 0") << "</h3>\n"
+         << plot::ReplayFragment(
+                model, trace, "point" + std::to_string(cell.point) + "-" + algorithm, kReplayFrames)
+         << "</section>\n";
+    previous = std::move(model);
+  }
+  html << "</div>\n" << plot::ReplayAssets() << "</body>\n</html>\n";
+}
+
 }  // namespace
 
 std::string ReplayFileName(size_t point, const std::string& algorithm) {
   return "replays/point" + std::to_string(point) + "_" + algorithm + ".csv";
 }
 
-plot::SweepData SweepDataFromSummary(const json& summary, const std::string& file) {
-  // Checks completeness and the shape of every result, and reads the histograms.
-  const io::Reference reference = io::ParseReference(summary, file);
-  plot::SweepData d;
-  try {
-    d.study = summary.at("study").at("name").get<std::string>();
-    d.axes = summary.at("study").at("axes").get<std::vector<std::string>>();
+StudySummary ReadStudySummary(const std::string& file) {
+  // The results and scenarios, the bulk of the file, are turned into plot data and text as they
+  // are parsed; the rest stays JSON.
+  StudySummary summary;
+  std::vector<std::string> labels;
+  json points = json::array();
+  std::vector<plot::SweepCell> cells;
+  std::vector<std::pair<size_t, std::string>> declared;  // (point, algorithm) of each result
+  summary.head = io::ParseJsonFileStreamed(
+      file, {"points", "results"}, [&](const std::string& key, size_t index, const json& element) {
+        if (key == "points") {
+          labels.push_back(io::ParseReferenceLabel(element, file));
+          json point = json::object();
+          for (const auto& [name, value] : element.items()) {
+            if (name == "scenario") continue;
+            point[name] = value;
+          }
+          points.push_back(std::move(point));
+          summary.scenarios.push_back(element.contains("scenario") ? element["scenario"].dump()
+                                                                   : std::string());
+          return;
+        }
+        cells.push_back(CellFromResult(element, index, file));
+        declared.emplace_back(Guarded(file, [&] {
+          return std::make_pair(element.at("point").get<size_t>(),
+                                element.at("algorithm").get<std::string>());
+        }));
+      });
+  const io::Reference reference = io::ParseReferenceHead(summary.head, file);
+  summary.head["points"] = std::move(points);
+  plot::SweepData& d = summary.data;
+  Guarded(file, [&] {
+    d.study = summary.head.at("study").at("name").get<std::string>();
+    d.axes = summary.head.at("study").at("axes").get<std::vector<std::string>>();
     d.seed_count = reference.seed_count;
     d.algorithms = reference.algorithms;
-    d.point_labels = reference.point_labels;
-    const json& points = summary.at("points");
-    for (size_t p = 0; p < points.size(); ++p) {
+    d.point_labels = std::move(labels);
+    const json& points_read = summary.head.at("points");
+    for (size_t p = 0; p < points_read.size(); ++p) {
       std::vector<std::string> values;
       for (const std::string& axis : d.axes)
-        values.push_back(points[p].at("values").at(axis).dump());
+        values.push_back(points_read[p].at("values").at(axis).dump());
       d.axis_values.push_back(std::move(values));
     }
-    const json& results = summary.at("results");
-    if (results.size() != d.n_points() * d.algorithms.size()) {
-      throw io::InputError(
-          file, "results",
-          std::to_string(d.n_points() * d.algorithms.size()) + " results (points x algorithms)",
-          std::to_string(results.size()));
-    }
-    for (size_t r = 0; r < results.size(); ++r) {
-      const json& result = results[r];
-      plot::SweepCell cell;
-      cell.point = r / d.algorithms.size();
-      cell.algorithm = r % d.algorithms.size();
-      if (result.at("point").get<size_t>() != cell.point ||
-          result.at("algorithm").get<std::string>() != d.algorithms[cell.algorithm]) {
-        throw io::InputError(file, "results[" + std::to_string(r) + "]",
-                             "point " + std::to_string(cell.point) + " " +
-                                 d.algorithms[cell.algorithm] + " (point-major order)",
-                             "another cell");
-      }
-      cell.runs = result.at("runs").get<int64_t>();
-      for (const json& m : result.at("metrics")) {
-        plot::CellMetric metric;
-        metric.name = m.at("name").get<std::string>();
-        metric.robot = m.at("robot").is_null() ? -1 : m.at("robot").get<int>() - 1;
-        metric.n = m.at("n").get<int64_t>();
-        metric.mean = NumberOr(m.at("mean"));
-        if (m.at("ci95").is_array()) {
-          metric.ci_low = NumberOr(m.at("ci95").at(0));
-          metric.ci_high = NumberOr(m.at("ci95").at(1));
-        }
-        if (m.contains("any_fraction")) {
-          metric.any_fraction = NumberOr(m.at("any_fraction"));
-          metric.any_low = NumberOr(m.at("any_ci95").at(0));
-          metric.any_high = NumberOr(m.at("any_ci95").at(1));
-        }
-        if (metric.name == "collisions" && metric.robot >= 0) ++cell.n_robots;
-        cell.metrics.push_back(std::move(metric));
-      }
-      if (!result.contains("total_collisions_histogram")) {
-        throw io::InputError(file, "results[" + std::to_string(r) + "].total_collisions_histogram",
-                             "the histogram of total collisions (written since mrcov draws "
-                             "study pages; run the sweep again)",
-                             "nothing");
-      }
-      cell.collision_histogram = reference.cells[r].total_collisions_histogram;
-      d.cells.push_back(std::move(cell));
-    }
-  } catch (const json::exception& e) {
-    throw io::InputError(file + ": expected a complete summary.json written by mrcov sweep (" +
-                         e.what() + ")");
+  });
+  if (cells.size() != d.n_points() * d.algorithms.size()) {
+    throw io::InputError(
+        file, "results",
+        std::to_string(d.n_points() * d.algorithms.size()) + " results (points x algorithms)",
+        std::to_string(cells.size()));
   }
-  return d;
-}
-
-StudyRuns ModelsFromSummary(const json& summary, const std::string& file) {
-  StudyRuns runs;
-  const json& points = summary.at("points");
-  const json& algorithms = summary.at("algorithms");
-  for (size_t p = 0; p < points.size(); ++p) {
-    const std::string path = "points[" + std::to_string(p) + "].scenario";
-    if (!points[p].contains("scenario")) {
-      throw io::InputError(file, path, "the point's scenario", "nothing");
-    }
-    const engine::Scenario scenario = io::ScenarioFromJson(points[p]["scenario"], file, path);
-    for (const json& name : algorithms) {
-      engine::Algorithm algorithm{};
-      if (!name.is_string() || !engine::ParseAlgorithm(name.get<std::string>(), algorithm)) {
-        throw io::InputError(file, "algorithms", "\"existing\" or \"modified\"", name.dump());
-      }
-      runs.models.push_back(engine::Compile(scenario, algorithm));
+  for (size_t r = 0; r < cells.size(); ++r) {
+    plot::SweepCell& cell = cells[r];
+    cell.point = r / d.algorithms.size();
+    cell.algorithm = r % d.algorithms.size();
+    if (declared[r].first != cell.point || declared[r].second != d.algorithms[cell.algorithm]) {
+      throw io::InputError(file, "results[" + std::to_string(r) + "]",
+                           "point " + std::to_string(cell.point) + " " +
+                               d.algorithms[cell.algorithm] + " (point-major order)",
+                           "another cell");
     }
   }
-  return runs;
-}
-
-FileList StudyPageFiles(const std::string& folder, const json& summary, const StudyRuns& runs) {
-  const std::string file = (fs::path(folder) / "summary.json").string();
-  const plot::SweepData d = SweepDataFromSummary(summary, file);
-  const std::vector<plot::NamedFigure> figures = plot::SweepFigures(d);
-  FileList files;
-  for (const plot::NamedFigure& figure : figures) {
-    files.emplace_back((fs::path(folder) / "figures" / (figure.name + ".svg")).string(),
-                       figure.svg);
-  }
-  const std::string description = summary.at("study").value("description", std::string());
-  std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
-      Escape("mrcov study: " + d.study) + "</title>\n" + plot::PageStyle() + kStudyStyle +
-      "</head>\n<body>\n<h1>" + Escape("mrcov study: " + d.study) + "</h1>\n";
-  if (!description.empty()) html += "<p class=\"description\">" + Escape(description) + "</p>\n";
-  html += "<h2>Provenance</h2>\n" + Provenance(summary, d);
-  html += "<h2>Summary</h2>\n" + SummaryTables(d);
-  html += "<h2>Figures</h2>\n<div class=\"mrcov-figures\">\n";
-  for (const plot::NamedFigure& figure : figures) {
-    html += "<figure class=\"mrcov-figure\" data-figure=\"" + figure.name + "\">\n" + figure.svg +
-            "<figcaption>" + Escape(figure.caption) + "</figcaption>\n</figure>\n";
-  }
-  html +=
-      "</div>\n<h2>Representative runs</h2>\n<p>Seed index 0 of every grid point and "
-      "algorithm, replayed: play/pause and the time slider under each.</p>\n"
-      "<div class=\"mrcov-study-replays\">\n";
-  for (size_t c = 0; c < d.cells.size(); ++c) {
-    const plot::SweepCell& cell = d.cells[c];
-    const std::string& algorithm = d.algorithms[cell.algorithm];
-    html += "<section class=\"mrcov-study-replay\">\n<h3>" +
-            Escape(d.point_labels[cell.point] + ", " + algorithm + ", seed index 0") + "</h3>\n" +
-            plot::ReplayFragment(runs.models[c], runs.traces[c],
-                                 "point" + std::to_string(cell.point) + "-" + algorithm,
-                                 kReplayFrames) +
-            "</section>\n";
-  }
-  html += "</div>\n" + plot::ReplayAssets() + "</body>\n</html>\n";
-  files.emplace_back((fs::path(folder) / "index.html").string(), std::move(html));
-  return files;
+  d.cells = std::move(cells);
+  return summary;
 }
 
 std::string WriteStudyPage(const std::string& folder, const engine::Study& study,
                            const std::vector<engine::Model>& models) {
-  const std::string summary_file = (fs::path(folder) / "summary.json").string();
   // The page is drawn from summary.json as written, exactly as `mrcov plot <folder>` draws it.
-  const json summary = io::ParseJson(io::ReadFile(summary_file), summary_file);
-  StudyRuns runs = ModelsFromSummary(summary, summary_file);
-  FileList files;
-  for (size_t p = 0; p < study.points.size(); ++p) {
-    for (size_t a = 0; a < study.algorithms.size(); ++a) {
-      const size_t c = p * study.algorithms.size() + a;
-      engine::Trace trace;
-      engine::Run(models[c], engine::RunSeedOf(study, {p, a, 0}), &trace);
-      const std::string name = ReplayFileName(p, engine::AlgorithmName(study.algorithms[a]));
-      std::string csv = io::TraceToCsv(trace);
-      // Read back, so the page holds what replays/ holds, to the last bit.
-      runs.traces.push_back(io::TraceFromCsv(csv, name));
-      files.emplace_back((fs::path(folder) / name).string(), std::move(csv));
-    }
-  }
-  for (auto& file : StudyPageFiles(folder, summary, runs)) files.push_back(std::move(file));
-  io::WriteFilesAtomically(files);
+  const StudySummary summary = ReadStudySummary((fs::path(folder) / "summary.json").string());
+  const size_t n_algorithms = study.algorithms.size();
+  io::FileBatch files;
+  AddStudyPage(
+      folder, summary,
+      [&](size_t c, const engine::Model&) {
+        const size_t p = c / n_algorithms;
+        const size_t a = c % n_algorithms;
+        engine::Trace trace;
+        engine::Run(models[c], engine::RunSeedOf(study, {p, a, 0}), &trace);
+        // The run's nominal path is of no further use; kept, every model would hold one.
+        if (models[c].nominal_path) models[c].nominal_path->Release();
+        const std::string name = ReplayFileName(p, engine::AlgorithmName(study.algorithms[a]));
+        const std::string csv = io::TraceToCsv(trace);
+        files.Write((fs::path(folder) / name).string(), csv);
+        // Read back, so the page holds what replays/ holds, to the last bit.
+        return io::TraceFromCsv(csv, name);
+      },
+      files);
+  files.Commit();
   return (fs::path(folder) / "index.html").string();
 }
 
-FileList RedrawStudyPage(const std::string& folder) {
+std::vector<std::string> RedrawStudyPage(const std::string& folder) {
   const std::string summary_file = (fs::path(folder) / "summary.json").string();
   std::error_code error;
   if (!fs::exists(summary_file, error)) {
@@ -321,33 +379,33 @@ FileList RedrawStudyPage(const std::string& folder) {
                          "directory \"" +
                          folder + "\" without one");
   }
-  const json summary = io::ParseJson(io::ReadFile(summary_file), summary_file);
-  SweepDataFromSummary(summary, summary_file);  // refuses an incomplete summary first
-  StudyRuns runs = ModelsFromSummary(summary, summary_file);
-  const std::vector<std::string> algorithms = summary.at("algorithms");
-  for (size_t c = 0; c < runs.models.size(); ++c) {
-    const size_t p = c / algorithms.size();
-    const std::string path =
-        (fs::path(folder) / ReplayFileName(p, algorithms[c % algorithms.size()])).string();
-    if (!fs::exists(path, error)) {
-      throw io::InputError(path + ": not found: expected the representative run of point " +
-                           std::to_string(p) + " " + algorithms[c % algorithms.size()] +
-                           " (written by mrcov sweep)");
-    }
-    engine::Trace trace = io::TraceFromCsv(io::ReadFile(path), path);
-    if (trace.n_robots != runs.models[c].n_robots ||
-        trace.n_obstacles != runs.models[c].n_obstacles) {
-      throw io::InputError(path + ": expected " + std::to_string(runs.models[c].n_robots) +
-                           " robots and " + std::to_string(runs.models[c].n_obstacles) +
-                           " obstacles, as in " + summary_file + ", found " +
-                           std::to_string(trace.n_robots) + " robots and " +
-                           std::to_string(trace.n_obstacles) + " obstacles");
-    }
-    runs.traces.push_back(std::move(trace));
-  }
-  FileList files = StudyPageFiles(folder, summary, runs);
-  io::WriteFilesAtomically(files);
-  return files;
+  const StudySummary summary = ReadStudySummary(summary_file);
+  const std::vector<std::string>& algorithms = summary.data.algorithms;
+  io::FileBatch files;
+  AddStudyPage(
+      folder, summary,
+      [&](size_t c, const engine::Model& model) {
+        const size_t p = c / algorithms.size();
+        const std::string path =
+            (fs::path(folder) / ReplayFileName(p, algorithms[c % algorithms.size()])).string();
+        if (!fs::exists(path, error)) {
+          throw io::InputError(path + ": not found: expected the representative run of point " +
+                               std::to_string(p) + " " + algorithms[c % algorithms.size()] +
+                               " (written by mrcov sweep)");
+        }
+        engine::Trace trace = io::TraceFromCsv(io::ReadFile(path), path);
+        if (trace.n_robots != model.n_robots || trace.n_obstacles != model.n_obstacles) {
+          throw io::InputError(path + ": expected " + std::to_string(model.n_robots) +
+                               " robots and " + std::to_string(model.n_obstacles) +
+                               " obstacles, as in " + summary_file + ", found " +
+                               std::to_string(trace.n_robots) + " robots and " +
+                               std::to_string(trace.n_obstacles) + " obstacles");
+        }
+        return trace;
+      },
+      files);
+  files.Commit();
+  return files.paths();
 }
 
 }  // namespace mrcov::cli

@@ -3,42 +3,33 @@
 // every sweep figure and an animated replay of one representative run per (point,
 // algorithm)) and results/<study>/figures/*.svg, drawn from summary.json and the
 // representative traces in replays/. `mrcov sweep` writes them at the end of a complete sweep;
-// `mrcov plot results/<study>/` draws them again from the files, to the same bytes.
+// `mrcov plot results/<study>/` draws them again from the files, to the same bytes. Both read
+// summary.json element by element and write the page as it is drawn, one figure and one replay
+// at a time: a study of thousands of points holds its statistics, not its JSON, traces and
+// pages.
 
 #include <nlohmann/json.hpp>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "engine/model.h"
 #include "engine/plot/sweep_figures.h"
-#include "engine/run.h"
 #include "engine/study.h"
 
 namespace mrcov::cli {
 
-using FileList = std::vector<std::pair<std::string, std::string>>;
-
 // "replays/point<P>_<algorithm>.csv", relative to the study's folder.
 std::string ReplayFileName(size_t point, const std::string& algorithm);
 
-// summary.json's statistics as plot data. InputError naming `file` and what is missing.
-plot::SweepData SweepDataFromSummary(const nlohmann::json& summary, const std::string& file);
-
-// The representative run of every (point, algorithm), point-major: the compiled model of the
-// point's scenario (from summary.json) and its trace.
-struct StudyRuns {
-  std::vector<engine::Model> models;
-  std::vector<engine::Trace> traces;
+// What the page draws from a summary.json.
+struct StudySummary {
+  nlohmann::json head;                 // summary.json without its results and points' scenarios
+  std::vector<std::string> scenarios;  // (n_points) each point's scenario as JSON text, or ""
+  plot::SweepData data;                // its statistics as plot data
 };
 
-// The models of summary.json's points (traces left empty). InputError on a bad scenario.
-StudyRuns ModelsFromSummary(const nlohmann::json& summary, const std::string& file);
-
-// figures/<name>.svg and index.html under `folder`, drawn from the summary (as read from
-// `folder`/summary.json) and the runs. Deterministic.
-FileList StudyPageFiles(const std::string& folder, const nlohmann::json& summary,
-                        const StudyRuns& runs);
+// Reads summary.json `file` element by element. InputError naming the file and what is missing.
+StudySummary ReadStudySummary(const std::string& file);
 
 // The end of a complete sweep: reruns seed index 0 of every (point, algorithm) with a trace,
 // then writes replays/*.csv, figures/*.svg and index.html, all or none. Returns the page's
@@ -48,6 +39,6 @@ std::string WriteStudyPage(const std::string& folder, const engine::Study& study
 
 // `mrcov plot <folder>`: the figures and page again from summary.json and replays/*.csv.
 // Returns the files written.
-FileList RedrawStudyPage(const std::string& folder);
+std::vector<std::string> RedrawStudyPage(const std::string& folder);
 
 }  // namespace mrcov::cli

@@ -27,17 +27,21 @@ std::string TemporaryFor(const std::string& path) {
   return path + ".tmp." + std::to_string(::getpid());
 }
 
-void WriteTemporary(const std::string& path, const std::string& content) {
+// Opens the temporary of `path`, creating its folder.
+void OpenTemporary(const std::string& path, std::ofstream& out) {
   const std::filesystem::path target(path);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  const std::string temporary = TemporaryFor(path);
-  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  out.open(TemporaryFor(path), std::ios::binary | std::ios::trunc);
   if (!out) throw std::runtime_error(path + ": cannot be written");
-  out << content;
+}
+
+// Flushes and closes the temporary of `path`; removes it when a write failed.
+void CloseTemporary(const std::string& path, std::ofstream& out) {
   out.flush();
-  if (!out) {
-    out.close();
-    std::remove(temporary.c_str());
+  const bool failed = !out;
+  out.close();
+  if (failed || !out) {
+    std::remove(TemporaryFor(path).c_str());
     throw std::runtime_error(path + ": write failed");
   }
 }
@@ -49,15 +53,47 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
 }
 
 void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
-  for (size_t f = 0; f < files.size(); ++f) {
-    try {
-      WriteTemporary(files[f].first, files[f].second);
-    } catch (...) {
-      for (size_t done = 0; done < f; ++done) std::remove(TemporaryFor(files[done].first).c_str());
-      throw;
-    }
+  FileBatch batch;
+  for (const auto& [path, content] : files) batch.Write(path, content);
+  batch.Commit();
+}
+
+FileBatch::~FileBatch() {
+  if (committed_) return;
+  if (!open_path_.empty()) {
+    open_.close();
+    std::remove(TemporaryFor(open_path_).c_str());
   }
-  for (const auto& [path, content] : files) std::filesystem::rename(TemporaryFor(path), path);
+  for (const std::string& path : paths_) std::remove(TemporaryFor(path).c_str());
+}
+
+void FileBatch::Write(const std::string& path, const std::string& content) {
+  std::ofstream out;
+  OpenTemporary(path, out);
+  paths_.push_back(path);
+  out << content;
+  CloseTemporary(path, out);
+}
+
+std::ostream& FileBatch::Open(const std::string& path) {
+  Close();
+  OpenTemporary(path, open_);
+  open_path_ = path;
+  return open_;
+}
+
+void FileBatch::Close() {
+  if (open_path_.empty()) return;
+  const std::string path = std::move(open_path_);
+  open_path_.clear();
+  CloseTemporary(path, open_);
+  paths_.push_back(path);
+}
+
+void FileBatch::Commit() {
+  Close();
+  for (const std::string& path : paths_) std::filesystem::rename(TemporaryFor(path), path);
+  committed_ = true;
 }
 
 std::string FormatDouble(double value) {

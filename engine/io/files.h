@@ -3,6 +3,8 @@
 // over it only when complete, so a failed or interrupted write never leaves a partial file.
 
 #include <cstdint>
+#include <fstream>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -18,6 +20,35 @@ void WriteFileAtomically(const std::string& path, const std::string& content);
 
 // Writes several files, all or none: every temporary is written before any is renamed.
 void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files);
+
+// Files written one after another, each to a temporary beside its target, and renamed into
+// place together by Commit(): all or none, like WriteFilesAtomically, without holding them all
+// in memory. Destroyed before Commit() (an exception on the way), it removes its temporaries.
+class FileBatch {
+ public:
+  FileBatch() = default;
+  FileBatch(const FileBatch&) = delete;
+  FileBatch& operator=(const FileBatch&) = delete;
+  ~FileBatch();
+
+  // The whole of one file; throws std::runtime_error on failure.
+  void Write(const std::string& path, const std::string& content);
+  // A file written piece by piece to the stream returned, until the next Open() or Commit()
+  // (which throw std::runtime_error when writing it failed). Write() may come in between.
+  std::ostream& Open(const std::string& path);
+  // Renames every temporary over its target.
+  void Commit();
+  // The targets written, in the order they were finished.
+  const std::vector<std::string>& paths() const { return paths_; }
+
+ private:
+  void Close();
+
+  std::vector<std::string> paths_;
+  std::ofstream open_;     // the file of the last Open(), until closed
+  std::string open_path_;  // its target; empty once closed
+  bool committed_ = false;
+};
 
 // Shortest decimal text that reads back as the same double ("inf", "-inf", "nan" otherwise).
 std::string FormatDouble(double value);

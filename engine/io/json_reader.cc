@@ -1,6 +1,8 @@
 #include "engine/io/json_reader.h"
 
 #include <cmath>
+#include <exception>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -62,6 +64,21 @@ class PathTracker {
     return true;
   }
 
+  // Whether the parser is in an element of a top-level array whose key is `keys`, and which:
+  // right after the element's own event.
+  bool InTopLevelArray(const std::vector<std::string>& keys, std::string& key,
+                       size_t& index) const {
+    if (frames_.size() != 2 || frames_[0].array || !frames_[1].array) return false;
+    for (const std::string& k : keys) {
+      if (k == frames_[0].key) {
+        key = k;
+        index = static_cast<size_t>(frames_[1].index);
+        return true;
+      }
+    }
+    return false;
+  }
+
   // The path of the value being parsed now.
   std::string Path() const {
     std::string path;
@@ -86,12 +103,12 @@ class PathTracker {
   std::vector<Frame> frames_;
 };
 
-}  // namespace
-
-nlohmann::json ParseJson(const std::string& text, const std::string& file) {
-  PathTracker tracker;
+// nlohmann::json::parse(input, callback) with ParseJson's errors.
+template <typename Input, typename Callback>
+nlohmann::json Parse(Input& input, const std::string& file, const PathTracker& tracker,
+                     Callback callback) {
   try {
-    return nlohmann::json::parse(text, std::ref(tracker));
+    return nlohmann::json::parse(input, callback);
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 10:
     // syntax error while parsing object key - unexpected '}'; expected string literal".
@@ -102,6 +119,48 @@ nlohmann::json ParseJson(const std::string& text, const std::string& file) {
   } catch (const nlohmann::json::out_of_range& e) {
     // A number beyond the range of a double (1e999): the one non-finite number JSON can hold.
     throw InputError(file, tracker.Path(), "a finite number", "a number out of range");
+  }
+}
+
+// Thrown through the parser when a streamed element's handler failed, with its exception.
+struct ElementFailed {
+  std::exception_ptr error;
+};
+
+}  // namespace
+
+nlohmann::json ParseJson(const std::string& text, const std::string& file) {
+  PathTracker tracker;
+  return Parse(text, file, tracker, std::ref(tracker));
+}
+
+nlohmann::json ParseJsonFileStreamed(const std::string& file,
+                                     const std::vector<std::string>& streamed,
+                                     const StreamedElement& element) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file + ": cannot be read (no such file, or no permission)");
+  PathTracker tracker;
+  auto callback = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    tracker(depth, event, parsed);
+    using Event = nlohmann::json::parse_event_t;
+    std::string key;
+    size_t index = 0;
+    // An element ends as a value, or with the end of its object or array.
+    if ((event != Event::value && event != Event::object_end && event != Event::array_end) ||
+        !tracker.InTopLevelArray(streamed, key, index)) {
+      return true;
+    }
+    try {
+      element(key, index, parsed);
+    } catch (...) {
+      throw ElementFailed{std::current_exception()};
+    }
+    return false;  // not kept in the tree
+  };
+  try {
+    return Parse(in, file, tracker, callback);
+  } catch (const ElementFailed& failed) {
+    std::rethrow_exception(failed.error);
   }
 }
 

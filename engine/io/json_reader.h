@@ -4,6 +4,7 @@
 // caller's default; keys nobody asked for are errors (Finish).
 
 #include <array>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -55,5 +56,18 @@ std::string Describe(const nlohmann::json& value);
 
 // Parses JSON text; a syntax error is an InputError naming the file and the byte offset.
 nlohmann::json ParseJson(const std::string& text, const std::string& file);
+
+// Called with each element of a streamed array: the array's key, the element's index, the
+// element.
+using StreamedElement =
+    std::function<void(const std::string& key, size_t index, const nlohmann::json& value)>;
+
+// ParseJson of the file `file`, read as it is parsed, for files too large to hold as a tree:
+// each element of a top-level array whose key is in `streamed` goes to `element` once parsed
+// and is left out of the tree returned (the array stays, empty). What `element` throws is
+// thrown as it is. InputError also when the file cannot be read.
+nlohmann::json ParseJsonFileStreamed(const std::string& file,
+                                     const std::vector<std::string>& streamed,
+                                     const StreamedElement& element);
 
 }  // namespace mrcov::io

@@ -46,6 +46,13 @@ Reference LoadReference(const std::string& file);
 // The same from the parsed JSON (`file` names it in errors).
 Reference ParseReference(const nlohmann::json& root, const std::string& file);
 
+// ParseReference in parts, for a summary.json read element by element: everything but the
+// point labels and cells (from `root`, whose "points" and "results" may be left empty), the
+// label of an element of "points", and an element of "results".
+Reference ParseReferenceHead(const nlohmann::json& root, const std::string& file);
+std::string ParseReferenceLabel(const nlohmann::json& point, const std::string& file);
+ReferenceCell ParseReferenceCell(const nlohmann::json& result, const std::string& file);
+
 // The same shape from an in-memory aggregate.
 engine::SampleSummary SummaryOf(const engine::RunningStats& stats);
 

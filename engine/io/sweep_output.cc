@@ -89,7 +89,58 @@ void RunsWriter::Discard() {
   std::filesystem::remove(folder_ + "/timing.csv.partial");
 }
 
-nlohmann::json SummaryJson(const SweepReport& r) {
+namespace {
+
+// summary.json's "points"[p].
+nlohmann::json PointJson(const engine::Study& study, size_t p) {
+  nlohmann::json values = nlohmann::json::object();
+  for (size_t a = 0; a < study.axes.size(); ++a) {
+    values[study.axes[a]] = nlohmann::json::parse(study.points[p].axis_values[a]);
+  }
+  return {{"index", p},
+          {"label", PointLabel(study, p)},
+          {"values", values},
+          {"scenario", ScenarioToJson(study.points[p].scenario)}};
+}
+
+// summary.json's "results" entry of (point, algorithm).
+nlohmann::json ResultJson(const SweepReport& r, size_t p, size_t a) {
+  const engine::Aggregate& cell = Cell(r, p, a);
+  nlohmann::json metrics = nlohmann::json::array();
+  for (const engine::MetricStats& m : cell.metrics()) {
+    const engine::RunningStats& s = m.stats;
+    const bool any = s.count() > 0;
+    const engine::Interval ci = engine::MeanInterval(s, kConfidence);
+    nlohmann::json entry = {
+        {"name", m.name},
+        {"robot", m.robot >= 0 ? nlohmann::json(m.robot + 1) : nlohmann::json()},
+        {"n", s.count()},
+        {"mean", any ? NumberOrNull(s.mean()) : nlohmann::json()},
+        {"sd", any ? NumberOrNull(s.standard_deviation()) : nlohmann::json()},
+        {"ci95", any ? nlohmann::json::array({NumberOrNull(ci.low), NumberOrNull(ci.high)})
+                     : nlohmann::json()},
+        {"min", any ? NumberOrNull(s.min()) : nlohmann::json()},
+        {"max", any ? NumberOrNull(s.max()) : nlohmann::json()}};
+    if (m.counts) {
+      const engine::Interval f = engine::ClopperPearson(s.nonzero(), s.count(), kConfidence);
+      entry["any_fraction"] = any ? s.nonzero() / static_cast<double>(s.count()) : 0.0;
+      entry["any_ci95"] = {f.low, f.high};
+    }
+    metrics.push_back(entry);
+  }
+  nlohmann::json histogram = nlohmann::json::array();
+  for (const auto& [value, count] : cell.total_collisions_histogram()) {
+    histogram.push_back({value, count});
+  }
+  return {{"point", p},
+          {"algorithm", engine::AlgorithmName(r.study.algorithms[a])},
+          {"runs", cell.runs()},
+          {"metrics", metrics},
+          {"total_collisions_histogram", histogram}};
+}
+
+// summary.json with "points" and "results" left empty.
+nlohmann::json SummaryHead(const SweepReport& r) {
   const engine::Study& study = r.study;
   nlohmann::json j;
   j["complete"] = true;
@@ -104,55 +155,8 @@ nlohmann::json SummaryJson(const SweepReport& r) {
   j["algorithms"] = nlohmann::json::array();
   for (engine::Algorithm a : study.algorithms) j["algorithms"].push_back(engine::AlgorithmName(a));
   j["points"] = nlohmann::json::array();
-  for (size_t p = 0; p < study.points.size(); ++p) {
-    nlohmann::json values = nlohmann::json::object();
-    for (size_t a = 0; a < study.axes.size(); ++a) {
-      values[study.axes[a]] = nlohmann::json::parse(study.points[p].axis_values[a]);
-    }
-    j["points"].push_back({{"index", p},
-                           {"label", PointLabel(study, p)},
-                           {"values", values},
-                           {"scenario", ScenarioToJson(study.points[p].scenario)}});
-  }
   j["results"] = nlohmann::json::array();
-  for (size_t p = 0; p < study.points.size(); ++p) {
-    for (size_t a = 0; a < study.algorithms.size(); ++a) {
-      const engine::Aggregate& cell = Cell(r, p, a);
-      nlohmann::json metrics = nlohmann::json::array();
-      for (const engine::MetricStats& m : cell.metrics()) {
-        const engine::RunningStats& s = m.stats;
-        const bool any = s.count() > 0;
-        const engine::Interval ci = engine::MeanInterval(s, kConfidence);
-        nlohmann::json entry = {
-            {"name", m.name},
-            {"robot", m.robot >= 0 ? nlohmann::json(m.robot + 1) : nlohmann::json()},
-            {"n", s.count()},
-            {"mean", any ? NumberOrNull(s.mean()) : nlohmann::json()},
-            {"sd", any ? NumberOrNull(s.standard_deviation()) : nlohmann::json()},
-            {"ci95", any ? nlohmann::json::array({NumberOrNull(ci.low), NumberOrNull(ci.high)})
-                         : nlohmann::json()},
-            {"min", any ? NumberOrNull(s.min()) : nlohmann::json()},
-            {"max", any ? NumberOrNull(s.max()) : nlohmann::json()}};
-        if (m.counts) {
-          const engine::Interval f = engine::ClopperPearson(s.nonzero(), s.count(), kConfidence);
-          entry["any_fraction"] = any ? s.nonzero() / static_cast<double>(s.count()) : 0.0;
-          entry["any_ci95"] = {f.low, f.high};
-        }
-        metrics.push_back(entry);
-      }
-      nlohmann::json histogram = nlohmann::json::array();
-      for (const auto& [value, count] : cell.total_collisions_histogram()) {
-        histogram.push_back({value, count});
-      }
-      j["results"].push_back({{"point", p},
-                              {"algorithm", engine::AlgorithmName(study.algorithms[a])},
-                              {"runs", cell.runs()},
-                              {"metrics", metrics},
-                              {"total_collisions_histogram", histogram}});
-    }
-  }
   // Everything below depends on the machine and the schedule, not on the results.
-  nlohmann::json compute = nlohmann::json::object();
   double compute_total = 0.0;
   for (const engine::Aggregate& cell : r.cells) {
     compute_total += cell.compute_seconds().mean() * static_cast<double>(cell.runs());
@@ -170,12 +174,76 @@ nlohmann::json SummaryJson(const SweepReport& r) {
   return j;
 }
 
-std::string SummaryCsv(const SweepReport& r) {
-  std::string out =
-      "point,label,algorithm,metric,robot,n,mean,sd,ci_low,ci_high,min,max,any_fraction,"
-      "any_ci_low,any_ci_high\n";
+// `value`.dump(2) as it reads `depth` levels down a larger dump(2): every line after the first
+// indented by 2 * depth more (dump() escapes newlines in strings: each '\n' is a line break).
+std::string DumpAt(const nlohmann::json& value, int depth) {
+  const std::string text = value.dump(2);
+  const std::string indent(static_cast<size_t>(2 * depth), ' ');
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    out += c;
+    if (c == '\n') out += indent;
+  }
+  return out;
+}
+
+// The value of a top-level key that is an array of `count` elements, as dump(2) writes it, each
+// element made and dropped in turn.
+template <typename Element>
+void WriteArray(std::ostream& out, size_t count, Element element) {
+  if (count == 0) {
+    out << "[]";
+    return;
+  }
+  out << "[\n";
+  for (size_t e = 0; e < count; ++e) {
+    out << "    " << DumpAt(element(e), 2) << (e + 1 < count ? ",\n" : "\n");
+  }
+  out << "  ]";
+}
+
+}  // namespace
+
+nlohmann::json SummaryJson(const SweepReport& r) {
+  nlohmann::json j = SummaryHead(r);
+  for (size_t p = 0; p < r.study.points.size(); ++p) j["points"].push_back(PointJson(r.study, p));
   for (size_t p = 0; p < r.study.points.size(); ++p) {
     for (size_t a = 0; a < r.study.algorithms.size(); ++a) {
+      j["results"].push_back(ResultJson(r, p, a));
+    }
+  }
+  return j;
+}
+
+void WriteSummaryJson(std::ostream& out, const SweepReport& r) {
+  // The keys in dump()'s (sorted) order; "points" and "results" element by element.
+  const nlohmann::json head = SummaryHead(r);
+  const size_t n_algorithms = r.study.algorithms.size();
+  out << "{\n";
+  size_t k = 0;
+  for (const auto& [key, value] : head.items()) {
+    out << "  " << nlohmann::json(key).dump() << ": ";
+    if (key == "points") {
+      WriteArray(out, r.study.points.size(), [&](size_t p) { return PointJson(r.study, p); });
+    } else if (key == "results") {
+      WriteArray(out, r.study.points.size() * n_algorithms,
+                 [&](size_t c) { return ResultJson(r, c / n_algorithms, c % n_algorithms); });
+    } else {
+      out << DumpAt(value, 1);
+    }
+    out << (++k < head.size() ? ",\n" : "\n");
+  }
+  out << "}\n";
+}
+
+void WriteSummaryCsv(std::ostream& stream, const SweepReport& r) {
+  stream << "point,label,algorithm,metric,robot,n,mean,sd,ci_low,ci_high,min,max,any_fraction,"
+            "any_ci_low,any_ci_high\n";
+  std::string out;  // one (point, algorithm) at a time
+  for (size_t p = 0; p < r.study.points.size(); ++p) {
+    for (size_t a = 0; a < r.study.algorithms.size(); ++a) {
+      out.clear();
       for (const engine::MetricStats& m : Cell(r, p, a).metrics()) {
         const engine::RunningStats& s = m.stats;
         const engine::Interval ci = engine::MeanInterval(s, kConfidence);
@@ -196,9 +264,9 @@ std::string SummaryCsv(const SweepReport& r) {
         }
         out += "\n";
       }
+      stream << out;
     }
   }
-  return out;
 }
 
 std::string SummaryMarkdown(const SweepReport& r) {
@@ -287,9 +355,12 @@ void RemoveSummaries(const std::string& folder) {
 }
 
 void WriteSummaries(const std::string& folder, const SweepReport& report) {
-  WriteFileAtomically(folder + "/summary.json", SummaryJson(report).dump(2) + "\n");
-  WriteFileAtomically(folder + "/summary.csv", SummaryCsv(report));
-  WriteFileAtomically(folder + "/summary.md", SummaryMarkdown(report));
+  // Streamed: as one string or JSON tree, a study of thousands of points takes hundreds of MB.
+  FileBatch files;
+  WriteSummaryJson(files.Open(folder + "/summary.json"), report);
+  WriteSummaryCsv(files.Open(folder + "/summary.csv"), report);
+  files.Write(folder + "/summary.md", SummaryMarkdown(report));
+  files.Commit();
 }
 
 }  // namespace mrcov::io

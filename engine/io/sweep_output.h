@@ -10,6 +10,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -63,12 +64,15 @@ struct SweepReport {
 std::string PointLabel(const engine::Study& study, size_t point);
 
 nlohmann::json SummaryJson(const SweepReport& report);
-std::string SummaryCsv(const SweepReport& report);
+// SummaryJson(report).dump(2) and a newline, written element by element of "points" and
+// "results" without building the whole tree.
+void WriteSummaryJson(std::ostream& out, const SweepReport& report);
+void WriteSummaryCsv(std::ostream& out, const SweepReport& report);
 std::string SummaryMarkdown(const SweepReport& report);
 
 // Removes stale summaries of an earlier sweep into the same folder.
 void RemoveSummaries(const std::string& folder);
-// Writes summary.json, summary.csv and summary.md atomically.
+// Writes summary.json, summary.csv and summary.md, all or none.
 void WriteSummaries(const std::string& folder, const SweepReport& report);
 
 }  // namespace mrcov::io

@@ -92,7 +92,7 @@ std::string Element::ToString() const {
   return out;
 }
 
-void Element::WriteTo(std::string& out) const {
+void Element::WriteStartTag(std::string& out) const {
   out += '<';
   out += tag_;
   for (const auto& [key, value] : attributes_) {
@@ -102,6 +102,10 @@ void Element::WriteTo(std::string& out) const {
     out += EscapeXml(value);
     out += '"';
   }
+}
+
+void Element::WriteTo(std::string& out) const {
+  WriteStartTag(out);
   if (text_.empty() && children_.empty()) {
     out += "/>";
     return;
@@ -118,6 +122,42 @@ void Element::WriteTo(std::string& out) const {
   out += "</";
   out += tag_;
   out += '>';
+}
+
+void ElementWriter::Start() {
+  if (!out_.empty()) return;
+  // WriteTo's layout for an element with children.
+  element_.WriteStartTag(out_);
+  out_ += '>';
+  out_ += EscapeXml(element_.text_);
+  out_ += '\n';
+  for (const Element& child : element_.children_) {
+    child.WriteTo(out_);
+    out_ += '\n';
+  }
+  element_.children_.clear();
+}
+
+ElementWriter& ElementWriter::Add(const Element& child) {
+  Start();
+  child.WriteTo(out_);
+  out_ += '\n';
+  return *this;
+}
+
+ElementWriter& ElementWriter::AddWritten(std::string_view child) {
+  Start();
+  out_ += child;
+  out_ += '\n';
+  return *this;
+}
+
+std::string ElementWriter::Finish() {
+  if (out_.empty()) return element_.ToString();
+  out_ += "</";
+  out_ += element_.tag_;
+  out_ += '>';
+  return std::move(out_);
 }
 
 Element SvgRoot(double width, double height) {

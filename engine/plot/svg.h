@@ -53,12 +53,34 @@ class Element {
   std::string ToString() const;
 
  private:
+  friend class ElementWriter;
+  void WriteStartTag(std::string& out) const;  // "<tag" and the attributes
   void WriteTo(std::string& out) const;
 
   std::string tag_;
   std::vector<std::pair<std::string, std::string>> attributes_;
   std::string text_;
   std::vector<Element> children_;
+};
+
+// An element written out as children are added, for figures of thousands of marks, which as
+// one tree take tens of MB: Finish() gives what ToString() of `element` with those children
+// appended would.
+class ElementWriter {
+ public:
+  explicit ElementWriter(Element element) : element_(std::move(element)) {}
+
+  // Appends a child.
+  ElementWriter& Add(const Element& child);
+  // Appends a child already written: its ToString() or ElementWriter::Finish().
+  ElementWriter& AddWritten(std::string_view child);
+  std::string Finish();
+
+ private:
+  void Start();
+
+  Element element_;  // the tag, attributes, text and first children
+  std::string out_;  // once started: everything up to the end tag
 };
 
 // The root <svg> of a figure of `width` x `height` pixels, with the SVG namespace, a viewBox

@@ -295,6 +295,7 @@ std::string CollisionHistogramsSvg(const SweepData& data) {
   svg.Add(Title("Distribution of total collisions per run", 0.5 * width, 24,
                 data.study + ": fraction of the " + std::to_string(data.seed_count) +
                     " runs of each point and algorithm"));
+  ElementWriter out(std::move(svg));  // panel by panel
   for (size_t p = 0; p < n_points; ++p) {
     for (size_t a = 0; a < n_algorithms; ++a) {
       const SweepCell& cell = data.Cell(p, a);
@@ -340,10 +341,10 @@ std::string CollisionHistogramsSvg(const SweepData& data) {
                       .Attr("height", frame.Y(0.0) - top)
                       .Attr("fill", colour));
       }
-      svg.Add(std::move(panel));
+      out.Add(panel);
     }
   }
-  return svg.ToString();
+  return out.Finish();
 }
 
 std::string CollisionsPerRobotSvg(const SweepData& data) {
@@ -383,8 +384,8 @@ std::string CollisionsPerRobotSvg(const SweepData& data) {
   }
   svg.Add(SweepAxes(frame, ticks, "grid point and algorithm",
                     "mean collisions (iterations in contact)"));
-  Element bars("g");
-  bars.Attr("class", "bars");
+  ElementWriter out(std::move(svg));
+  ElementWriter bars(Element("g").Attr("class", "bars"));  // bar by bar
   for (size_t c = 0; c < n_columns; ++c) {
     const SweepCell& cell = data.cells[c];
     const double left = (c + 0.5) * column_width - 0.5 * bar * cell.n_robots;
@@ -408,21 +409,20 @@ std::string CollisionsPerRobotSvg(const SweepData& data) {
         g.Add(ErrorBar(frame, x0 + 0.5 * bar, std::max(0.0, m->ci_low), m->ci_high, 6.0,
                        kAxisColour));
       }
-      bars.Add(std::move(g));
+      bars.Add(g);
     }
   }
-  svg.Add(std::move(bars));
+  out.AddWritten(bars.Finish());
   std::vector<LegendEntry> legend;
   for (int i = 0; i < n_robots; ++i) {
     legend.push_back(
         {"robot " + std::to_string(i + 1), SeriesColour(static_cast<size_t>(i)), Symbol::kSwatch});
   }
-  svg.Add(Legend(legend, area.right() + 16, area.top + 8));
-  return svg.ToString();
+  out.Add(Legend(legend, area.right() + 16, area.top + 8));
+  return out.Finish();
 }
 
-std::vector<NamedFigure> SweepFigures(const SweepData& data) {
-  std::vector<NamedFigure> figures;
+void DrawSweepFigures(const SweepData& data, const std::function<void(NamedFigure)>& figure) {
   std::vector<std::string> axis_names;
   for (size_t a = 0; a < data.axes.size(); ++a) {
     std::string name = ShortName(data.axes[a]);
@@ -436,24 +436,28 @@ std::vector<NamedFigure> SweepFigures(const SweepData& data) {
   }
   for (const SweepMetric& metric : KeyMetrics()) {
     if (data.axes.empty()) {
-      figures.push_back({metric.name, metric.title + ", per algorithm (95% confidence intervals).",
-                         MetricAgainstAxisSvg(data, metric, -1)});
+      figure({metric.name, metric.title + ", per algorithm (95% confidence intervals).",
+              MetricAgainstAxisSvg(data, metric, -1)});
     }
     for (size_t a = 0; a < data.axes.size(); ++a) {
-      figures.push_back({metric.name + "_vs_" + axis_names[a],
-                         metric.title + " against " + data.axes[a] +
-                             ", one series per algorithm (95% confidence intervals).",
-                         MetricAgainstAxisSvg(data, metric, static_cast<int>(a))});
+      figure({metric.name + "_vs_" + axis_names[a],
+              metric.title + " against " + data.axes[a] +
+                  ", one series per algorithm (95% confidence intervals).",
+              MetricAgainstAxisSvg(data, metric, static_cast<int>(a))});
     }
   }
-  figures.push_back({"collision_histograms",
-                     "Distribution of total collisions per run, one panel per grid point and "
-                     "algorithm.",
-                     CollisionHistogramsSvg(data)});
-  figures.push_back({"collisions_per_robot",
-                     "Mean collisions per robot with 95% confidence whiskers, grouped by grid "
-                     "point and algorithm (the report's per-robot tables).",
-                     CollisionsPerRobotSvg(data)});
+  figure({"collision_histograms",
+          "Distribution of total collisions per run, one panel per grid point and algorithm.",
+          CollisionHistogramsSvg(data)});
+  figure({"collisions_per_robot",
+          "Mean collisions per robot with 95% confidence whiskers, grouped by grid point and "
+          "algorithm (the report's per-robot tables).",
+          CollisionsPerRobotSvg(data)});
+}
+
+std::vector<NamedFigure> SweepFigures(const SweepData& data) {
+  std::vector<NamedFigure> figures;
+  DrawSweepFigures(data, [&](NamedFigure figure) { figures.push_back(std::move(figure)); });
   return figures;
 }
 

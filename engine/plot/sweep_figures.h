@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -85,5 +86,8 @@ std::string CollisionsPerRobotSvg(const SweepData& data);
 // Every sweep figure: the key metrics against every axis (named "<metric>_vs_<axis>", or
 // "<metric>" without axes), then "collision_histograms" and "collisions_per_robot".
 std::vector<NamedFigure> SweepFigures(const SweepData& data);
+// The same figures, in the same order, each handed to `figure` as soon as it is drawn: a study
+// of thousands of points has figures of megabytes each.
+void DrawSweepFigures(const SweepData& data, const std::function<void(NamedFigure)>& figure);
 
 }  // namespace mrcov::plot

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/run.h"
 #include "kernels/polygon.h"
 
 namespace mrcov::engine {
@@ -21,7 +22,7 @@ TEST(Compile, ReferenceScenario) {
   EXPECT_EQ(m.bound_area, 100.0);  // the clockwise square comes out counter-clockwise
   EXPECT_EQ(m.sample_kind, SampleKind::kGrid);
   EXPECT_EQ(m.n_samples, 10000);
-  EXPECT_EQ(m.sample_x.size(), 10000);
+  EXPECT_EQ(m.grid_samples->x.size(), 10000);
   EXPECT_EQ(m.start_x[1], 0.4);
   EXPECT_EQ(m.start_y[4], 0.65);
   EXPECT_TRUE((m.robot_radius == 1.0).all());
@@ -42,8 +43,8 @@ TEST(Compile, ReferenceScenario) {
 TEST(Compile, GridWeightsIntegrateTheDensity) {
   const Model m = Compile(Scenario{}, Algorithm::kModified);
   const double mass_1d = std::erf(5.0 / (2.0 * std::sqrt(2.0)));
-  EXPECT_NEAR(m.sample_weight.sum(), mass_1d * mass_1d, 1e-4);
-  EXPECT_TRUE((m.sample_weight > 0).all());
+  EXPECT_NEAR(m.grid_samples->weight.sum(), mass_1d * mass_1d, 1e-4);
+  EXPECT_TRUE((m.grid_samples->weight > 0).all());
 }
 
 TEST(Compile, AlgorithmsSwitchPatrolAndAvoidance) {
@@ -93,7 +94,7 @@ TEST(Compile, UniformSamplesAreLeftToTheRun) {
   s.samples.uniform_count = 1234;
   const Model m = Compile(s, Algorithm::kModified);
   EXPECT_EQ(m.n_samples, 1234);
-  EXPECT_EQ(m.sample_x.size(), 0);
+  EXPECT_EQ(m.grid_samples, nullptr);
 }
 
 TEST(Compile, DriftingDensityIsFlagged) {
@@ -123,6 +124,57 @@ TEST(Compile, CounterClockwiseBoundIsKept) {
   const Model m = Compile(s, Algorithm::kModified);
   EXPECT_EQ(m.bound_area, 100.0);
   EXPECT_TRUE(kernels::Contains(m.bound, 5, 5));
+}
+
+// A model compiled like another of the same samples holds the other's samples, rows and tiles,
+// not copies, and runs to the same results as one compiled alone.
+TEST(Compile, LikeSharesTheSamplesOfTheSameSampleFields) {
+  Scenario s;
+  s.iterations = 30;
+  for (PartitionRoute route : {PartitionRoute::kGridRows, PartitionRoute::kRobotIndex}) {
+    s.samples.partition = route;
+    const Model first = Compile(s, Algorithm::kExisting);
+    Scenario other = s;
+    other.avoidance.safety_margin = 2.0;  // not a sample field
+    other.robots.starts.pop_back();       // nor is the robot count (the tile size stays 1024)
+    ASSERT_TRUE(SameSamples(s, other));
+    const Model alone = Compile(other, Algorithm::kModified);
+    const Model shared = Compile(other, Algorithm::kModified, &first);
+    EXPECT_EQ(shared.grid_samples, first.grid_samples);
+    EXPECT_NE(alone.grid_samples, first.grid_samples);
+    EXPECT_EQ(shared.grid_rows, first.grid_rows);
+    EXPECT_EQ(shared.sample_tiles, first.sample_tiles);
+    EXPECT_NE(shared.grid_rows != nullptr, shared.sample_tiles != nullptr);  // one of them
+    EXPECT_EQ(shared.partition_route, alone.partition_route);
+    EXPECT_EQ(shared.grid_samples->weight.matrix(), alone.grid_samples->weight.matrix());
+    const RunSummary a = engine::Run(alone, 11);
+    const RunSummary b = engine::Run(shared, 11);
+    EXPECT_EQ(a.path_length, b.path_length);
+    EXPECT_EQ(a.final_objective, b.final_objective);
+    EXPECT_EQ(a.final_position_error, b.final_position_error);
+  }
+}
+
+TEST(Compile, LikeOfOtherSamplesOrTilesIsNotShared) {
+  Scenario s;
+  s.samples.partition = PartitionRoute::kRobotIndex;
+  const Model first = Compile(s, Algorithm::kModified);
+  Scenario denser = s;
+  denser.density[0].sigma = {1.0, 1.0};
+  EXPECT_FALSE(SameSamples(s, denser));
+  const Model other = Compile(denser, Algorithm::kModified, &first);
+  EXPECT_NE(other.grid_samples, first.grid_samples);
+  EXPECT_NE(other.grid_samples->weight.matrix(), first.grid_samples->weight.matrix());
+  // 40 robots: 250 samples per tile instead of 1024; the samples are still the same.
+  Scenario crowded = s;
+  crowded.robots.radius = 0.1;
+  crowded.robots.starts.clear();
+  for (int i = 0; i < 40; ++i) crowded.robots.starts.push_back({0.5 + i % 8, 1.0 + i / 8});
+  const Model many = Compile(crowded, Algorithm::kModified, &first);
+  EXPECT_EQ(many.grid_samples, first.grid_samples);
+  EXPECT_NE(many.tile_size, first.tile_size);
+  EXPECT_NE(many.sample_tiles, first.sample_tiles);
+  EXPECT_EQ(many.sample_tiles->n_samples, first.n_samples);
 }
 
 TEST(Compile, RefusesAnInvalidScenario) {

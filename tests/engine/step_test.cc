@@ -296,8 +296,9 @@ TEST(PartitionAndGoals, GoalsErrorAndObjectiveOfThePartition) {
   const double error = kernels::PositionError(t.state.x, t.state.y, t.state.goal_x, t.state.goal_y);
   EXPECT_EQ(t.state.position_error, error);
   // The fused objective against the separate kernel (a different summation order).
-  const double objective = kernels::Objective(t.model.sample_x, t.model.sample_y,
-                                              t.model.sample_weight, t.state.x, t.state.y);
+  const WeightedSamples& samples = *t.model.grid_samples;
+  const double objective =
+      kernels::Objective(samples.x, samples.y, samples.weight, t.state.x, t.state.y);
   EXPECT_NEAR(t.state.objective, objective, 1e-12 * objective);
   ASSERT_GE(error, t.model.epsilon);
   EXPECT_EQ(t.state.last_iteration_above_epsilon, 17);

@@ -31,6 +31,39 @@ TEST(WriteFileAtomically, CreatesMissingDirectories) {
   EXPECT_EQ(test::ReadText(file), "x");
 }
 
+TEST(FileBatch, PutsEveryFileInPlaceOnCommit) {
+  const test::fs::path dir = test::TestDirectory();
+  FileBatch batch;
+  std::ostream& page = batch.Open((dir / "page.html").string());
+  page << "<p>";
+  batch.Write((dir / "figures" / "a.svg").string(), "<svg/>");
+  page << "</p>\n";
+  batch.Write((dir / "b.txt").string(), "b");
+  EXPECT_EQ(test::Listing(dir / "figures").size(), 1u);  // a temporary only
+  EXPECT_FALSE(test::fs::exists(dir / "page.html"));
+  batch.Commit();
+  EXPECT_EQ(test::ReadText(dir / "page.html"), "<p></p>\n");
+  EXPECT_EQ(test::ReadText(dir / "figures" / "a.svg"), "<svg/>");
+  EXPECT_EQ(test::Listing(dir), (std::vector<std::string>{"b.txt", "figures", "page.html"}));
+  EXPECT_EQ(test::Listing(dir / "figures"), std::vector<std::string>{"a.svg"});
+  // In the order they were finished: the streamed file when it was closed.
+  EXPECT_EQ(batch.paths(),
+            (std::vector<std::string>{(dir / "figures" / "a.svg").string(),
+                                      (dir / "b.txt").string(), (dir / "page.html").string()}));
+}
+
+TEST(FileBatch, LeavesNothingWhenNotCommitted) {
+  const test::fs::path dir = test::TestDirectory();
+  test::WriteText(dir / "old.txt", "old");
+  {
+    FileBatch batch;
+    batch.Write((dir / "old.txt").string(), "new");
+    batch.Open((dir / "streamed.txt").string()) << "part";
+  }
+  EXPECT_EQ(test::Listing(dir), std::vector<std::string>{"old.txt"});
+  EXPECT_EQ(test::ReadText(dir / "old.txt"), "old");
+}
+
 TEST(ReadFile, ReadsBytesAndNamesAMissingFile) {
   const test::fs::path dir = test::TestDirectory();
   test::WriteText(dir / "in.txt", std::string("a\0b\n", 4));

@@ -59,6 +59,31 @@ TEST(Element, NestsChildrenOnePerLine) {
   EXPECT_EQ(g.children().size(), 2u);
 }
 
+// Written child by child, an element reads as the tree would: its text, the children it had,
+// those added, a nested writer's; without children added, as the element alone.
+TEST(ElementWriter, WritesWhatTheTreeWould) {
+  Element tree("svg");
+  tree.Attr("width", 3.0).Text("a < b");
+  tree.Add(Element("title").Text("T"));
+  ElementWriter written(tree);
+  Element inner("g");
+  inner.Attr("class", "bars");
+  ElementWriter inner_written(inner);
+  for (double x : {1.0, 2.5}) {
+    const Element bar = Element("rect").Attr("x", x);
+    tree.Add(bar);
+    written.Add(bar);
+    inner.Add(bar);
+    inner_written.Add(bar);
+  }
+  tree.Add(inner);
+  written.AddWritten(inner_written.Finish());
+  EXPECT_EQ(written.Finish(), tree.ToString());
+  const Element lone = Element("g").Add(Element("line"));
+  EXPECT_EQ(ElementWriter(lone).Finish(), lone.ToString());
+  EXPECT_EQ(ElementWriter(Element("line")).Finish(), "<line/>");
+}
+
 TEST(Element, DecimalsPerAttribute) {
   Element e("circle");
   e.Attr("cx", 1.23456).Attr("cy", 1.23456, 4).Attr("r", 1.23456, 0);

@@ -115,6 +115,26 @@ TEST(SweepTest, ResultsDoNotDependOnThreadsOrChunks) {
   ExpectSameResults(serial, Sweep(study, 2, 1));
 }
 
+// The models of points that differ in fields other than the samples and the robot count hold
+// one set of samples, rows and tiles; a point of another density has its own.
+TEST(SweepTest, ModelsOfTheSameSamplesShareThem) {
+  Study study = SmallStudy(1);
+  StudyPoint other = study.points[0];
+  other.axis_values = {"5"};
+  other.scenario.density[0].sigma = {1.5, 1.5};
+  study.points.push_back(other);
+  const std::vector<Model> models = CompileStudy(study);
+  ASSERT_EQ(models.size(), 6u);
+  ASSERT_NE(models[0].grid_samples, nullptr);
+  for (size_t m = 1; m < 4; ++m) {
+    EXPECT_EQ(models[m].grid_samples, models[0].grid_samples) << m;
+    EXPECT_EQ(models[m].grid_rows, models[0].grid_rows) << m;
+    EXPECT_EQ(models[m].sample_tiles, models[0].sample_tiles) << m;
+  }
+  EXPECT_NE(models[4].grid_samples, models[0].grid_samples);
+  EXPECT_EQ(models[5].grid_samples, models[4].grid_samples);
+}
+
 TEST(SweepTest, JobAloneEqualsJobInTheBatch) {
   const Study study = SmallStudy(3);
   const std::vector<Model> models = CompileStudy(study);
