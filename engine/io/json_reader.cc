@@ -64,8 +64,8 @@ class PathTracker {
     return true;
   }
 
-  // Whether the parser is in an element of a top-level array whose key is `keys`, and which:
-  // right after the element's own event.
+  // Whether the event just tracked was one of an element of a top-level array whose key is
+  // among `keys`; if so, that key and the element's index.
   bool InTopLevelArray(const std::vector<std::string>& keys, std::string& key,
                        size_t& index) const {
     if (frames_.size() != 2 || frames_[0].array || !frames_[1].array) return false;
