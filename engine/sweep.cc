@@ -37,7 +37,8 @@ std::vector<Model> CompileStudy(const Study& study) {
       const Model* like = ModelOfSameSamples(models, firsts, point.scenario);
       if (!like) firsts.push_back(models.size());
       models.push_back(Compile(point.scenario, algorithm, like));
-      if (NominalPathApplies(models.back())) {
+      // One seed: the path would cost a run of its own for the one run that takes it.
+      if (study.seed_count > 1 && NominalPathApplies(models.back())) {
         models.back().nominal_path = std::make_shared<NominalPathCache>();
       }
     }

@@ -89,10 +89,35 @@ struct Schedule {
   std::optional<io::Shard> shard;
 };
 
+// Which (point, algorithm) cells of studies[s] a later study has again, same scenario and
+// algorithm: the runs worth keeping for it.
+std::vector<bool> SeenAgain(const std::vector<engine::Study>& studies, size_t s) {
+  const engine::Study& study = studies[s];
+  std::vector<bool> again(study.points.size() * study.algorithms.size(), false);
+  for (size_t p = 0; p < study.points.size(); ++p) {
+    for (size_t a = 0; a < study.algorithms.size(); ++a) {
+      for (size_t later = s + 1; later < studies.size() && !again[p * study.algorithms.size() + a];
+           ++later) {
+        const engine::Study& other = studies[later];
+        const bool has_algorithm = std::find(other.algorithms.begin(), other.algorithms.end(),
+                                             study.algorithms[a]) != other.algorithms.end();
+        for (size_t q = 0; has_algorithm && q < other.points.size(); ++q) {
+          if (other.points[q].scenario == study.points[p].scenario) {
+            again[p * study.algorithms.size() + a] = true;
+            break;
+          }
+        }
+      }
+    }
+  }
+  return again;
+}
+
 // Runs one study, or one shard of it, taking from `memo` the runs earlier studies made and
-// adding its own when `record` (more studies follow); returns false when it was interrupted.
+// adding those of its cells a later study has again (`record`); returns false when it was
+// interrupted.
 bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedule& schedule,
-              engine::RunMemo& memo, bool record) {
+              engine::RunMemo& memo, const std::vector<bool>& record) {
   const std::vector<engine::Model> models = engine::CompileStudy(study);
   const std::string study_folder = a.out + "/" + study.name;
   const std::string folder =
@@ -112,7 +137,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
     writer.Write(r);
     const size_t m = r.index.point * study.algorithms.size() + r.index.algorithm;
     cells[m].Add(r.summary);
-    if (record && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
+    if (record[m] && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
   };
   options.on_progress = [&](size_t done, size_t total) { progress.Update(done, total); };
   options.earlier = &memo;
@@ -214,7 +239,7 @@ int SweepCommand(const std::vector<std::string>& args) {
   schedule.stop = StopOnInterrupt();
   engine::RunMemo memo;
   for (size_t s = 0; s < studies.size(); ++s) {
-    if (!SweepOne(studies[s], a, schedule, memo, s + 1 < studies.size())) return 130;
+    if (!SweepOne(studies[s], a, schedule, memo, SeenAgain(studies, s))) return 130;
   }
   return 0;
 }

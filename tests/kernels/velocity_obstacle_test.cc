@@ -263,6 +263,20 @@ Candidates EngineCandidates(double ux, double uy, double speed_max) {
 // - it never picks a non-free candidate when some candidate is free, and picks the free one
 //   nearest to u*;
 // - with none free, it picks the latest first contact, then the largest gap.
+// One to six threats around the robot at random, moving at up to speed_max, of the reference's
+// obstacle or robot radius.
+Threats RandomThreats(engine::Rng& rng, double speed_max) {
+  Threats t(1 + static_cast<Eigen::Index>(rng.Uniform() * 6));
+  for (Eigen::Index b = 0; b < t.rx.size(); ++b) {
+    t.rx[b] = -4 + 8 * rng.Uniform();
+    t.ry[b] = -4 + 8 * rng.Uniform();
+    t.vx[b] = speed_max * (2 * rng.Uniform() - 1);
+    t.vy[b] = speed_max * (2 * rng.Uniform() - 1);
+    t.radius[b] = rng.Uniform() < 0.5 ? 1.75 : 2.25;
+  }
+  return t;
+}
+
 TEST(ChooseCandidate, RandomisedThreatSetsHonourTheFreeFlag) {
   constexpr double kSpeedMax = 1.5;
   constexpr double kHorizon = 10;
@@ -275,14 +289,7 @@ TEST(ChooseCandidate, RandomisedThreatSetsHonourTheFreeFlag) {
       uy = kSpeedMax * (2 * rng.Uniform() - 1);
     } while (std::hypot(ux, uy) > kSpeedMax);
     const Candidates c = EngineCandidates(ux, uy, kSpeedMax);
-    Threats t(1 + static_cast<Eigen::Index>(rng.Uniform() * 6));
-    for (Eigen::Index b = 0; b < t.rx.size(); ++b) {
-      t.rx[b] = -4 + 8 * rng.Uniform();
-      t.ry[b] = -4 + 8 * rng.Uniform();
-      t.vx[b] = kSpeedMax * (2 * rng.Uniform() - 1);
-      t.vy[b] = kSpeedMax * (2 * rng.Uniform() - 1);
-      t.radius[b] = rng.Uniform() < 0.5 ? 1.75 : 2.25;
-    }
+    const Threats t = RandomThreats(rng, kSpeedMax);
     Scores s = Score(c, t, kHorizon);
     for (Eigen::Index k = 0; k < c.x.size(); ++k) {
       bool expected = true;
@@ -364,14 +371,7 @@ TEST(ScoreCandidateGroup, EqualsTheGroupsScoresAmongAllCandidates) {
   for (int trial = 0; trial < 500; ++trial) {
     const Candidates c =
         EngineCandidates(kSpeedMax * rng.Uniform(), -kSpeedMax * rng.Uniform(), kSpeedMax);
-    Threats t(1 + static_cast<Eigen::Index>(rng.Uniform() * 6));
-    for (Eigen::Index b = 0; b < t.rx.size(); ++b) {
-      t.rx[b] = -4 + 8 * rng.Uniform();
-      t.ry[b] = -4 + 8 * rng.Uniform();
-      t.vx[b] = kSpeedMax * (2 * rng.Uniform() - 1);
-      t.vy[b] = kSpeedMax * (2 * rng.Uniform() - 1);
-      t.radius[b] = rng.Uniform() < 0.5 ? 1.75 : 2.25;
-    }
+    const Threats t = RandomThreats(rng, kSpeedMax);
     const double horizon = rng.Uniform() < 0.5 ? 10.0 : 2.0;
     Scores all = Score(c, t, horizon);
     const Eigen::Index n = c.x.size();
