@@ -2,7 +2,8 @@
 // and on variants with n = 50 and 500 robots, for both algorithms. Each benchmark steps through
 // whole runs (K = 500 steps, state reset outside the timing), so a step is the average step of
 // a run (H computed at k = K only, as in a run without a trace; a model compiled alone, without
-// the nominal path a sweep gives it). Counters: steps/s, robot-steps/s, and the microseconds per step of each stage.
+// the nominal path a sweep gives it). Counters: steps/s, robot-steps/s, and the microseconds per
+// step of each stage.
 
 #include <benchmark/benchmark.h>
 
