@@ -197,9 +197,13 @@ Eigen::Index NearestFreeCandidate(const Model& model, const State& state, Scratc
   };
   score_group(0);
   if (scratch.candidate_free[0]) return 0;
-  // The squared distances ChooseCandidate compares, and each group's nearest.
+  // The squared distances ChooseCandidate compares, and into a heap each other group with its
+  // nearest candidate: nearest to u* first and the lowest on ties (group minima are never NaN:
+  // NaN distances are skipped).
   const double ux = scratch.preferred_x[i];
   const double uy = scratch.preferred_y[i];
+  std::pair<double, Eigen::Index>* heap = scratch.group_heap.data();
+  size_t size = 0;
   for (Eigen::Index g = 0; g < groups; ++g) {
     double nearest = std::numeric_limits<double>::infinity();
     for (Eigen::Index c = g * kGroup; c < std::min(n, (g + 1) * kGroup); ++c) {
@@ -208,7 +212,7 @@ Eigen::Index NearestFreeCandidate(const Model& model, const State& state, Scratc
       scratch.candidate_d2[c] = dx * dx + dy * dy;
       nearest = std::min(nearest, scratch.candidate_d2[c]);
     }
-    scratch.group_min_d2[g] = nearest;
+    if (g > 0) heap[size++] = {nearest, g};
   }
   Eigen::Index best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
@@ -222,11 +226,7 @@ Eigen::Index NearestFreeCandidate(const Model& model, const State& state, Scratc
     }
   };
   take_free(0);
-  // The other groups from a heap, nearest to u* first and the lowest on ties, until none can
-  // hold a nearer free candidate (group minima are never NaN: NaN distances are skipped).
-  std::pair<double, Eigen::Index>* heap = scratch.group_heap.data();
-  size_t size = 0;
-  for (Eigen::Index g = 1; g < groups; ++g) heap[size++] = {scratch.group_min_d2[g], g};
+  // The other groups from the heap until none can hold a nearer free candidate.
   const std::greater<std::pair<double, Eigen::Index>> later;
   std::make_heap(heap, heap + size, later);
   while (size > 0) {

@@ -116,7 +116,6 @@ Scratch MakeScratch(const Model& model) {
   scratch.candidate_inside.setConstant(c, false);
   scratch.candidate_d2.setZero(c);
   const Eigen::Index groups = (c + kernels::kCandidateGroup - 1) / kernels::kCandidateGroup;
-  scratch.group_min_d2.setZero(groups);
   scratch.group_heap.resize(static_cast<size_t>(groups));
   scratch.robot_free.setConstant(c, false);
   scratch.robot_gap.setZero(c);

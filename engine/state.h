@@ -99,7 +99,6 @@ struct Scratch {
   Eigen::Array<bool, Eigen::Dynamic, 1> candidate_inside;  // (n_candidates) in bound after dt
   Eigen::ArrayXd candidate_d2;                             // (n_candidates) squared distance to u*
   // Avoid scores candidates in groups of kernels::kCandidateGroup, nearest to u* first.
-  Eigen::ArrayXd group_min_d2;  // (n_groups) nearest candidate of the group
   std::vector<std::pair<double, Eigen::Index>> group_heap;  // (n_groups) groups yet to score
   // Scores against the robot threats alone, merged into the ones above.
   Eigen::Array<bool, Eigen::Dynamic, 1> robot_free;  // (n_candidates)

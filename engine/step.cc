@@ -78,13 +78,18 @@ void Sense(const Model& model, State& state) {
 
 namespace {
 
+// Whether x(k) is bit for bit (x, y), n_robots doubles each.
+bool SamePositions(const State& state, const double* x, const double* y) {
+  const auto bytes = static_cast<size_t>(state.x.size()) * sizeof(double);
+  return std::memcmp(state.x.data(), x, bytes) == 0 && std::memcmp(state.y.data(), y, bytes) == 0;
+}
+
 // Takes the partition of x(k) from the nominal path while x(k) is bit for bit the path's; on
 // the first step off it, forgets the path and returns false.
-bool PartitionFromNominalPath(const Model& model, State& state) {
+bool PartitionFromNominalPath(State& state) {
   const NominalPath& path = *state.nominal_path;
-  const auto bytes = static_cast<size_t>(model.n_robots) * sizeof(double);
-  if (state.k >= path.x.cols() || std::memcmp(state.x.data(), path.x.col(state.k).data(), bytes) ||
-      std::memcmp(state.y.data(), path.y.col(state.k).data(), bytes)) {
+  if (state.k >= path.x.cols() ||
+      !SamePositions(state, path.x.col(state.k).data(), path.y.col(state.k).data())) {
     state.nominal_path.reset();
     return false;
   }
@@ -95,17 +100,11 @@ bool PartitionFromNominalPath(const Model& model, State& state) {
   return true;
 }
 
-bool SamePositions(const State& state, const Eigen::ArrayXd& x, const Eigen::ArrayXd& y) {
-  const auto bytes = static_cast<size_t>(state.x.size()) * sizeof(double);
-  return std::memcmp(state.x.data(), x.data(), bytes) == 0 &&
-         std::memcmp(state.y.data(), y.data(), bytes) == 0;
-}
-
 // Repeats the last partition when x(k) is bit for bit the one it was computed for (and it has
 // the objective, if asked for).
 bool RepeatLastPartition(State& state, bool objective) {
   if (!state.has_partition || (objective && std::isnan(state.partitioned_objective)) ||
-      !SamePositions(state, state.partitioned_x, state.partitioned_y)) {
+      !SamePositions(state, state.partitioned_x.data(), state.partitioned_y.data())) {
     return false;
   }
   state.goal_x = state.partitioned_goal_x;
@@ -129,7 +128,7 @@ void RememberPartition(State& state) {
 
 void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
   const bool objective = state.objective_each_step || state.k == model.iterations;
-  const bool reused = (state.nominal_path && PartitionFromNominalPath(model, state)) ||
+  const bool reused = (state.nominal_path && PartitionFromNominalPath(state)) ||
                       (!model.density_varies && RepeatLastPartition(state, objective));
   if (reused) {
     if (state.position_error >= model.epsilon) state.last_iteration_above_epsilon = state.k;
