@@ -51,7 +51,7 @@ Finding Make(const std::string& id, const std::string& claim) {
 Finding Greater(const std::string& id, const std::string& claim, const ReferenceMetric& a,
                 const ReferenceMetric& b, double level, const std::string& what) {
   Finding f = Make(id, claim);
-  f.p_value = engine::WelchGreaterPValue(a.sample, b.sample);
+  f.p_value = engine::WelchGreater(a.sample, b.sample).value();
   f.level = level;
   f.holds = f.p_value < level;
   f.test = "one-sided Welch t-test, " + what;
@@ -70,7 +70,7 @@ Finding Rare(const std::string& id, const std::string& claim,
   f.test = Format("exact binomial test of H1: fraction of runs with a collision < %.2f",
                   kRareCollisionBound);
   for (const auto& [label, m] : cases) {
-    const double p = engine::BinomialBelowPValue(m->nonzero, m->sample.n, kRareCollisionBound);
+    const double p = engine::BinomialBelow(m->nonzero, m->sample.n, kRareCollisionBound).value();
     f.p_value = std::max(f.p_value, p);
     f.evidence += (f.evidence.empty() ? "" : "; ") + label +
                   Format(": %.0f of %.0f runs", static_cast<double>(m->nonzero),
@@ -93,7 +93,7 @@ Finding RobotFiveCollidesMost(const Lookup& look, const std::string& study, size
   bool most = true;
   for (int robot = 0; robot < 4; ++robot) {
     const ReferenceMetric& other = look.Metric(study, point, "modified", "collisions", robot);
-    f.p_value = std::max(f.p_value, engine::WelchGreaterPValue(r5.sample, other.sample));
+    f.p_value = std::max(f.p_value, engine::WelchGreater(r5.sample, other.sample).value());
     most = most && r5.sample.mean > other.sample.mean;
     f.evidence += (robot ? ", " : "") + Format("R%.0f %.3g", robot + 1.0, other.sample.mean);
   }
@@ -177,9 +177,9 @@ std::vector<Finding> EvaluateFindings(const ReportStudies& studies) {
       return static_cast<int64_t>(std::llround(m.sample.mean * static_cast<double>(m.sample.n)));
     };
     f.p_value = std::max(
-        {engine::BinomialBelowPValue(complete(k50), k50.sample.n, 0.05),
-         engine::BinomialBelowPValue(k500.sample.n - complete(k500), k500.sample.n, 0.05),
-         engine::BinomialBelowPValue(k1000.sample.n - complete(k1000), k1000.sample.n, 0.05)});
+        {engine::BinomialBelow(complete(k50), k50.sample.n, 0.05).value(),
+         engine::BinomialBelow(k500.sample.n - complete(k500), k500.sample.n, 0.05).value(),
+         engine::BinomialBelow(k1000.sample.n - complete(k1000), k1000.sample.n, 0.05).value()});
     f.holds = f.p_value < f.level;
     f.evidence =
         Format("complete in %.3f, %.3f, %.3f of runs", k50.sample.mean, k500.sample.mean,
@@ -197,8 +197,8 @@ std::vector<Finding> EvaluateFindings(const ReportStudies& studies) {
     const ReferenceMetric& c5 = look.Metric("safety_margin", 1, "modified", "total_collisions");
     const ReferenceMetric& p20 = look.Metric("safety_margin", 2, "modified", "path_length");
     const ReferenceMetric& p5 = look.Metric("safety_margin", 1, "modified", "path_length");
-    const double more_collisions = engine::WelchGreaterPValue(c20.sample, c5.sample);
-    const double longer = engine::WelchGreaterPValue(p20.sample, p5.sample);
+    const double more_collisions = engine::WelchGreater(c20.sample, c5.sample).value();
+    const double longer = engine::WelchGreater(p20.sample, p5.sample).value();
     f.level = kLevel;
     f.test =
         "one-sided Welch t-tests: collisions 20 > 5 must not be significant, path length "

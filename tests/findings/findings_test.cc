@@ -72,7 +72,7 @@ TEST(ReportFindings, HoldAsCalibrated) {
   const io::ReferenceMetric* total =
       studies.at("start_position").Find(2, "modified")->Find("total_collisions");
   ASSERT_NE(total, nullptr);
-  EXPECT_LT(engine::BinomialBelowPValue(total->nonzero, total->sample.n, io::kRareCollisionBound),
+  EXPECT_LT(engine::BinomialBelow(total->nonzero, total->sample.n, io::kRareCollisionBound).value(),
             1e-3);
 
   // Safety margin 20 against 5: a one-sided Welch test at level 1e-3 must not show more
@@ -81,7 +81,7 @@ TEST(ReportFindings, HoldAsCalibrated) {
   const io::ReferenceMetric* c20 = margin.Find(2, "modified")->Find("total_collisions");
   const io::ReferenceMetric* c5 = margin.Find(1, "modified")->Find("total_collisions");
   ASSERT_TRUE(c20 && c5);
-  EXPECT_GE(engine::WelchGreaterPValue(c20->sample, c5->sample), 1e-3);
+  EXPECT_GE(engine::WelchGreater(c20->sample, c5->sample).value(), 1e-3);
 }
 
 }  // namespace
