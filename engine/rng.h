@@ -4,7 +4,8 @@
 // A run's randomness is a pure function of a 64-bit run seed. Each purpose inside a run has its
 // own stream (obstacle motion, sensing, samples), so switching one source of noise on does not
 // shift the others. A sweep derives the run seed from (study seed, point, algorithm, seed
-// index) with DeriveRunSeed, so any job can be rerun alone with `mrcov run --seed`.
+// index) with DeriveRunSeed, so any job can be rerun alone with `mrcov run --seed`. The
+// bootstrap of the statistics (engine/bootstrap.h) draws from a stream of its own, kBootstrap.
 //
 // Generator: xoshiro256** (Blackman and Vigna), state filled by SplitMix64 from
 // (run seed, stream). Transforms are our own, not the standard library's, whose distributions
@@ -17,7 +18,7 @@
 
 namespace mrcov::engine {
 
-enum class Stream : uint64_t { kObstacleMotion = 1, kSensing = 2, kSamples = 3 };
+enum class Stream : uint64_t { kObstacleMotion = 1, kSensing = 2, kSamples = 3, kBootstrap = 4 };
 
 // SplitMix64 (Steele, Lea and Flood): a bijective mixer, good for seeding.
 inline uint64_t SplitMix64(uint64_t& state) {
