@@ -4,3 +4,6 @@ mrcov_test(stats_test statistics_test.cc aggregate_test.cc)
 # The hypothesis tests against scipy and mpmath (hypothesis_reference.txt, written by
 # hypothesis_reference.py) and the identities of the p-value type and the power functions.
 mrcov_test(hypothesis_test hypothesis_test.cc)
+# The count-mean bootstrap interval, its samplers, and its coverage on the studies' collision
+# counts.
+mrcov_test(bootstrap_test bootstrap_test.cc)
