@@ -1,16 +1,16 @@
 # Engine core: model, state, step, avoidance, metrics, rng. Kernels and Eigen only.
-add_library(mrcov_engine STATIC aggregate.cc avoidance.cc bootstrap.cc hypothesis.cc model.cc nominal_path.cc run.cc state.cc
+add_library(mrcov_engine STATIC aggregate.cc avoidance.cc bootstrap.cc hypothesis.cc metrics.cc model.cc nominal_path.cc run.cc state.cc
                                 statistics.cc
                                 step.cc validate.cc)
 target_include_directories(mrcov_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrcov_engine PUBLIC mrcov_kernels)
 
 # The batch runner: the one user of oneTBB.
-add_library(mrcov_sweep STATIC batch.cc sweep.cc)
+add_library(mrcov_sweep STATIC batch.cc comparison.cc sweep.cc)
 target_link_libraries(mrcov_sweep PUBLIC mrcov_engine PRIVATE TBB::tbb)
 
 # I/O layer: the only user of nlohmann_json.
-add_library(mrcov_io STATIC io/files.cc io/findings.cc io/json_path.cc io/json_reader.cc io/provenance.cc io/reference_json.cc
+add_library(mrcov_io STATIC io/comparison_json.cc io/files.cc io/findings.cc io/json_path.cc io/json_reader.cc io/provenance.cc io/reference_json.cc
                             io/run_json.cc io/runs_csv.cc io/scenario_json.cc io/sha256.cc io/shards.cc io/study_json.cc
                             io/sweep_output.cc io/trace_csv.cc)
 target_link_libraries(mrcov_io PUBLIC mrcov_sweep nlohmann_json::nlohmann_json)

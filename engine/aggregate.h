@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/histogram.h"
+#include "engine/metrics.h"
 #include "engine/run.h"
 #include "engine/statistics.h"
 
@@ -15,8 +17,14 @@ struct MetricStats {
   std::string name;     // e.g. "collisions"
   int robot = -1;       // 0-based robot, or -1 for a whole-run metric
   bool counts = false;  // a count, for which the fraction of runs with any is reported
+  const MetricDefinition* definition = nullptr;
   RunningStats stats;
+  // Counts only: how many runs had each value. Bounded by the distinct values (a count is at
+  // most robots x (iterations + 1)); the same whatever order the runs came in.
+  std::map<int64_t, int64_t> histogram;
 };
+
+Histogram HistogramOf(const std::map<int64_t, int64_t>& counts);
 
 class Aggregate {
  public:
@@ -27,11 +35,9 @@ class Aggregate {
 
   const std::vector<MetricStats>& metrics() const { return metrics_; }
   const RunningStats& compute_seconds() const { return compute_seconds_; }
-  // How many runs had each value of total_collisions, by value. Bounded: at most one entry
-  // per distinct value, and total_collisions <= n_robots * (iterations + 1). Deterministic:
-  // counts do not depend on the order the runs were added in.
-  const std::map<int, int64_t>& total_collisions_histogram() const {
-    return total_collisions_histogram_;
+  // How many runs had each value of total_collisions, by value.
+  const std::map<int64_t, int64_t>& total_collisions_histogram() const {
+    return metrics_[total_collisions_].histogram;
   }
   int64_t runs() const { return runs_; }
   int n_robots() const { return n_robots_; }
@@ -44,7 +50,7 @@ class Aggregate {
   int64_t runs_ = 0;
   std::vector<MetricStats> metrics_;
   RunningStats compute_seconds_;
-  std::map<int, int64_t> total_collisions_histogram_;
+  size_t total_collisions_ = 0;  // its index in metrics_
 };
 
 }  // namespace mrcov::engine

@@ -3,8 +3,11 @@
 //
 // A run's randomness is a pure function of a 64-bit run seed. Each purpose inside a run has its
 // own stream (obstacle motion, sensing, samples), so switching one source of noise on does not
-// shift the others. A sweep derives the run seed from (study seed, point, algorithm, seed
-// index) with DeriveRunSeed, so any job can be rerun alone with `mrcov run --seed`. The
+// shift the others, and no stream depends on the algorithm or on what the robots do. A sweep
+// derives the run seed from (study seed, seed index) with DeriveCommonRunSeed (common random
+// numbers: every algorithm and grid point of a study meets the same noise at one seed index),
+// or, for a study that asks for independent streams, from (study seed, point, algorithm, seed
+// index) with DeriveRunSeed. Either way any job can be rerun alone with `mrcov run --seed`. The
 // bootstrap of the statistics (engine/bootstrap.h) draws from a stream of its own, kBootstrap.
 //
 // Generator: xoshiro256** (Blackman and Vigna), state filled by SplitMix64 from
@@ -38,6 +41,10 @@ inline uint64_t HashWords(std::initializer_list<uint64_t> words) {
     h = SplitMix64(state);
   }
   return h;
+}
+
+inline uint64_t DeriveCommonRunSeed(uint64_t study_seed, uint64_t seed_index) {
+  return HashWords({study_seed, seed_index});
 }
 
 inline uint64_t DeriveRunSeed(uint64_t study_seed, uint64_t point, uint64_t algorithm,

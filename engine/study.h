@@ -15,6 +15,34 @@ struct StudyPoint {
   Scenario scenario;                     // the fully expanded scenario of this point
 };
 
+// How the random streams of a study's runs are seeded (docs/statistics.md).
+enum class Streams {
+  // The run seed is a function of (study seed, seed index) alone: at seed index s every
+  // algorithm and every grid point faces the same obstacle noise and sensing noise (common
+  // random numbers), and comparisons between them are paired.
+  kCommon,
+  // The run seed also hashes the point and the algorithm: every cell's runs are independent.
+  kIndependent,
+};
+inline const char* StreamsName(Streams streams) {
+  return streams == Streams::kCommon ? "common" : "independent";
+}
+
+// One side of a comparison: a cell of the study (point, algorithm) and, for a per-robot
+// metric, the robot.
+struct ComparisonSide {
+  size_t point = 0;
+  size_t algorithm = 0;
+  int robot = -1;  // 0-based; -1 for a whole-run metric
+};
+
+// A comparison the sweep keeps the per-seed differences of: metric(a) - metric(b), seed by
+// seed. Paired when both sides' runs share their streams (common streams, or one cell).
+struct Comparison {
+  std::string metric;
+  ComparisonSide a, b;
+};
+
 struct Study {
   std::string name;
   std::string description;
@@ -23,8 +51,10 @@ struct Study {
   std::vector<Algorithm> algorithms;
   uint64_t base_seed = 0;
   int seed_count = 0;
+  Streams streams = Streams::kCommon;
   std::vector<std::string> axes;   // (n_axes) scenario paths that vary, e.g. "iterations"
   std::vector<StudyPoint> points;  // the product of the axis groups, first group outermost
+  std::vector<Comparison> comparisons;
 };
 
 // Jobs are numbered (point, algorithm, seed index) in that order: the order of runs.csv.

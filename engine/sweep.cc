@@ -57,9 +57,10 @@ std::vector<Aggregate> EmptyCells(const Study& study) {
 }
 
 uint64_t RunSeedOf(const Study& study, const JobIndex& index) {
+  const auto seed_index = static_cast<uint64_t>(index.seed_index);
+  if (study.streams == Streams::kCommon) return DeriveCommonRunSeed(study.base_seed, seed_index);
   return DeriveRunSeed(study.base_seed, index.point,
-                       static_cast<uint64_t>(study.algorithms[index.algorithm]),
-                       static_cast<uint64_t>(index.seed_index));
+                       static_cast<uint64_t>(study.algorithms[index.algorithm]), seed_index);
 }
 
 const RunMemo::Runs* RunMemo::RunsOf(const Model& model) const {

@@ -17,6 +17,7 @@
 #include "engine/cli/progress.h"
 #include "engine/cli/study_arguments.h"
 #include "engine/cli/study_page.h"
+#include "engine/comparison.h"
 #include "engine/io/input_error.h"
 #include "engine/io/provenance.h"
 #include "engine/io/shards.h"
@@ -54,10 +55,12 @@ void ReportMissing(const engine::Study& study, const engine::SweepOutcome& outco
 // The end of a complete sweep, sharded or not: the summaries, their tables on stdout, and the
 // study page (drawn from summary.json: the cells are dropped first).
 void WriteResults(const std::string& folder, const engine::Study& study,
-                  std::vector<engine::Aggregate> cells, const io::RunInfo& info,
+                  std::vector<engine::Aggregate> cells,
+                  const engine::ComparisonAccumulator& comparisons, const io::RunInfo& info,
                   const std::vector<engine::Model>& models) {
   {
-    const io::SweepReport report{study, cells, info};
+    const std::vector<engine::ComparisonResult> compared = comparisons.Results();
+    const io::SweepReport report{study, cells, info, compared};
     io::WriteSummaries(folder, report);
     std::cout << io::SummaryMarkdown(report) << "\n";
   }
@@ -127,6 +130,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   if (schedule.shard) io::RemoveShardManifest(folder);
   io::RunsWriter writer(folder, study);
   std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
+  engine::ComparisonAccumulator comparisons(study);
   Progress progress(study.name);
   engine::SweepOptions options;
   if (schedule.shard) options.jobs = io::ShardJobs(engine::JobCount(study), *schedule.shard);
@@ -137,6 +141,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
     writer.Write(r);
     const size_t m = r.index.point * study.algorithms.size() + r.index.algorithm;
     cells[m].Add(r.summary);
+    comparisons.Add(r);
     if (record[m] && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
   };
   options.on_progress = [&](size_t done, size_t total) { progress.Update(done, total); };
@@ -169,7 +174,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
                  study.name.c_str(), schedule.shard->index, schedule.shard->count);
     return true;
   }
-  WriteResults(study_folder, study, std::move(cells),
+  WriteResults(study_folder, study, std::move(cells), comparisons,
                {options.threads, wall, outcome.finished, io::PeakResidentBytes()}, models);
   return true;
 }
@@ -181,6 +186,7 @@ struct StudyMerge {
   std::vector<io::ShardManifest> shards;
   std::unique_ptr<io::RunsWriter> writer;
   std::vector<engine::Aggregate> cells;
+  std::unique_ptr<engine::ComparisonAccumulator> comparisons;
 };
 
 // Reads every shard of every study, in job order, into the studies' runs.csv and timing.csv
@@ -191,9 +197,11 @@ void ReadAllShards(std::vector<StudyMerge>& merges) {
       const engine::Study& study = *m.study;
       m.writer = std::make_unique<io::RunsWriter>(m.folder, study);
       m.cells = engine::EmptyCells(study);
+      m.comparisons = std::make_unique<engine::ComparisonAccumulator>(study);
       io::ReadShardRuns(m.folder, study, m.shards, [&](const engine::JobResult& r) {
         m.writer->Write(r);
         m.cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
+        m.comparisons->Add(r);
       });
     }
   } catch (...) {
@@ -220,7 +228,8 @@ void FinishMerge(StudyMerge& m) {
   }
   std::fprintf(stderr, "%s: %zu runs merged from %zu shards into %s/\n", study.name.c_str(),
                info.runs, m.shards.size(), m.folder.c_str());
-  WriteResults(m.folder, study, std::move(m.cells), info, engine::CompileStudy(study));
+  WriteResults(m.folder, study, std::move(m.cells), *m.comparisons, info,
+               engine::CompileStudy(study));
 }
 
 }  // namespace
@@ -252,7 +261,7 @@ int MergeCommand(const std::vector<std::string>& args) {
   std::vector<StudyMerge> merges;
   for (const engine::Study& study : studies) {
     const std::string folder = a.out + "/" + study.name;
-    merges.push_back({&study, folder, io::FindShards(folder, study), nullptr, {}});
+    merges.push_back({&study, folder, io::FindShards(folder, study), nullptr, {}, nullptr});
   }
   ReadAllShards(merges);
   for (StudyMerge& m : merges) FinishMerge(m);

@@ -1,11 +1,15 @@
 #pragma once
-// The report's findings (MODEL.md §5), each a hypothesis test on the statistics of the five
-// report studies. REPORT.md prints them; the statistical regression tests assert them.
+// The report's findings (docs/statistics.md), each a hypothesis test on the statistics of the
+// five report studies. REPORT.md prints them; the statistical regression tests evaluate them.
+// Cells are named by axis value, never by grid index, and a comparison between cells uses the
+// per-seed differences the study keeps (its "comparisons"): a paired test when the runs share
+// their random streams, a two-sample test otherwise.
 
 #include <map>
 #include <string>
 #include <vector>
 
+#include "engine/hypothesis.h"
 #include "engine/io/reference_json.h"
 
 namespace mrcov::io {
@@ -17,10 +21,13 @@ struct Finding {
   std::string id;        // e.g. "vo_beats_baseline"
   std::string claim;     // the report's claim, in words
   bool holds = false;    // whether mrcov's statistics support it at the stated level
-  double p_value = 1.0;  // of the test behind the verdict (see `test`)
+  engine::PValue p;      // of the test behind the verdict (see `test`)
   double level = 0.0;    // the significance level the verdict uses
+  int64_t runs = 0;      // runs per cell the test used
   std::string test;      // which test, in words
+  std::string why;       // why that test fits the data
   std::string evidence;  // the numbers
+  std::string power;     // what the test can detect at this seed count
   std::string remark;    // for a finding that does not hold: what the numbers show instead
 };
 
@@ -37,10 +44,15 @@ struct FollowUpFinding {
 // Bound on the fraction of runs with any collision for "VO avoids" findings.
 inline constexpr double kRareCollisionBound = 0.15;
 
-// Evaluates every finding; a study missing from `studies` is an InputError.
+// Evaluates every finding; a study, a point or a comparison missing from `studies` is an
+// InputError naming what is missing.
 std::vector<Finding> EvaluateFindings(const ReportStudies& studies);
 
 // The findings of the follow-up studies present in `studies`, in kFollowUpStudies order.
 std::vector<FollowUpFinding> EvaluateFollowUps(const ReportStudies& studies);
+
+// The index of the one point of `reference` whose axis values include every entry of `at`
+// (an object, axis path -> value); InputError when not exactly one does.
+size_t PointAt(const Reference& reference, const nlohmann::json& at);
 
 }  // namespace mrcov::io

@@ -41,6 +41,47 @@ auto Guarded(const std::string& file, Read read) {
   }
 }
 
+engine::Histogram ParseHistogram(const nlohmann::json& bins) {
+  engine::Histogram histogram;
+  for (const auto& bin : bins) {
+    histogram.emplace_back(bin.at(0).get<int64_t>(), bin.at(1).get<int64_t>());
+  }
+  return histogram;
+}
+
+ReferenceSide ParseSide(const nlohmann::json& side) {
+  return {side.at("point").get<size_t>(), side.at("algorithm").get<std::string>(),
+          side.at("robot").is_null() ? -1 : side.at("robot").get<int>() - 1};
+}
+
+ReferenceComparison ParseComparison(const nlohmann::json& c) {
+  ReferenceComparison r;
+  r.metric = c.at("metric").get<std::string>();
+  r.a = ParseSide(c.at("a"));
+  r.b = ParseSide(c.at("b"));
+  r.paired = c.at("paired").get<bool>();
+  r.pairs = c.at("pairs").get<int64_t>();
+  const nlohmann::json& d = c.at("difference");
+  r.difference.n = r.pairs;
+  if (r.pairs > 0) {
+    r.difference.mean = d.at("mean").get<double>();
+    r.difference.sd = d.at("sd").get<double>();
+  }
+  r.positive = d.at("positive").get<int64_t>();
+  r.negative = d.at("negative").get<int64_t>();
+  r.zero = d.at("zero").get<int64_t>();
+  r.counts = c.contains("difference_histogram");
+  if (r.counts) {
+    r.differences = ParseHistogram(c.at("difference_histogram"));
+    const nlohmann::json& any = c.at("any");
+    r.a_only = any.at("a_only").get<int64_t>();
+    r.b_only = any.at("b_only").get<int64_t>();
+    r.both = any.at("both").get<int64_t>();
+    r.neither = any.at("neither").get<int64_t>();
+  }
+  return r;
+}
+
 }  // namespace
 
 Reference ParseReferenceHead(const nlohmann::json& root, const std::string& file) {
@@ -54,6 +95,10 @@ Reference ParseReferenceHead(const nlohmann::json& root, const std::string& file
     ref.commit = root.at("mrcov").at("commit").get<std::string>();
     ref.seed_count = root.at("seeds").at("count").get<int>();
     ref.base_seed = root.at("seeds").at("base").get<uint64_t>();
+    ref.streams = root.at("seeds").value("streams", "independent");
+    if (root.contains("comparisons")) {
+      for (const auto& c : root.at("comparisons")) ref.comparisons.push_back(ParseComparison(c));
+    }
     for (const auto& a : root.at("algorithms")) ref.algorithms.push_back(a.get<std::string>());
     return ref;
   });
@@ -77,6 +122,7 @@ ReferenceCell ParseReferenceCell(const nlohmann::json& r, const std::string& fil
         metric.sample.mean = m.at("mean").get<double>();
         metric.sample.sd = m.at("sd").get<double>();
       }
+      if (m.contains("histogram")) metric.histogram = ParseHistogram(m.at("histogram"));
       if (m.contains("any_fraction")) {
         metric.nonzero = static_cast<int64_t>(std::llround(m.at("any_fraction").get<double>() *
                                                            static_cast<double>(metric.sample.n)));
@@ -96,8 +142,11 @@ ReferenceCell ParseReferenceCell(const nlohmann::json& r, const std::string& fil
 Reference ParseReference(const nlohmann::json& root, const std::string& file) {
   Reference ref = ParseReferenceHead(root, file);
   Guarded(file, [&] {
-    for (const auto& p : root.at("points"))
+    for (const auto& p : root.at("points")) {
       ref.point_labels.push_back(ParseReferenceLabel(p, file));
+      ref.point_values.push_back(p.at("values"));
+      ref.point_scenarios.push_back(p.at("scenario").dump());
+    }
     for (const auto& r : root.at("results")) ref.cells.push_back(ParseReferenceCell(r, file));
   });
   return ref;

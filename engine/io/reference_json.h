@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/aggregate.h"
+#include "engine/histogram.h"
 #include "engine/hypothesis.h"
 
 namespace mrcov::io {
@@ -15,7 +16,8 @@ struct ReferenceMetric {
   std::string name;
   int robot = -1;  // 0-based; -1 for a whole-run metric
   engine::SampleSummary sample;
-  int64_t nonzero = -1;  // runs with a non-zero value, for counts; -1 otherwise
+  int64_t nonzero = -1;         // runs with a non-zero value, for counts; -1 otherwise
+  engine::Histogram histogram;  // counts only: the runs by value (empty in older summaries)
 };
 
 struct ReferenceCell {
@@ -28,13 +30,38 @@ struct ReferenceCell {
   const ReferenceMetric* Find(const std::string& name, int robot = -1) const;
 };
 
+struct ReferenceSide {
+  size_t point = 0;
+  std::string algorithm;
+  int robot = -1;  // 0-based; -1 for a whole-run metric
+};
+
+// A comparison of summary.json: the per-seed differences a - b of one metric.
+struct ReferenceComparison {
+  std::string metric;
+  ReferenceSide a, b;
+  bool paired = false;
+  int64_t pairs = 0;
+  engine::SampleSummary difference;
+  int64_t positive = 0, negative = 0, zero = 0;
+  bool counts = false;  // the fields below are present
+  engine::Histogram differences;
+  int64_t a_only = 0, b_only = 0, both = 0, neither = 0;
+};
+
 struct Reference {
   std::string file;
   std::string study;
   std::string commit;
   int seed_count = 0;
   uint64_t base_seed = 0;
+  std::string streams = "independent";  // older summaries had independent streams only
   std::vector<std::string> point_labels;
+  // ParseReference only (not the streamed pieces): each point's axis values (an object, axis
+  // path -> value) and its whole scenario as JSON text.
+  std::vector<nlohmann::json> point_values;
+  std::vector<std::string> point_scenarios;
+  std::vector<ReferenceComparison> comparisons;
   std::vector<std::string> algorithms;
   std::vector<ReferenceCell> cells;  // point-major, as in summary.json
 

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "engine/io/comparison_json.h"
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_path.h"
@@ -204,6 +205,9 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
     int base = 0;
     seeds.Read("count", count);
     seeds.Read("base", base);
+    if (seeds.ReadChoice("streams", {"common", "independent"}) == 1) {
+      study.streams = engine::Streams::kIndependent;
+    }
     seeds.Finish();
     if (changes.seed_count) count = *changes.seed_count;
     if (count < 1) {
@@ -215,6 +219,8 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
     study.seed_count = count;
     study.base_seed = static_cast<uint64_t>(base);
   }
+  // Read once the grid is expanded: a comparison names its points by axis values.
+  const json* comparisons = r.Has("comparisons") ? &r.Raw("comparisons") : nullptr;
   r.Finish();
 
   // Every axis must name a field no other axis or command-line override covers, and each of
@@ -277,6 +283,7 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
       counter[g] = 0;
     }
   }
+  if (comparisons) study.comparisons = ReadComparisons(*comparisons, file, study);
   return study;
 }
 

@@ -8,7 +8,10 @@
 //                                             // inline; absent: the reference scenario
 //     "overrides": {"avoidance.safety_margin": 3},
 //     "algorithms": ["existing", "modified"],
-//     "seeds": {"count": 1000, "base": 0},
+//     "seeds": {"count": 1000, "base": 0,    // "streams": "common" (default: every algorithm
+//               "streams": "common"},        // and point meets the same noise at a seed
+//                                             // index) or "independent"
+//     "comparisons": [...],                   // paired differences to keep: comparison_json.h
 //     "grid": {"obstacles[0].aggressiveness": [1, 5, 9]}    // product of the axes, or
 //     "grid": [{"a": [1, 2]}, {"b": [x, y], "c": [u, v]}]    // product of groups, each zipped
 //   }

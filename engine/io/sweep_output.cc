@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "engine/hypothesis.h"
 #include "engine/io/files.h"
 #include "engine/io/provenance.h"
+#include "engine/io/reference_json.h"
 #include "engine/io/runs_csv.h"
 #include "engine/io/scenario_json.h"
 
@@ -91,6 +93,12 @@ void RunsWriter::Discard() {
 
 namespace {
 
+nlohmann::json HistogramJson(const engine::Histogram& histogram) {
+  nlohmann::json bins = nlohmann::json::array();
+  for (const auto& [value, count] : histogram) bins.push_back({value, count});
+  return bins;
+}
+
 // summary.json's "points"[p].
 nlohmann::json PointJson(const engine::Study& study, size_t p) {
   nlohmann::json values = nlohmann::json::object();
@@ -125,18 +133,54 @@ nlohmann::json ResultJson(const SweepReport& r, size_t p, size_t a) {
       const engine::Interval f = engine::ClopperPearson(s.nonzero(), s.count(), kConfidence);
       entry["any_fraction"] = any ? s.nonzero() / static_cast<double>(s.count()) : 0.0;
       entry["any_ci95"] = {f.low, f.high};
+      entry["histogram"] = HistogramJson(engine::HistogramOf(m.histogram));
     }
     metrics.push_back(entry);
-  }
-  nlohmann::json histogram = nlohmann::json::array();
-  for (const auto& [value, count] : cell.total_collisions_histogram()) {
-    histogram.push_back({value, count});
   }
   return {{"point", p},
           {"algorithm", engine::AlgorithmName(r.study.algorithms[a])},
           {"runs", cell.runs()},
           {"metrics", metrics},
-          {"total_collisions_histogram", histogram}};
+          {"total_collisions_histogram",
+           HistogramJson(engine::HistogramOf(cell.total_collisions_histogram()))}};
+}
+
+nlohmann::json SideJson(const engine::Study& study, const engine::ComparisonSide& side) {
+  return {{"point", side.point},
+          {"label", PointLabel(study, side.point)},
+          {"algorithm", engine::AlgorithmName(study.algorithms[side.algorithm])},
+          {"robot", side.robot >= 0 ? nlohmann::json(side.robot + 1) : nlohmann::json()}};
+}
+
+// summary.json's "comparisons": each declared comparison with its per-seed differences.
+nlohmann::json ComparisonsJson(const SweepReport& r) {
+  nlohmann::json list = nlohmann::json::array();
+  for (size_t c = 0; c < r.comparisons.size() && c < r.study.comparisons.size(); ++c) {
+    const engine::Comparison& declared = r.study.comparisons[c];
+    const engine::ComparisonResult& result = r.comparisons[c];
+    const engine::RunningStats& d = result.difference;
+    nlohmann::json entry = {
+        {"metric", declared.metric},
+        {"a", SideJson(r.study, declared.a)},
+        {"b", SideJson(r.study, declared.b)},
+        {"paired", result.paired},
+        {"pairs", result.pairs},
+        {"difference",
+         {{"mean", d.count() ? NumberOrNull(d.mean()) : nlohmann::json()},
+          {"sd", d.count() ? NumberOrNull(d.standard_deviation()) : nlohmann::json()},
+          {"positive", result.positive},
+          {"negative", result.negative},
+          {"zero", result.pairs - result.positive - result.negative}}}};
+    if (engine::FindMetric(declared.metric, declared.a.robot >= 0)->counts) {
+      entry["difference_histogram"] = HistogramJson(result.differences);
+      entry["any"] = {{"a_only", result.a_only},
+                      {"b_only", result.b_only},
+                      {"both", result.both},
+                      {"neither", result.neither}};
+    }
+    list.push_back(entry);
+  }
+  return list;
 }
 
 // summary.json with "points" and "results" left empty.
@@ -150,7 +194,10 @@ nlohmann::json SummaryHead(const SweepReport& r) {
                 {"file", study.file},
                 {"sha256", study.file_sha256},
                 {"axes", study.axes}};
-  j["seeds"] = {{"count", study.seed_count}, {"base", study.base_seed}};
+  j["seeds"] = {{"count", study.seed_count},
+                {"base", study.base_seed},
+                {"streams", engine::StreamsName(study.streams)}};
+  j["comparisons"] = ComparisonsJson(r);
   j["confidence"] = kConfidence;
   j["algorithms"] = nlohmann::json::array();
   for (engine::Algorithm a : study.algorithms) j["algorithms"].push_back(engine::AlgorithmName(a));
@@ -201,6 +248,51 @@ void WriteArray(std::ostream& out, size_t count, Element element) {
     out << "    " << DumpAt(element(e), 2) << (e + 1 < count ? ",\n" : "\n");
   }
   out << "  ]";
+}
+
+std::string SideLabel(const engine::Study& study, const engine::ComparisonSide& side) {
+  return PointLabel(study, side.point) + " " +
+         engine::AlgorithmName(study.algorithms[side.algorithm]) +
+         (side.robot >= 0 ? " robot " + std::to_string(side.robot + 1) : "");
+}
+
+// The declared comparisons with the one-sided test of "a > b" that fits them: on the per-seed
+// differences when paired, on the two samples otherwise (docs/statistics.md).
+std::string ComparisonsMarkdown(const SweepReport& r) {
+  if (r.comparisons.empty()) return "";
+  std::string out =
+      "\n## Comparisons (a - b)\n\n| metric | a | b | pairs | mean difference | test of a > b "
+      "| p |\n|---|---|---|---:|---:|---|---:|\n";
+  for (size_t c = 0; c < r.comparisons.size() && c < r.study.comparisons.size(); ++c) {
+    const engine::Comparison& declared = r.study.comparisons[c];
+    const engine::ComparisonResult& result = r.comparisons[c];
+    const bool counts = engine::FindMetric(declared.metric, declared.a.robot >= 0)->counts;
+    const engine::MetricStats* a =
+        Cell(r, declared.a.point, declared.a.algorithm).Find(declared.metric, declared.a.robot);
+    const engine::MetricStats* b =
+        Cell(r, declared.b.point, declared.b.algorithm).Find(declared.metric, declared.b.robot);
+    std::string test;
+    engine::PValue p;
+    if (result.paired && counts) {
+      test = "Wilcoxon signed-rank (paired)";
+      p = engine::WilcoxonSignedRankGreater(result.differences);
+    } else if (result.paired) {
+      test = "paired t";
+      p = engine::PairedTGreater(SummaryOf(result.difference));
+    } else if (counts) {
+      test = "Mann-Whitney U";
+      p = engine::MannWhitneyGreater(engine::HistogramOf(a->histogram),
+                                     engine::HistogramOf(b->histogram));
+    } else {
+      test = "Welch t";
+      p = engine::WelchGreater(SummaryOf(a->stats), SummaryOf(b->stats));
+    }
+    out += "| " + declared.metric + " | " + SideLabel(r.study, declared.a) + " | " +
+           SideLabel(r.study, declared.b) + " | " + std::to_string(result.pairs) + " | " +
+           (result.pairs ? Fixed(result.difference.mean(), 4) : std::string("-")) + " | " + test +
+           " | " + engine::FormatPValue(p) + " |\n";
+  }
+  return out;
 }
 
 }  // namespace
@@ -345,6 +437,7 @@ std::string SummaryMarkdown(const SweepReport& r) {
     }
     out += "\n";
   }
+  out += ComparisonsMarkdown(r);
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/aggregate.h"
+#include "engine/comparison.h"
 #include "engine/io/runs_csv.h"
 #include "engine/io/sha256.h"
 #include "engine/study.h"
@@ -58,6 +59,7 @@ struct SweepReport {
   const engine::Study& study;
   const std::vector<engine::Aggregate>& cells;  // (points * algorithms), point-major
   RunInfo info;
+  std::vector<engine::ComparisonResult> comparisons = {};  // one per study.comparisons entry
 };
 
 // The label of a grid point, e.g. "aggressiveness=5" ("reference" without axes).

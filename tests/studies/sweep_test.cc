@@ -94,16 +94,27 @@ TEST(SweepTest, DeliversEveryJobInOrderWithItsDerivedSeed) {
     EXPECT_EQ(r.index.algorithm, expected.algorithm);
     EXPECT_EQ(r.index.seed_index, expected.seed_index);
     EXPECT_EQ(r.run_seed, RunSeedOf(study, r.index));
+    // Common streams (the default): the seed index alone picks the run seed.
+    EXPECT_EQ(r.run_seed, DeriveCommonRunSeed(7, static_cast<uint64_t>(r.index.seed_index)));
+    EXPECT_EQ(r.summary.seed, r.run_seed);
+  }
+  // Distinct seed indices, distinct streams; every cell shares them.
+  for (size_t i = 0; i < results.size(); ++i) {
+    for (size_t j = i + 1; j < results.size(); ++j) {
+      EXPECT_EQ(results[i].run_seed == results[j].run_seed,
+                results[i].index.seed_index == results[j].index.seed_index);
+    }
+  }
+}
+
+TEST(SweepTest, IndependentStreamsDeriveEachJobsSeed) {
+  Study study = SmallStudy(3);
+  study.streams = Streams::kIndependent;
+  for (const JobResult& r : Sweep(study, 2)) {
     EXPECT_EQ(r.run_seed, DeriveRunSeed(7, r.index.point,
                                         static_cast<uint64_t>(study.algorithms[r.index.algorithm]),
                                         static_cast<uint64_t>(r.index.seed_index)));
     EXPECT_EQ(r.summary.seed, r.run_seed);
-  }
-  // Distinct jobs, distinct streams.
-  for (size_t i = 0; i < results.size(); ++i) {
-    for (size_t j = i + 1; j < results.size(); ++j) {
-      EXPECT_NE(results[i].run_seed, results[j].run_seed);
-    }
   }
 }
 

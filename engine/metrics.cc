@@ -1,0 +1,69 @@
+#include "engine/metrics.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace mrcov::engine {
+namespace {
+
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+
+double Finite(double value) { return std::isfinite(value) ? value : kNone; }
+
+double SmallestSeparation(const RunSummary& run) {
+  double smallest = INFINITY;
+  for (double s : run.min_separation) smallest = std::min(smallest, s);
+  return smallest;
+}
+
+double TotalPathLength(const RunSummary& run) {
+  double total = 0.0;
+  for (double length : run.path_length) total += length;
+  return total;
+}
+
+constexpr MetricDefinition kMetrics[] = {
+    {"collisions", true, true, [](const RunSummary& r, int i) { return 1.0 * r.collisions[i]; }},
+    {"events", true, true, [](const RunSummary& r, int i) { return 1.0 * r.events[i]; }},
+    {"robot_contacts", true, true,
+     [](const RunSummary& r, int i) { return 1.0 * r.robot_contacts[i]; }},
+    // No obstacle ever measured leaves an infinite separation: nothing to average.
+    {"min_separation", true, false,
+     [](const RunSummary& r, int i) { return Finite(r.min_separation[i]); }},
+    {"path_length", true, false, [](const RunSummary& r, int i) { return r.path_length[i]; }},
+    {"total_collisions", false, true,
+     [](const RunSummary& r, int) { return 1.0 * r.total_collisions; }},
+    {"total_events", false, true, [](const RunSummary& r, int) { return 1.0 * r.total_events; }},
+    {"robots_in_collision", false, true,
+     [](const RunSummary& r, int) { return 1.0 * r.robots_in_collision; }},
+    {"min_separation", false, false,
+     [](const RunSummary& r, int) { return Finite(SmallestSeparation(r)); }},
+    {"path_length", false, false, [](const RunSummary& r, int) { return TotalPathLength(r); }},
+    {"final_position_error", false, false,
+     [](const RunSummary& r, int) { return r.final_position_error; }},
+    {"final_objective", false, false, [](const RunSummary& r, int) { return r.final_objective; }},
+    {"coverage_complete", false, false,
+     [](const RunSummary& r, int) { return r.coverage_complete ? 1.0 : 0.0; }},
+    // The completion iteration of the runs that completed; the fraction is coverage_complete.
+    {"completion_iteration", false, false,
+     [](const RunSummary& r, int) {
+       return r.coverage_complete ? 1.0 * r.completion_iteration : kNone;
+     }},
+    {"obstacle_exit_iteration", false, false,
+     [](const RunSummary& r, int) {
+       return r.obstacle_exit_iteration >= 0 ? 1.0 * r.obstacle_exit_iteration : kNone;
+     }},
+};
+
+}  // namespace
+
+std::span<const MetricDefinition> Metrics() { return kMetrics; }
+
+const MetricDefinition* FindMetric(const std::string& name, bool per_robot) {
+  for (const MetricDefinition& m : kMetrics) {
+    if (m.per_robot == per_robot && name == m.name) return &m;
+  }
+  return nullptr;
+}
+
+}  // namespace mrcov::engine
