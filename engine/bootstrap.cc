@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <numbers>
 #include <vector>
 
 namespace mrcov::engine {
@@ -46,84 +45,87 @@ int64_t TotalCount(const Histogram& histogram) {
   return total;
 }
 
-std::vector<int64_t> Counts(const Histogram& histogram) {
-  std::vector<int64_t> counts;
-  counts.reserve(histogram.size());
-  for (const auto& [value, count] : histogram) counts.push_back(count);
-  return counts;
-}
-
-// sum(count_k * value_k) / n. Accumulated in doubles in category order: every partial sum of
-// integer products below 2^53 is exact, so a resample with the sample's own counts gives the
-// sample's mean bit for bit, and ties with it are recognised.
-double HistogramMean(const Histogram& categories, std::span<const int64_t> counts, int64_t n) {
+// The studentized statistic of one resample, t* = (mean* - mean) / (sd* / sqrt(n)), from its
+// counts. The sums run over the deviations d_k = value_k - mean of the categories from the
+// sample's mean, so sum c_k d_k is n (mean* - mean) without the cancellation of subtracting
+// two means, and sd*^2 = (sum c_k d_k^2 - (sum c_k d_k)^2 / n) / (n - 1). A resample of one
+// value only (sd* = 0) is the limit of a resample with a vanishing spread: t* is +inf above the
+// mean, -inf below it, 0 on it.
+double StudentizedResample(std::span<const double> deviations, std::span<const int64_t> counts,
+                           int64_t n) {
   double sum = 0.0;
-  for (std::size_t k = 0; k < categories.size(); ++k) {
-    sum += static_cast<double>(counts[k]) * static_cast<double>(categories[k].first);
-  }
-  return sum / static_cast<double>(n);
-}
-
-double NormalCdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
-
-// Efron's acceleration from the jackknife of the mean, in closed form: leaving out x_i moves
-// the mean by (xbar - x_i) / (n - 1), so a = sum (x_i - xbar)^3 / (6 (sum (x_i - xbar)^2)^1.5),
-// the sums taken over the histogram. The sample has at least two distinct values.
-double JackknifeAcceleration(const Histogram& sample, double mean) {
   double sum_squares = 0.0;
-  double sum_cubes = 0.0;
-  for (const auto& [value, count] : sample) {
-    const double deviation = static_cast<double>(value) - mean;
-    sum_squares += static_cast<double>(count) * deviation * deviation;
-    sum_cubes += static_cast<double>(count) * deviation * deviation * deviation;
+  std::size_t values_drawn = 0;
+  std::size_t last_drawn = 0;
+  for (std::size_t k = 0; k < deviations.size(); ++k) {
+    if (counts[k] == 0) continue;
+    const double count = static_cast<double>(counts[k]);
+    sum += count * deviations[k];
+    sum_squares += count * deviations[k] * deviations[k];
+    ++values_drawn;
+    last_drawn = k;
   }
-  return sum_cubes / (6.0 * std::pow(sum_squares, 1.5));
-}
-
-// z0 = Phi^-1 of the fraction of resample means below the sample mean, ties counted as half.
-// When every resample falls on one side the fraction is taken as 1/(2B) from the edge (as if
-// half a resample fell on the other side), so z0 stays finite and the interval is the extreme
-// resamples rather than NaN.
-double BiasCorrection(std::span<const double> sorted_means, double mean) {
-  const auto below = std::lower_bound(sorted_means.begin(), sorted_means.end(), mean);
-  const auto above = std::upper_bound(below, sorted_means.end(), mean);
-  const double resamples = static_cast<double>(sorted_means.size());
-  const double fraction = (static_cast<double>(below - sorted_means.begin()) +
-                           0.5 * static_cast<double>(above - below)) /
-                          resamples;
-  const double edge = 0.5 / resamples;
-  return NormalQuantile(std::clamp(fraction, edge, 1.0 - edge));
-}
-
-// The BCa level of the normal quantile z: Phi(z0 + w / (1 - a w)), w = z0 + z. The map grows
-// with w up to the pole w = 1 / a, where it reaches 1 (a > 0) or 0 (a < 0); beyond the pole the
-// formula would fold back, so a level past it is the limit. Since |a| < 1/6 for the mean, the
-// pole needs |z0 + z| > 6: a high confidence and nearly every resample on one side.
-double AdjustedLevel(double z0, double acceleration, double z) {
-  const double w = z0 + z;
-  const double denominator = 1.0 - acceleration * w;
-  if (denominator <= 0.0) return w > 0.0 ? 1.0 : 0.0;
-  return NormalCdf(z0 + w / denominator);
+  if (values_drawn == 1) {
+    const double deviation = deviations[last_drawn];
+    if (deviation == 0.0) return 0.0;
+    return deviation > 0.0 ? std::numeric_limits<double>::infinity()
+                           : -std::numeric_limits<double>::infinity();
+  }
+  const double size = static_cast<double>(n);
+  const double variance = std::max(0.0, (sum_squares - sum * sum / size) / (size - 1.0));
+  return (sum / size) / std::sqrt(variance / size);
 }
 
 // Quantile of sorted values by linear interpolation between order statistics at position
-// level * (B - 1) (Hyndman and Fan's type 7, the default of R and numpy).
+// level * (B - 1) (Hyndman and Fan's type 7, the default of R and numpy). An infinite order
+// statistic is the limit of the interpolation: -inf below or +inf above the position wins
+// (otherwise inf - inf would make it NaN).
 double SortedQuantile(std::span<const double> sorted, double level) {
   const double position = std::clamp(level, 0.0, 1.0) * static_cast<double>(sorted.size() - 1);
   const std::size_t lower = static_cast<std::size_t>(std::floor(position));
   const std::size_t upper = std::min(lower + 1, sorted.size() - 1);
   const double fraction = position - static_cast<double>(lower);
+  if (fraction == 0.0 || sorted[lower] == sorted[upper]) return sorted[lower];
+  if (std::isinf(sorted[lower]) && sorted[lower] < 0.0) return sorted[lower];
+  if (std::isinf(sorted[upper]) && sorted[upper] > 0.0) return sorted[upper];
   return sorted[lower] + fraction * (sorted[upper] - sorted[lower]);
 }
 
-// `means` filled with the means of resamples of n runs drawn from `sample`. One count buffer
-// for all of them: nothing is allocated per resample.
-void ResampleMeans(const Histogram& sample, int64_t n, Rng& rng, std::span<double> means) {
+// `statistics` filled with the studentized statistics of resamples of n runs drawn from
+// `sample`, whose mean is `mean`. One count buffer for all of them: nothing is allocated per
+// resample.
+void ResampleStudentized(const Histogram& sample, double mean, int64_t n, Rng& rng,
+                         std::span<double> statistics) {
+  std::vector<double> deviations;
+  deviations.reserve(sample.size());
+  for (const auto& [value, count] : sample) deviations.push_back(static_cast<double>(value) - mean);
   std::vector<int64_t> counts(sample.size());
-  for (double& mean : means) {
+  for (double& statistic : statistics) {
     DrawMultinomial(rng, n, sample, counts);
-    mean = HistogramMean(sample, counts, n);
+    statistic = StudentizedResample(deviations, counts, n);
   }
+}
+
+// Mean and standard error sd / sqrt(n) (sd with n - 1) of a sample of n >= 2 runs. The sum of
+// the integer products is exact in doubles below 2^53; the spread is summed around the mean.
+struct MeanAndError {
+  double mean;
+  double standard_error;
+};
+
+MeanAndError SampleMeanAndError(const Histogram& sample, int64_t n) {
+  const double size = static_cast<double>(n);
+  double sum = 0.0;
+  for (const auto& [value, count] : sample) {
+    sum += static_cast<double>(count) * static_cast<double>(value);
+  }
+  const double mean = sum / size;
+  double sum_squares = 0.0;
+  for (const auto& [value, count] : sample) {
+    const double deviation = static_cast<double>(value) - mean;
+    sum_squares += static_cast<double>(count) * deviation * deviation;
+  }
+  return {mean, std::sqrt(sum_squares / (size - 1.0) / size)};
 }
 
 }  // namespace
@@ -164,19 +166,22 @@ Interval BootstrapMeanInterval(const Histogram& sample, double confidence, int r
     const double value = static_cast<double>(sample.front().first);
     return {value, value};
   }
-  const double mean = HistogramMean(sample, Counts(sample), n);
+  const auto [mean, standard_error] = SampleMeanAndError(sample, n);
 
   Rng rng(seed, Stream::kBootstrap);
-  std::vector<double> means(static_cast<std::size_t>(resamples));
-  ResampleMeans(sample, n, rng, means);
-  std::sort(means.begin(), means.end());
-  if (means.front() == means.back()) return {means.front(), means.back()};
+  std::vector<double> statistics(static_cast<std::size_t>(resamples));
+  ResampleStudentized(sample, mean, n, rng, statistics);
+  std::sort(statistics.begin(), statistics.end());
 
-  const double z0 = BiasCorrection(means, mean);
-  const double acceleration = JackknifeAcceleration(sample, mean);
-  const double z_high = NormalQuantile(0.5 + 0.5 * confidence);
-  return {SortedQuantile(means, AdjustedLevel(z0, acceleration, -z_high)),
-          SortedQuantile(means, AdjustedLevel(z0, acceleration, z_high))};
+  // P(t* <= t_lo) = alpha / 2 and P(t* <= t_hi) = 1 - alpha / 2 stand for the same quantiles of
+  // (mean - mu) / se, so mu lies in [mean - t_hi se, mean - t_lo se]. An infinite quantile (more
+  // than alpha / 2 of the resamples of one value) leaves that end at the sample's range.
+  const double tail = 0.5 * (1.0 - confidence);
+  const double min = static_cast<double>(sample.front().first);
+  const double max = static_cast<double>(sample.back().first);
+  const double low = mean - SortedQuantile(statistics, 1.0 - tail) * standard_error;
+  const double high = mean - SortedQuantile(statistics, tail) * standard_error;
+  return {std::clamp(low, min, max), std::clamp(high, min, max)};
 }
 
 }  // namespace mrcov::engine

@@ -1,4 +1,4 @@
-// The BCa bootstrap interval of engine/bootstrap: its degenerate cases, its determinism and
+// The bootstrap-t interval of engine/bootstrap: its degenerate cases, its determinism and
 // support, its agreement with the normal interval where the normal interval is right, the
 // exactness of its binomial sampler, and (the point of it) how often it covers the mean of the
 // zero-inflated collision counts the studies measure, against the Student t interval.
@@ -68,8 +68,9 @@ TEST(BootstrapMeanInterval, EqualValuesAreAPoint) {
   }
 }
 
-// Two runs, 0 and 1: the resample means are 0, 1/2 and 1 with probabilities 1/4, 1/2, 1/4, so
-// the 2.5 % and 97.5 % quantiles are the extremes (z0 and the acceleration are 0 by symmetry).
+// Two runs, 0 and 1: the resamples are {0, 0}, {0, 1} and {1, 1} with probabilities 1/4, 1/2,
+// 1/4, so t* is -inf, 0 or +inf; its 2.5 % and 97.5 % quantiles are infinite and the interval
+// is the sample's range.
 TEST(BootstrapMeanInterval, TwoRunsSpanBothValues) {
   const Interval interval = BootstrapMeanInterval({{0, 1}, {1, 1}}, kConfidence);
   EXPECT_EQ(interval.low, 0.0);
@@ -84,9 +85,8 @@ TEST(BootstrapMeanInterval, NoResampleOrBadConfidenceHasNoInterval) {
   EXPECT_TRUE(std::isnan(BootstrapMeanInterval(sample, 1.0).high));
 }
 
-// Few resamples of the runs 0, 1, 2: all of them equal (a point interval), or all below or all
-// above the mean 1 (z0 infinite before its guard) for about one seed in ten at three resamples.
-// Over 100 seeds the interval stays finite and within [0, 2].
+// Few resamples of the runs 0, 1, 2: all of them of one value (t* infinite) or all equal to the
+// sample for some seeds. Over 100 seeds the interval stays finite and within [0, 2].
 TEST(BootstrapMeanInterval, FewResamplesStayFinite) {
   const Histogram sample = {{0, 1}, {1, 1}, {2, 1}};
   for (const int resamples : {1, 2, 3}) {
@@ -118,9 +118,8 @@ TEST(BootstrapMeanInterval, SameSeedSameInterval) {
   EXPECT_TRUE(other_seed.low != first.low || other_seed.high != first.high);
 }
 
-// Skewed non-negative samples, down to a lone non-zero run among 200 (acceleration about 1/6,
-// near the largest a sample of two values can have): the interval stays in [min, max] of the
-// sample, and so never below 0.
+// Skewed non-negative samples, down to a lone non-zero run among 200 (most resamples all zero,
+// t* = -inf): the interval stays in [min, max] of the sample, and so never below 0.
 TEST(BootstrapMeanInterval, StaysWithinTheSampleRange) {
   const std::vector<Histogram> samples = {
       kAggressivenessOne,      {{0, 199}, {1, 1}},          {{0, 190}, {1, 6}, {40, 4}},
@@ -141,9 +140,9 @@ TEST(BootstrapMeanInterval, StaysWithinTheSampleRange) {
 }
 
 // A large symmetric sample: counts 10 * C(10, k) of the values k = 0..10 (n = 10 240, mean 5,
-// no skew, so a = 0 and z0 is near 0). There the BCa interval is the normal interval
-// mean +- 1.96 sd / sqrt(n) up to the Monte Carlo error of a 2.5 % quantile of 2000 resamples,
-// about 0.06 standard errors; each end must agree within 0.2 standard errors.
+// no skew, so t* is nearly standard normal). There the bootstrap-t interval is the normal
+// interval mean +- 1.96 sd / sqrt(n) up to the Monte Carlo error of a 2.5 % quantile of 2000
+// resamples, about 0.06 standard errors; each end must agree within 0.2 standard errors.
 TEST(BootstrapMeanInterval, AgreesWithTheNormalIntervalOnASymmetricSample) {
   Histogram sample;
   int64_t binomial = 1;
@@ -296,13 +295,13 @@ struct Coverage {
 };
 
 struct Coverages {
-  Coverage bca;
+  Coverage bootstrap_t;
   Coverage student_t;
 };
 
 // Coverage of the population mean by the 95 % intervals of `replications` samples of n runs.
-// Samples from Rng(seed, kSamples); each BCa interval with its default resamples and seed, as
-// the report computes it.
+// Samples from Rng(seed, kSamples); each bootstrap-t interval with its default resamples and
+// seed, as the report computes it.
 Coverages SimulateCoverage(int64_t n, int replications, uint64_t seed) {
   const double population_mean = Mean(kAggressivenessOne);
   Rng rng(seed, Stream::kSamples);
@@ -310,7 +309,7 @@ Coverages SimulateCoverage(int64_t n, int replications, uint64_t seed) {
   Coverages coverages;
   for (int r = 0; r < replications; ++r) {
     const Histogram sample = DrawSample(rng, n, kAggressivenessOne, drawn);
-    coverages.bca.Add(BootstrapMeanInterval(sample, kConfidence), population_mean);
+    coverages.bootstrap_t.Add(BootstrapMeanInterval(sample, kConfidence), population_mean);
     coverages.student_t.Add(StudentTInterval(sample), population_mean);
   }
   return coverages;
@@ -327,35 +326,42 @@ void Record(const std::string& name, const Coverage& coverage) {
   Record(name + "_misses_above", coverage.Fraction(coverage.above));
 }
 
-// R = 2000 samples of n = 10 000 runs (the reference's seed count) from the a = 1 population
-// (Rng seed 20240601, stream kSamples): the standard error of a coverage estimate near 95 % is
-// sqrt(0.95 * 0.05 / 2000) = 0.49 %, so 94 % is two standard errors below the nominal level.
-// The BCa interval must reach it. It does at this seed (94.35 %), but with little room: seeds
-// 1, 2 and 3 give 94.25, 93.80 and 93.80 %, so its coverage here is about 94.0 % +- 0.25 %,
-// a point short of 95 %, missing evenly on both sides (the t interval misses mostly below).
-// The coverage at n = 200 and 1000, for BCa and for the Student t interval, is recorded, not
-// asserted: the t interval's shortfall on these counts is what the bootstrap is for, and the
-// bootstrap's own shortfall at small n is to be documented, not hidden.
+// Coverage of the 95 % bootstrap-t interval of samples of n = 10 000 runs (the reference's seed
+// count) from the a = 1 population (Rng seed 20240601, stream kSamples). The test: the fraction
+// of R = 5000 intervals covering the mean is at least 94 %, a one-sided test at 94 %. Its
+// standard error at a true 95 % is sqrt(0.95 * 0.05 / 5000) = 0.31 %, so an interval truly at
+// 95 % fails it with probability Phi(-3.24) = 6e-4; at the measured 94.5 % (below), with 0.06.
+// Measured at R = 2000 per seed: 94.45 % at seed 20240601, and 94.65, 93.95, 93.65, 94.25,
+// 95.20, 94.85, 94.65 % at seeds 1 to 7; over seeds 1 to 12 (R = 24 000, standard error
+// 0.15 %) 94.50 %, missing 2.8 % below and 2.7 % above; the BCa interval 94.35 % (2.6 / 3.0 %)
+// and Student t 94.50 % (3.9 / 1.6 %) on the same samples. This seed at R = 5000: 94.4 %.
+// The coverage at n = 200 and 1000 (R = 2000), for the bootstrap-t and the Student t interval,
+// is recorded, not asserted: the t interval's shortfall on these counts (83.5 % and 92.2 %) is
+// what the bootstrap is for; the bootstrap-t's 97.8 % at n = 200 comes of an upper end at the
+// sample's maximum for the one sample in six with at most 3 of its 200 runs colliding.
 TEST(BootstrapCoverage, ZeroInflatedCollisionCounts) {
   constexpr int kReplications = 2000;
+  constexpr int kAssertedReplications = 5000;
+  constexpr int64_t kAssertedRuns = 10000;
   constexpr uint64_t kSeed = 20240601;
-  for (const int64_t n : {200, 1000, 10000}) {
+  for (const int64_t n : {int64_t{200}, int64_t{1000}, kAssertedRuns}) {
+    const int replications = n == kAssertedRuns ? kAssertedReplications : kReplications;
     const auto start = std::chrono::steady_clock::now();
-    const Coverages coverages = SimulateCoverage(n, kReplications, kSeed);
+    const Coverages coverages = SimulateCoverage(n, replications, kSeed);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string suffix = "_n" + std::to_string(n);
-    Record("bca" + suffix, coverages.bca);
+    Record("bootstrap_t" + suffix, coverages.bootstrap_t);
     Record("t" + suffix, coverages.student_t);
     Record("seconds" + suffix, seconds);
-    if (n == 10000) {
-      EXPECT_GE(coverages.bca.Fraction(coverages.bca.covered), 0.94);
+    if (n == kAssertedRuns) {
+      EXPECT_GE(coverages.bootstrap_t.Fraction(coverages.bootstrap_t.covered), 0.94);
     }
   }
 }
 
-// How long the report's intervals take: one BCa interval of the a = 1 histogram (n = 10 000,
-// 2000 resamples), timed over 20 calls and recorded.
+// How long the report's intervals take: one bootstrap-t interval of the a = 1 histogram (n = 10
+// 000, 2000 resamples), timed over 20 calls and recorded.
 TEST(BootstrapCoverage, TimeOfOneInterval) {
   constexpr int kCalls = 20;
   const auto start = std::chrono::steady_clock::now();
