@@ -110,7 +110,7 @@ std::string MeanCell(const io::ReferenceMetric& m) {
   return IntervalText(m.sample.mean, {m.sample.mean - half, m.sample.mean + half});
 }
 
-// A count: the BCa bootstrap 95% interval of the mean from the runs' histogram.
+// A count: the bootstrap-t 95% interval of the mean from the runs' histogram.
 std::string CountMeanCell(const io::ReferenceMetric& m, const std::string& file) {
   if (m.histogram.empty()) throw io::InputError(file, "results", "count histograms", "none");
   return IntervalText(m.sample.mean, engine::BootstrapMeanInterval(m.histogram, 0.95));
@@ -198,9 +198,10 @@ int ReportCommand(const std::vector<std::string>& args) {
   md += "). Do not edit: rerun the command.\n\n";
   md +=
       "The report's numbers are means of five MATLAB runs. mrcov's are means over all seeds: "
-      "collision counts with the 95% BCa bootstrap interval (2000 resamples of the runs, fixed "
+      "collision counts with the 95% bootstrap-t interval (2000 resamples of the runs, fixed "
       "seed; counts are mostly 0 with a long tail, where a Student t interval dips below 0 and "
-      "covers too rarely), other metrics with the normal 95% interval, and the fraction of runs "
+      "misses mostly from below; a cell with only a handful of runs with collisions gets the "
+      "sample's maximum as its upper end), other metrics with the normal 95% interval, and the fraction of runs "
       "with at least one collision with its exact 95% (Clopper-Pearson) interval. Collisions "
       "are iterations in contact with the obstacle, as in the report. Within a study every "
       "algorithm and grid point meets the same obstacle noise at a seed (common random "
@@ -236,7 +237,7 @@ int ReportCommand(const std::vector<std::string>& args) {
     md += std::string("\n## ") + t.title + " (" + ref.point_labels[point] + ", " + t.algorithm +
           ", " + std::to_string(ref.seed_count) + " seeds)\n\n";
     md +=
-        "| robot | report (mean of 5) | mrcov mean [95% BCa CI] | runs with a collision "
+        "| robot | report (mean of 5) | mrcov mean [95% bootstrap-t CI] | runs with a collision "
         "(fraction [95% CI]) |\n";
     md += "|---|---:|---:|---:|\n";
     double report_total = 0.0;
