@@ -76,6 +76,7 @@ int CheckCommand(const std::vector<std::string>& args) {
   }
   const double alpha = a.extra.count("--alpha") ? ParseAlpha(a.extra["--alpha"]) : 1e-3;
   if (!a.changes.seed_count) a.changes.seed_count = 1000;
+  a.changes.comparisons = false;  // check compares means with the reference, not cells
   const io::Reference ref = io::LoadReference(a.extra["--reference"]);
   std::vector<engine::Study> studies = LoadStudies(a);
   if (studies.size() != 1) {

@@ -28,44 +28,19 @@ struct ReportTable {
   double robots[5];
 };
 
+// One row per table, kept one line each.
+// clang-format off
 constexpr ReportTable kTables[] = {
-    {"Table 4.3: existing algorithm",
-     "existing_vs_modified",
-     "{}",
-     "existing",
-     {0, 39, 6.4, 7.2, 0}},
+    {"Table 4.3: existing algorithm", "existing_vs_modified", "{}", "existing", {0, 39, 6.4, 7.2, 0}},
     {"Table 4.4: modified algorithm", "existing_vs_modified", "{}", "modified", {0, 0, 0, 0, 0}},
-    {"Table 4.5: aggressiveness 5",
-     "aggressiveness",
-     R"({"obstacles[0].aggressiveness": 5})",
-     "modified",
-     {0, 0, 0, 0, 0}},
-    {"Table 4.6: aggressiveness 9",
-     "aggressiveness",
-     R"({"obstacles[0].aggressiveness": 9})",
-     "modified",
-     {0.6, 1.6, 0, 0, 1.4}},
-    {"Table 4.8: obstacle start [2, 3]",
-     "start_position",
-     R"({"obstacles[0].start": [2, 3]})",
-     "modified",
-     {0, 0, 0, 0, 0}},
-    {"Table 4.9: obstacle start [0, 8]",
-     "start_position",
-     R"({"obstacles[0].start": [0, 8]})",
-     "modified",
-     {0, 0, 0, 0, 2.8}},
-    {"Table 4.12: safety margin 1",
-     "safety_margin",
-     R"({"avoidance.safety_margin": 1})",
-     "modified",
-     {0, 0, 0, 1.8, 25}},
-    {"Table 4.13: safety margin 20",
-     "safety_margin",
-     R"({"avoidance.safety_margin": 20})",
-     "modified",
-     {0, 0, 0, 0, 0}},
+    {"Table 4.5: aggressiveness 5", "aggressiveness", R"({"obstacles[0].aggressiveness": 5})", "modified", {0, 0, 0, 0, 0}},
+    {"Table 4.6: aggressiveness 9", "aggressiveness", R"({"obstacles[0].aggressiveness": 9})", "modified", {0.6, 1.6, 0, 0, 1.4}},
+    {"Table 4.8: obstacle start [2, 3]", "start_position", R"({"obstacles[0].start": [2, 3]})", "modified", {0, 0, 0, 0, 0}},
+    {"Table 4.9: obstacle start [0, 8]", "start_position", R"({"obstacles[0].start": [0, 8]})", "modified", {0, 0, 0, 0, 2.8}},
+    {"Table 4.12: safety margin 1", "safety_margin", R"({"avoidance.safety_margin": 1})", "modified", {0, 0, 0, 1.8, 25}},
+    {"Table 4.13: safety margin 20", "safety_margin", R"({"avoidance.safety_margin": 20})", "modified", {0, 0, 0, 0, 0}},
 };
+// clang-format on
 
 constexpr const char* kStudies[] = {"existing_vs_modified", "aggressiveness", "start_position",
                                     "iterations", "safety_margin"};
@@ -120,6 +95,23 @@ std::string FractionCell(const io::ReferenceMetric& m) {
   const engine::Interval f = engine::ClopperPearson(m.nonzero, m.sample.n, 0.95);
   return Fixed(static_cast<double>(m.nonzero) / static_cast<double>(m.sample.n), 4) + " [" +
          Fixed(f.low, 4) + ", " + Fixed(f.high, 4) + "]";
+}
+
+// How the report studies' runs were seeded, from their references.
+std::string StreamsText(const io::ReportStudies& studies) {
+  std::string independent;
+  for (const char* name : kStudies) {
+    if (studies.at(name).streams != "common")
+      independent += (independent.empty() ? "" : ", ") + std::string(name);
+  }
+  if (independent.empty()) {
+    return "In every study, each algorithm and grid point draws from the same random streams at a "
+           "seed (common random numbers), so comparisons inside a study are paired; each "
+           "finding's test says which design it used.";
+  }
+  return "These studies ran with independent streams per cell, and their comparisons are "
+         "unpaired: " +
+         independent + "; the others drew from common streams (paired).";
 }
 
 // Cells of different studies that are the same runs: same scenario, algorithm, seeds and
@@ -201,12 +193,12 @@ int ReportCommand(const std::vector<std::string>& args) {
       "collision counts with the 95% bootstrap-t interval (2000 resamples of the runs, fixed "
       "seed; counts are mostly 0 with a long tail, where a Student t interval dips below 0 and "
       "misses mostly from below; a cell with only a handful of runs with collisions gets the "
-      "sample's maximum as its upper end), other metrics with the normal 95% interval, and the fraction of runs "
+      "sample's maximum as its upper end), other metrics with the normal 95% interval, and the "
+      "fraction of runs "
       "with at least one collision with its exact 95% (Clopper-Pearson) interval. Collisions "
-      "are iterations in contact with the obstacle, as in the report. Within a study every "
-      "algorithm and grid point meets the same obstacle noise at a seed (common random "
-      "numbers), so comparisons inside a study are paired: each finding's test says which it "
-      "is. p-values of exact tests are exact however small; approximate tests resolve p only "
+      "are iterations in contact with the obstacle, as in the report. " +
+      StreamsText(studies) +
+      " p-values of exact tests are exact however small; approximate tests resolve p only "
       "down to 1e-16. docs/statistics.md describes every test and interval.\n\n";
 
   md +=

@@ -37,6 +37,12 @@ class Lookup {
     return it->second;
   }
 
+  bool Has(const Cell& cell, const std::string& name) const {
+    const Reference& reference = Study(cell.study);
+    const ReferenceCell* found = reference.Find(PointAt(reference, cell.at), cell.algorithm);
+    return found && found->Find(name, cell.robot);
+  }
+
   const ReferenceMetric& Metric(const Cell& cell, const std::string& name) const {
     const Reference& reference = Study(cell.study);
     const size_t point = PointAt(reference, cell.at);
@@ -78,10 +84,11 @@ Finding Make(const std::string& id, const std::string& claim, double level) {
   return f;
 }
 
-// The larger of two p-values (an intersection-union test rejects when every part does).
+// The larger of two p-values (an intersection-union test rejects when every part does). At equal
+// log10 an exact p is the larger: the bound's p is below it.
 engine::PValue Larger(const engine::PValue& a, const engine::PValue& b) {
   if (a.log10 != b.log10) return a.log10 > b.log10 ? a : b;
-  return a.bound ? a : b;
+  return a.bound ? b : a;
 }
 
 // The power of the test, by the normal approximation on the mean effect per run (`effect`, in
@@ -92,11 +99,11 @@ std::string PowerOf(double effect, double sd, int64_t runs, double level, double
   if (effect > 0 && sd > 0 && std::isfinite(sd)) {
     const int64_t needed = engine::RunsForPower(effect, sd, level, 0.8);
     text = std::string("observed ") + what +
-           Format(" %.3g: power %.2f at %.0f runs; 80%% power from %.0f runs", effect,
+           Format(" = %.3g: power %.2f at %.0f runs; 80%% power from %.0f runs", effect,
                   engine::NormalPower(effect, sd, runs, level), static_cast<double>(runs),
                   static_cast<double>(needed));
   } else if (effect > 0) {
-    text = std::string("observed ") + what + Format(" %.3g with no spread", effect);
+    text = std::string("observed ") + what + Format(" = %.3g with no spread", effect);
   } else {
     text = "no effect in the claimed direction observed";
   }
@@ -218,7 +225,16 @@ Finding RobotFiveCollidesMost(const Lookup& look, const Cell& cell, double level
   bool most = true;
   double smallest_effect = INFINITY;
   double its_sd = 0.0;
-  for (int robot = 0; robot < 4; ++robot) {
+  // Every other robot of the cell (the report's scenario has five).
+  int robots = 0;
+  while (robots < 1000) {
+    Cell next = cell;
+    next.robot = robots;
+    if (!look.Has(next, "collisions")) break;
+    ++robots;
+  }
+  for (int robot = 0; robot < robots; ++robot) {
+    if (robot == five.robot) continue;
     Cell other = cell;
     other.robot = robot;
     const ReferenceComparison* c = look.Comparison("collisions", five, other);
@@ -282,6 +298,10 @@ Finding IterationsFinding(const Lookup& look, double level) {
   return f;
 }
 
+// "Does not collide more" as a test that can reject: non-inferiority with the margin the report
+// could resolve, one collision in its five runs (0.2 per run).
+constexpr double kReportResolution = 0.2;
+
 Finding MarginTwentyFinding(const Lookup& look, double level) {
   Finding f = Make("margin_20_no_worse_longer",
                    "A safety margin of 20 does not collide more than 5, and its paths are longer "
@@ -289,22 +309,43 @@ Finding MarginTwentyFinding(const Lookup& look, double level) {
                    level);
   const Cell m20{"safety_margin", {{"avoidance.safety_margin", 20}}};
   const Cell m5{"safety_margin", {{"avoidance.safety_margin", 5}}};
-  const Finding collisions = Greater("", "", look, "total_collisions", m20, m5, level);
-  const Finding longer = Greater("", "", look, "path_length", m20, m5, level);
-  f.test = collisions.test + " must not be significant; " + longer.test +
-           " must be (p reported: path length)";
-  f.why = collisions.why + "; path length: " + longer.why.substr(longer.why.rfind("; ") + 2);
-  f.p = longer.p;
-  f.runs = longer.runs;
-  f.holds = !collisions.p.Below(level) && longer.p.Below(level);
+  const ReferenceMetric& c20 = look.Metric(m20, "total_collisions");
+  const ReferenceMetric& c5 = look.Metric(m5, "total_collisions");
   const ReferenceComparison* c = look.Comparison("total_collisions", m20, m5);
-  const double detectable = c ? (engine::NormalQuantile(1 - level) + engine::NormalQuantile(0.8)) *
-                                    c->difference.sd / std::sqrt(static_cast<double>(c->pairs))
-                              : NAN;
-  f.evidence = "collisions " + collisions.evidence + " (p = " + engine::FormatPValue(collisions.p) +
-               "); path length " + longer.evidence;
-  f.power = Format("collisions: a difference of %.3g per run would be detected with 80%% power",
-                   detectable) +
+  const Finding longer = Greater("", "", look, "path_length", m20, m5, level);
+  // H1: mean(collisions at 20 - at 5) < the margin.
+  engine::PValue no_more;
+  double effect = 0.0;
+  double sd = 0.0;
+  std::string design;
+  if (c && c->paired) {
+    effect = kReportResolution - c->difference.mean;
+    sd = c->difference.sd;
+    no_more = engine::PairedTGreater({c->pairs, effect, sd});
+    design = "paired t-test on the per-seed differences";
+  } else {
+    effect = kReportResolution - (c20.sample.mean - c5.sample.mean);
+    sd = std::hypot(c20.sample.sd, c5.sample.sd);
+    no_more = engine::WelchGreater({c5.sample.n, c5.sample.mean + kReportResolution, c5.sample.sd},
+                                   c20.sample);
+    design = "Welch t-test";
+  }
+  f.test = "one-sided " + design +
+           Format(" of non-inferiority, total collisions at 20 - at 5 < %.1f per run",
+                  kReportResolution);
+  f.test += " (one collision in the report's five runs); " + longer.test + " (largest p reported)";
+  f.why =
+      "non-inferiority, since \"does not collide more\" needs a test that can reject; the "
+      "mean difference of counts over thousands of runs is close to normal; path length: "
+      "a continuous metric";
+  f.p = Larger(no_more, longer.p);
+  f.runs = longer.runs;
+  f.holds = no_more.Below(level) && longer.p.Below(level);
+  f.evidence = Format("collisions %.3g vs %.3g per run (non-inferiority p ", c20.sample.mean,
+                      c5.sample.mean) +
+               (no_more.bound ? "" : "= ") + engine::FormatPValue(no_more) + "); path length " +
+               longer.evidence;
+  f.power = "collisions: " + PowerOf(effect, sd, f.runs, level, 0.0, "distance below the margin") +
             "; path length: " + longer.power;
   return f;
 }

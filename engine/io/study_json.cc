@@ -283,7 +283,9 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
       counter[g] = 0;
     }
   }
-  if (comparisons) study.comparisons = ReadComparisons(*comparisons, file, study);
+  if (comparisons && changes.comparisons) {
+    study.comparisons = ReadComparisons(*comparisons, file, study);
+  }
   return study;
 }
 

@@ -32,6 +32,9 @@ namespace mrcov::io {
 struct StudyChanges {
   std::vector<std::string> assignments;
   std::optional<int> seed_count;  // --seeds
+  // false: the study's comparisons are left out (a command that does not use them need not
+  // keep them, nor meet their cap on comparisons x seeds).
+  bool comparisons = true;
 };
 
 engine::Study LoadStudy(const std::string& file, const StudyChanges& changes = {});

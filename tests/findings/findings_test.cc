@@ -71,6 +71,30 @@ TEST(ReportFindings, HoldAsCalibrated) {
   EXPECT_NE(findings["vo_beats_baseline"].test.find("Wilcoxon signed-rank"), std::string::npos);
   EXPECT_NE(findings["margin_20_no_worse_longer"].test.find("paired t-test"), std::string::npos);
 
+  // What the model shows where the report's claims need not reproduce: with the obstacle
+  // starting at [0, 8] collisions stay rare (exact binomial test at level 1e-3 of H1: fewer
+  // than 15% of runs collide), and a margin of 20 collides no more than 5 (one-sided paired
+  // t-test at level 1e-3 of H1: the mean difference per run is below 0.2).
+  const io::Reference& start = studies.at("start_position");
+  const io::ReferenceMetric* total =
+      start.Find(io::PointAt(start, {{"obstacles[0].start", {0, 8}}}), "modified")
+          ->Find("total_collisions");
+  ASSERT_NE(total, nullptr);
+  EXPECT_TRUE(
+      engine::BinomialBelow(total->nonzero, total->sample.n, io::kRareCollisionBound).Below(1e-3));
+  const io::Reference& margin = studies.at("safety_margin");
+  const size_t m20 = io::PointAt(margin, {{"avoidance.safety_margin", 20}});
+  const size_t m5 = io::PointAt(margin, {{"avoidance.safety_margin", 5}});
+  const io::ReferenceComparison* twenty_vs_five = nullptr;
+  for (const io::ReferenceComparison& c : margin.comparisons) {
+    if (c.metric == "total_collisions" && c.a.point == m20 && c.b.point == m5) twenty_vs_five = &c;
+  }
+  ASSERT_NE(twenty_vs_five, nullptr);
+  EXPECT_TRUE(twenty_vs_five->paired);
+  const engine::SampleSummary& d = twenty_vs_five->difference;
+  EXPECT_TRUE(engine::PairedTGreater({d.n, 0.2 - d.mean, d.sd}).Below(1e-3))
+      << "collisions at 20 - at 5: " << d.mean << " +- " << d.sd;
+
   // The findings the model need not reproduce (Table 4.9's robot 5, Table 4.13's longer paths)
   // are evaluated and reported with their power, whichever way they come out.
   for (const char* id : {"start_08_robot5_most", "margin_20_no_worse_longer"}) {

@@ -58,8 +58,18 @@ TEST(Streams, CommonStreamsShareTheObstaclePathAcrossAlgorithms) {
     // The robots do differ: the test would notice a run that ignored its algorithm.
     EXPECT_NE(existing.robot_x, modified.robot_x);
   }
-  // Grid points share the seed too (aggressiveness scales the same draws).
+  // Grid points share the seed too: aggressiveness 9 scales aggressiveness 1's draws by 9.
   EXPECT_EQ(engine::RunSeedOf(study, {0, 0, 1}), engine::RunSeedOf(study, {1, 1, 1}));
+  const engine::Trace calm = TraceOf(study, {0, 0, 1});
+  const engine::Trace wild = TraceOf(study, {1, 0, 1});
+  const engine::Model model = engine::Compile(study.points[0].scenario, study.algorithms[0]);
+  ASSERT_EQ(calm.obstacle_x.size(), wild.obstacle_x.size());
+  for (size_t k = 1; k < calm.obstacle_x.size(); ++k) {
+    // Deviation from the nominal straight line, the same at both points.
+    const double nominal = model.obstacle_start_x[0] + model.obstacle_velocity_x[0] * k * model.dt;
+    if (!calm.obstacle_active[k] || !wild.obstacle_active[k]) break;
+    EXPECT_NEAR(wild.obstacle_x[k] - nominal, 9.0 * (calm.obstacle_x[k] - nominal), 1e-9) << k;
+  }
   EXPECT_NE(engine::RunSeedOf(study, {0, 0, 1}), engine::RunSeedOf(study, {0, 0, 2}));
 }
 
@@ -170,8 +180,14 @@ TEST(Comparisons, BadComparisonsAreRefusedWithTheirPath) {
        "comparisons[0].a.at[\"iterations\"]"},
       {R"({"metric": "total_collisions", "a": {"algorithm": "vo", "at": {}}, "b": {}})",
        "comparisons[0].a.algorithm"},
-      {R"({"metric": "collisions", "a": {"algorithm": "modified", "robot": 6}, "b": {}})",
+      {R"({"metric": "collisions", "a": {"algorithm": "modified", "robot": 6},
+           "b": {"algorithm": "modified", "robot": 1}})",
        "comparisons[0].a.robot"},
+      {R"({"metric": "collisions", "a": {"algorithm": "modified", "robot": "x"}, "b": {}})",
+       "comparisons[0].a.robot"},
+      {R"({"metric": "collisions", "a": {"algorithm": "modified", "robot": 2},
+           "b": {"algorithm": "modified", "robot": 2}})",
+       "comparisons[0].b"},
       {R"({"metric": "collisions", "a": {"algorithm": "modified", "robot": 1},
            "b": {"algorithm": "modified"}})",
        "comparisons[0].b.robot"},
@@ -187,13 +203,54 @@ TEST(Comparisons, BadComparisonsAreRefusedWithTheirPath) {
       EXPECT_EQ(e.path(), c.path) << c.comparison << ": " << e.what();
     }
   }
-  // A grid study must say which point.
+  // An axis named by one side only leaves the other side's cell open.
   try {
-    StudyFrom(R"({"name": "x", "grid": {"iterations": [5, 6]},
-      "comparisons": [{"metric": "total_collisions", "a": {}, "b": {}}]})");
+    StudyFrom(
+        R"({"name": "x", "grid": {"iterations": [5, 6]}, "algorithms": ["existing", "modified"],
+      "comparisons": [{"metric": "total_collisions", "a": {"algorithm": "existing",
+      "at": {"iterations": 5}}, "b": {"algorithm": "modified"}}]})");
     ADD_FAILURE() << "accepted a side without its point";
   } catch (const io::InputError& e) {
+    EXPECT_EQ(e.path(), "comparisons[0].b.at");
+  }
+  // Values no point has.
+  try {
+    StudyFrom(
+        R"({"name": "x", "grid": {"iterations": [5, 6]}, "algorithms": ["existing", "modified"],
+      "comparisons": [{"metric": "total_collisions", "a": {"algorithm": "existing",
+      "at": {"iterations": 7}}, "b": {"algorithm": "modified", "at": {"iterations": 5}}}]})");
+    ADD_FAILURE() << "accepted a point that does not exist";
+  } catch (const io::InputError& e) {
     EXPECT_EQ(e.path(), "comparisons[0].a.at");
+  }
+}
+
+// A comparison stands for one per combination of the axes neither side names: the shipped
+// existing-against-modified comparison holds at every point of an axis added on the command
+// line, and a comparison across one axis at every value of another.
+TEST(Comparisons, AxesNeitherSideNamesRepeatTheComparison) {
+  io::StudyChanges changes;
+  changes.assignments = {"iterations=20,30"};
+  const engine::Study study =
+      io::LoadStudy(std::string(MRCOV_SOURCE_DIR) + "/studies/existing_vs_modified.json", changes);
+  ASSERT_EQ(study.points.size(), 2u);
+  ASSERT_EQ(study.comparisons.size(), 2u);
+  for (size_t p = 0; p < 2; ++p) {
+    EXPECT_EQ(study.comparisons[p].a.point, p);
+    EXPECT_EQ(study.comparisons[p].b.point, p);
+    EXPECT_NE(study.comparisons[p].a.algorithm, study.comparisons[p].b.algorithm);
+  }
+  const engine::Study across = StudyFrom(R"({"name": "x",
+    "grid": {"iterations": [5, 6], "obstacles[0].aggressiveness": [1, 9]},
+    "comparisons": [{"metric": "total_collisions",
+      "a": {"at": {"obstacles[0].aggressiveness": 9}},
+      "b": {"at": {"obstacles[0].aggressiveness": 1}}}]})");
+  ASSERT_EQ(across.comparisons.size(), 2u);
+  for (const engine::Comparison& c : across.comparisons) {
+    // Same iterations on both sides, aggressiveness 9 against 1.
+    EXPECT_EQ(across.points[c.a.point].axis_values[0], across.points[c.b.point].axis_values[0]);
+    EXPECT_EQ(across.points[c.a.point].axis_values[1], "9");
+    EXPECT_EQ(across.points[c.b.point].axis_values[1], "1");
   }
 }
 
