@@ -5,5 +5,7 @@ mrcov_test(stats_test statistics_test.cc aggregate_test.cc)
 # hypothesis_reference.py) and the identities of the p-value type and the power functions.
 mrcov_test(hypothesis_test hypothesis_test.cc)
 # The count-mean bootstrap interval, its samplers, and its coverage on the studies' collision
-# counts.
+# counts: a simulation of thousands of samples, in the statistical tier.
+set(MRCOV_TEST_TIER statistical)
 mrcov_test(bootstrap_test bootstrap_test.cc)
+set(MRCOV_TEST_TIER unit)
