@@ -30,6 +30,15 @@ if(MRCOV_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (tests/fuzz): clang only; every library gets libFuzzer's coverage
+# instrumentation, the fuzz programs its driver.
+option(MRCOV_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(MRCOV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MRCOV_FUZZ needs clang (the sanitize preset uses it)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
