@@ -7,6 +7,9 @@
 #include <iterator>
 #include <limits>
 #include <numbers>
+#include <numeric>
+#include <utility>
+#include <vector>
 
 #include "engine/statistics.h"
 
@@ -229,28 +232,214 @@ int64_t ForEachMagnitude(const Histogram& h, Visit visit) {
   return zeros;
 }
 
-// The number of ways to choose a subset of the ranks 1..n with each rank sum (the null
-// distribution of Wilcoxon's W+ times 2^n), for n <= 50: the counts stay below 2^53.
-constexpr int kMaxExactWilcoxon = 50;
-using WilcoxonCounts = std::array<double, kMaxExactWilcoxon*(kMaxExactWilcoxon + 1) / 2 + 1>;
+// ---------------------------------------------------------------------------------------------
+// Exact conditional null distributions of the rank statistics, given the ties
+//
+// Both count outcomes (sign assignments, subsets) with a statistic at most a cutoff and above
+// it, the mass above being kept in its own absorbing state so that either tail comes out as a
+// sum of positive counts, without a cancelling 1 - P. The counts are doubles: integers below
+// 2^53 exactly, beyond that to ~1e-16 relative per addition, and all of them together (2^n,
+// C(N, m)) stay below a double's range (2^1024) for the sample sizes the exact branches take.
 
-void CountRankSubsets(int n, WilcoxonCounts& counts) {
-  counts.fill(0.0);
-  counts[0] = 1.0;
-  int max_sum = 0;
-  for (int rank = 1; rank <= n; ++rank) {
-    max_sum += rank;
-    for (int s = max_sum; s >= rank; --s) counts[s] += counts[s - rank];
+struct TailCounts {
+  double at_most = 0.0;  // outcomes with statistic <= cutoff
+  double above = 0.0;    // outcomes with statistic > cutoff
+};
+
+// C(t, k) for k = 0..t (to ~1e-16 t relative beyond 2^53).
+std::vector<double> BinomialRow(int64_t t) {
+  std::vector<double> row(static_cast<size_t>(t) + 1);
+  row[0] = 1.0;
+  for (int64_t k = 0; k < t; ++k) {
+    row[k + 1] = row[k] * static_cast<double>(t - k) / static_cast<double>(k + 1);
   }
+  return row;
 }
 
-PValue WilcoxonExact(int n, double positive_rank_sum) {
-  WilcoxonCounts counts;
-  CountRankSubsets(n, counts);
-  const int max_sum = n * (n + 1) / 2;
-  double at_least = 0.0;  // exact: integers below 2^53
-  for (int s = static_cast<int>(positive_rank_sum); s <= max_sum; ++s) at_least += counts[s];
-  return ExactPValue(std::ldexp(at_least, -n));
+// A tie group of the signed-rank statistic: `count` differences sharing the rank `rank` (the
+// doubled mid-rank divided by the common divisor of all ranks).
+struct RankGroup {
+  int64_t rank;
+  int64_t count;
+};
+
+// Over the 2^n sign assignments of the groups' differences (each positive or negative
+// independently), the number whose sum of ranks of positive differences is <= cutoff, and > it.
+// Groups in ascending order of rank. While few sums are reachable (a few large tie groups: the
+// common case of small integer differences) the groups are convolved with their binomial rows
+// state by state; once that would cost more than a dense shift-and-add per difference over the
+// reachable range, the rest is dense. States above the cutoff never come back (ranks are positive).
+TailCounts CountSignedRankSums(const std::vector<RankGroup>& groups, int64_t cutoff) {
+  TailCounts result;
+  const auto size = static_cast<size_t>(cutoff) + 1;
+  // Buffers kept between calls: a fresh allocation of this size costs more in page faults than
+  // the DP in additions.
+  thread_local std::vector<double> counts_buffer, next_buffer;
+  thread_local std::vector<int64_t> support, next_support;
+  std::vector<double>& counts = counts_buffer;
+  std::vector<double>& next = next_buffer;
+  counts.assign(size, 0.0);
+  bool next_clear = false;
+  support.assign(1, 0);
+  counts[0] = 1.0;
+  int64_t reach = 0;  // no state above it is non-zero
+  bool dense = false;
+  double above = 0.0;
+  for (const RankGroup& g : groups) {
+    // The sparse step costs ~4 |support| (t + 1) (a scatter), the dense one t times the
+    // reachable range; once dense, the support is no longer tracked.
+    const int64_t dense_range = std::min(reach + g.count * g.rank / 2, cutoff) + 1;
+    if (4 * static_cast<int64_t>(support.size()) * (g.count + 1) > g.count * dense_range) {
+      dense = true;
+    }
+    if (dense) {
+      for (int64_t i = 0; i < g.count; ++i) {
+        double moved = 0.0;  // states pushed above the cutoff by this difference
+        for (int64_t s = std::max<int64_t>(cutoff - g.rank + 1, 0); s <= reach; ++s) {
+          moved += counts[s];
+        }
+        above = 2.0 * above + moved;
+        const int64_t new_reach = std::min(reach + g.rank, cutoff);
+        double* to = counts.data() + g.rank;
+        const double* from = counts.data();
+        for (int64_t s = new_reach - g.rank; s >= 0; --s) to[s] += from[s];
+        reach = new_reach;
+      }
+      continue;
+    }
+    const std::vector<double> row = BinomialRow(g.count);
+    std::vector<double> row_tail(row.size() + 1, 0.0);  // sum of row[k..]
+    for (size_t k = row.size(); k-- > 0;) row_tail[k] = row_tail[k + 1] + row[k];
+    if (!next_clear) next.assign(size, 0.0);
+    next_clear = true;  // the sparse step leaves the buffer it read all zero
+    above = std::ldexp(above, static_cast<int>(g.count));
+    next_support.clear();
+    for (const int64_t s : support) {
+      const double c = counts[s];
+      counts[s] = 0.0;
+      for (int64_t k = 0; k <= g.count; ++k) {
+        const int64_t to = s + k * g.rank;
+        if (to > cutoff) {
+          above += c * row_tail[k];
+          break;
+        }
+        if (next[to] == 0.0) next_support.push_back(to);
+        next[to] += row[k] * c;
+      }
+    }
+    counts.swap(next);
+    support.swap(next_support);
+    reach = *std::max_element(support.begin(), support.end());
+  }
+  for (int64_t s = 0; s <= reach; ++s) result.at_most += counts[s];
+  result.above = above;
+  return result;
+}
+
+// kMaxExactWilcoxon: the dense part of the DP costs ~n^3 / 6 additions at worst (p near 1/2,
+// every |d| distinct or in pairs), ~1 ms at n = 300; tied small integers, the common case, cost
+// far less (~0.15 ms for 300 non-zero differences of collision counts).
+
+// p = P(W2 >= observed) from the counts of one tail and the total.
+PValue RatioPValue(double tail, double total) {
+  if (!(tail < total)) return Certain();
+  const double ratio = tail / total;
+  if (ratio >= std::numeric_limits<double>::min()) return ExactPValue(ratio);
+  return ExactPValueLog10(std::log10(tail) - std::log10(total));
+}
+
+// `groups` with doubled mid-ranks, `twice_w_plus` the doubled positive rank sum, n differences.
+PValue WilcoxonExact(std::vector<RankGroup> groups, int64_t n, int64_t twice_w_plus) {
+  int64_t divisor = 0;
+  for (const RankGroup& g : groups) divisor = std::gcd(divisor, g.rank);
+  for (RankGroup& g : groups) g.rank /= divisor;
+  const int64_t w = twice_w_plus / divisor;
+  const int64_t total = n * (n + 1) / divisor;  // every rank positive
+  if (w == 0) return Certain();
+  // P(W >= w) directly (the mass above w - 1) or, by the symmetry of sign flips, as
+  // P(W <= total - w): whichever needs fewer states.
+  if (w - 1 <= total - w) {
+    const TailCounts c = CountSignedRankSums(groups, w - 1);
+    return RatioPValue(c.above, c.at_most + c.above);
+  }
+  const TailCounts c = CountSignedRankSums(groups, total - w);
+  return RatioPValue(c.at_most, c.at_most + c.above);
+}
+
+// A tie group of the pooled samples of the rank-sum test: `count` equal values, `below` pooled
+// values below them.
+struct PooledGroup {
+  int64_t count;
+  int64_t below;
+};
+
+// Over the C(N, m) ways to choose which m of the N pooled values form the tracked sample, the
+// number whose statistic U2 / divisor is <= cutoff, and > it; U2 is twice the tracked sample's
+// U: each tracked value counts 2 per untracked value below it and 1 per untracked value tied
+// with it. Row j of the table holds the counts with j values tracked so far, by statistic;
+// rows are updated in place from the top down, each one spread to the rows above it
+// before rows below add to it.
+TailCounts CountTrackedSubsets(const std::vector<PooledGroup>& groups, int64_t pooled, int64_t m,
+                               int64_t cutoff, int64_t divisor) {
+  TailCounts result;
+  const auto width = static_cast<size_t>(cutoff) + 1;
+  thread_local std::vector<double> table;  // kept between calls, as in CountSignedRankSums
+  table.assign(static_cast<size_t>(m + 1) * width, 0.0);
+  std::vector<double> above(static_cast<size_t>(m) + 1, 0.0);
+  std::vector<int64_t> reach(static_cast<size_t>(m) + 1, -1);  // -1: an empty row
+  table[0] = 1.0;
+  reach[0] = 0;
+  for (const PooledGroup& g : groups) {
+    const std::vector<double> row_weights = BinomialRow(g.count);
+    const int64_t left_after = pooled - g.below - g.count;
+    // Rows that could not reach m even with every remaining value are dropped.
+    const int64_t lowest = std::max<int64_t>(0, m - (pooled - g.below));
+    for (int64_t j = std::min(g.below, m); j >= lowest; --j) {
+      if (reach[j] < 0 && above[j] == 0.0) continue;  // nothing to spread
+      const double* from = table.data() + static_cast<size_t>(j) * width;
+      for (int64_t k = std::min(g.count, m - j); k >= 1 && j + k + left_after >= m; --k) {
+        const int64_t shift = k * (2 * (g.below - j) + g.count - k) / divisor;
+        const double weight = row_weights[k];
+        const int64_t kept = std::min(reach[j], cutoff - shift);
+        if (kept >= 0) {
+          double* to = table.data() + static_cast<size_t>(j + k) * width + shift;
+          for (int64_t u = 0; u <= kept; ++u) to[u] += weight * from[u];
+        }
+        double moved = 0.0;
+        for (int64_t u = std::max<int64_t>(kept + 1, 0); u <= reach[j]; ++u) moved += from[u];
+        above[j + k] += weight * (above[j] + moved);
+        if (kept >= 0) reach[j + k] = std::max(reach[j + k], kept + shift);
+      }
+    }
+  }
+  const double* last = table.data() + static_cast<size_t>(m) * width;
+  for (int64_t u = 0; u <= reach[m]; ++u) result.at_most += last[u];
+  result.above = above[m];
+  return result;
+}
+
+// kMaxExactMannWhitney: the table has (m + 1) (cutoff + 1) cells, each spread ~once per tie
+// group and value chosen from it: ~2 ms at worst at N = 100.
+
+// P(U2_a >= twice_u) over the C(n_a + n_b, n_a) equally likely splits of the pooled values.
+PValue MannWhitneyExact(const std::vector<PooledGroup>& groups, int64_t na, int64_t nb,
+                        int64_t twice_u) {
+  if (twice_u == 0) return Certain();
+  // With every group of odd size U2 is even (k (t - k) is): count U instead of 2U.
+  int64_t divisor = 2;
+  for (const PooledGroup& g : groups) {
+    if (g.count % 2 == 0) divisor = 1;
+  }
+  const int64_t u = twice_u / divisor;
+  const int64_t total = 2 * na * nb / divisor;  // U_a + U_b
+  // Track a: the mass above u - 1; or track b: P(U_b <= total - u). The smaller table.
+  const int64_t pooled = na + nb;
+  if ((na + 1) * u <= (nb + 1) * (total - u + 1)) {
+    const TailCounts c = CountTrackedSubsets(groups, pooled, na, u - 1, divisor);
+    return RatioPValue(c.above, c.at_most + c.above);
+  }
+  const TailCounts c = CountTrackedSubsets(groups, pooled, nb, total - u, divisor);
+  return RatioPValue(c.at_most, c.at_most + c.above);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -351,24 +540,28 @@ PValue McNemarExactGreater(int64_t a_only, int64_t b_only) {
 }
 
 PValue WilcoxonSignedRankGreater(const Histogram& differences) {
-  // One pass: the positive rank sum with mid-ranks, the count, and the ties' correction
-  // sum t^3 - t, each from the cumulative counts.
+  // One pass: the doubled positive rank sum with mid-ranks, the count, the tie groups and the
+  // ties' correction sum t^3 - t, each from the cumulative counts.
   int64_t nonzero = 0;
   double positive_rank_sum = 0.0;
   double tie_cubes = 0.0;  // sum over tied groups of t^3 - t
-  const int64_t zeros = ForEachMagnitude(differences, [&](int64_t, int64_t pos, int64_t neg) {
+  int64_t twice_w_plus = 0;
+  std::vector<RankGroup> groups;
+  ForEachMagnitude(differences, [&](int64_t, int64_t pos, int64_t neg) {
     const int64_t tied = pos + neg;
     const double mid_rank = static_cast<double>(nonzero) + 0.5 * static_cast<double>(tied + 1);
     positive_rank_sum += static_cast<double>(pos) * mid_rank;
     const auto t = static_cast<double>(tied);
     tie_cubes += (t - 1.0) * t * (t + 1.0);
+    if (nonzero + tied <= kMaxExactWilcoxon) {
+      const int64_t twice_rank = 2 * nonzero + tied + 1;
+      twice_w_plus += pos * twice_rank;
+      groups.push_back({twice_rank, tied});
+    }
     nonzero += tied;
   });
   if (nonzero == 0) return Certain();
-  // scipy 1.10 decides on the whole sample, zeros included; any zero forces the approximation.
-  if (zeros == 0 && tie_cubes == 0.0 && nonzero <= kMaxExactWilcoxon) {
-    return WilcoxonExact(static_cast<int>(nonzero), positive_rank_sum);
-  }
+  if (nonzero <= kMaxExactWilcoxon) return WilcoxonExact(std::move(groups), nonzero, twice_w_plus);
   const auto n = static_cast<double>(nonzero);
   const double mean = n * (n + 1.0) / 4.0;
   const double variance = (n * (n + 1.0) * (2.0 * n + 1.0) - 0.5 * tie_cubes) / 24.0;
@@ -391,6 +584,11 @@ PValue MannWhitneyGreater(const Histogram& a, const Histogram& b) {
   double u = 0.0;
   double spread = 0.0;  // sum t (n - t)(n + t)
   double b_below = 0.0;
+  const bool exact = na + nb <= kMaxExactMannWhitney;
+  std::vector<PooledGroup> groups;
+  int64_t twice_u = 0;
+  int64_t pooled_below = 0;
+  int64_t b_below_count = 0;
   auto ia = a.begin();
   auto ib = b.begin();
   while (ia != a.end() || ib != b.end()) {
@@ -404,8 +602,17 @@ PValue MannWhitneyGreater(const Histogram& a, const Histogram& b) {
     b_below += cb;
     const double t = ca + cb;
     spread += t * (n - t) * (n + t);
+    if (exact) {
+      const auto ta = static_cast<int64_t>(ca);
+      const auto tb = static_cast<int64_t>(cb);
+      twice_u += ta * (2 * b_below_count + tb);
+      groups.push_back({ta + tb, pooled_below});
+      pooled_below += ta + tb;
+      b_below_count += tb;
+    }
   }
   if (spread == 0.0) return Certain();  // every value tied
+  if (exact) return MannWhitneyExact(groups, na, nb, twice_u);
   const auto product = static_cast<double>(na) * static_cast<double>(nb);
   const double sd = std::sqrt(product / 12.0 * spread / (n * (n - 1.0)));
   // The continuity correction takes half a unit off U: the upper tail then includes the whole

@@ -54,6 +54,12 @@ PValue WelchGreater(const SampleSummary& a, const SampleSummary& b);
 // fewer than two: 1.
 PValue PairedTGreater(const SampleSummary& differences);
 
+// The largest samples the rank tests treat exactly (their DPs then take ~1 ms at worst, far
+// less for tied small integers): non-zero differences of the signed-rank test, pooled values
+// of the rank-sum test.
+inline constexpr int64_t kMaxExactWilcoxon = 300;
+inline constexpr int64_t kMaxExactMannWhitney = 100;
+
 // --- Paired designs ---
 
 // Sign test of H1: P(a > b) > P(a < b), from the pairs with a > b (`positive`) and a < b
@@ -65,24 +71,42 @@ PValue SignTestGreater(int64_t positive, int64_t negative);
 PValue McNemarExactGreater(int64_t a_only, int64_t b_only);
 // Wilcoxon signed-rank test of H1: the differences a - b are shifted above 0, from the
 // histogram of the integer differences. Zeros dropped (Wilcoxon's convention), tied |d| get
-// mid-ranks. The exact null distribution of W+ when there are at most 50 differences, none of
-// them zero and no two |d| tied; otherwise the normal approximation of W+ over the non-zero
-// differences, with the tie correction of the variance (sum t^3 - t over tied groups, / 48) and
-// no continuity correction. This is scipy.stats.wilcoxon(d, zero_method="wilcox",
-// correction=False, alternative="greater", method="auto") of scipy 1.10.1 - which goes exact
-// when len(d) <= 50 (zeros counted) and no d is 0, approximate otherwise - except with ties and
-// no zero among at most 50: scipy 1.10.1 then applies the untied exact distribution to W+
-// truncated to an integer (it does not look for ties), where this uses its method="approx".
+// mid-ranks; the statistic is W+, the sum of the ranks of the positive differences.
+// - At most kMaxExactWilcoxon (300) non-zero differences (zeros do not count): exact, from the
+//   null distribution of W+ conditional on the observed |d| (each non-zero difference positive
+//   or negative with probability 1/2, independently, the tie groups kept): p = P(W+ >= observed),
+//   an exact p-value at least 2^-300, ties and zeros or not.
+// - More: the normal approximation of W+ over the non-zero differences, with the tie correction
+//   of the variance (sum t^3 - t over tied groups, / 48) and no continuity correction, bounded
+//   at kApproximationResolution.
+// Without zeros and ties this is scipy.stats.wilcoxon(d, zero_method="wilcox",
+// correction=False, alternative="greater") of scipy 1.10.1 with method="exact" up to 300 and
+// method="approx" beyond. scipy's default method="auto" differs: it is exact only for
+// len(d) <= 50 (zeros counted) without zeros, and then applies the untied distribution even to
+// tied |d| (W+ truncated to an integer); with zeros or more than 50 it uses the normal
+// approximation, which for small tied samples gives p-values below the smallest attainable
+// one (five pairs all +16: 0.013 against the exact 2^-5 = 0.031).
 // No non-zero difference (scipy: NaN or an error): p = 1.
 PValue WilcoxonSignedRankGreater(const Histogram& differences);
 
 // --- Unpaired designs ---
 
 // Mann-Whitney U test of H1: a is stochastically greater than b, from the two samples'
-// histograms. Mid-ranks for ties; normal approximation with the tie-corrected variance and a
-// continuity correction (scipy.stats.mannwhitneyu(a, b, alternative="greater",
-// method="asymptotic"): U - n_a n_b / 2 - 1/2 over the standard deviation, the half always
-// subtracted). Every value tied (variance 0) or an empty sample: p = 1.
+// histograms, mid-ranks for ties; the statistic is U of a (ties counted 1/2).
+// - At most kMaxExactMannWhitney (100) values in the two samples together: exact, from the
+//   null distribution of U conditional on the pooled values (every choice of which n_a of the
+//   N pooled values form a equally likely, the tie groups kept): p = P(U >= observed), a
+//   multiple of 1 / C(N, n_a).
+// - More: the normal approximation with the tie-corrected variance and a continuity correction
+//   (scipy.stats.mannwhitneyu(a, b, alternative="greater", method="asymptotic"):
+//   U - n_a n_b / 2 - 1/2 over the standard deviation, the half always subtracted), bounded at
+//   kApproximationResolution.
+// Without ties the exact branch is scipy 1.10.1's method="exact". scipy's default
+// method="auto" is exact only without ties and with one sample of at most 8 values, and
+// otherwise asymptotic: with ties in small samples it gives p-values below the smallest
+// attainable one (16 five times against 0 five times: 0.002 against the exact 1/252 = 0.004;
+// three against three: 0.023 against 1/20 = 0.05).
+// Every value tied or an empty sample: p = 1.
 PValue MannWhitneyGreater(const Histogram& a, const Histogram& b);
 // Fisher's exact test of H1: the fraction a_yes / a_n exceeds b_yes / b_n (hypergeometric
 // upper tail of the 2 x 2 table; scipy.stats.fisher_exact(..., alternative="greater")). An

@@ -9,8 +9,10 @@ Run with the system python, which has scipy 1.10.1 and mpmath 1.3.0:
 Every line is `test<TAB>label<TAB>arguments...<TAB>log10_p`, log10 p written with 17 significant
 digits; a histogram argument is `value:count,value:count,...` in ascending order of value (`-`
 when empty). Approximate tests (t, normal) are scipy's own value; exact tests (binomial,
-hypergeometric, Wilcoxon's exact distribution) are summed at 40 digits with mpmath or in exact
-integers, and checked against scipy wherever scipy's double holds the value.
+hypergeometric, the rank tests' exact distributions conditional on the ties) are summed at 40
+digits with mpmath or in exact integers, and checked against scipy wherever scipy's double holds
+the value: its exact distributions where there is no tie, scipy.stats.permutation_test (and an
+enumeration of every sign assignment or split) for the tied samples of up to 16 values.
 """
 
 import math
@@ -195,6 +197,70 @@ def wilcoxon_exact_log10(d):
     return log10_of(mpmath.mpf(sum(counts[w_plus:])) / mpmath.mpf(2) ** n)
 
 
+def doubled_mid_ranks(values):
+    """Twice the mid-ranks of `values` (integers), from scipy's rankdata."""
+    return [int(round(2 * r)) for r in stats.rankdata(values, method="average")]
+
+
+def wilcoxon_conditional_log10(d):
+    """P(W+ >= observed) given the tied |d| (zeros dropped): every sign flip of the non-zero
+    differences equally likely. Exact integers: a dict from doubled rank sum to the number of
+    sign assignments."""
+    d = [x for x in d if x != 0]
+    ranks = doubled_mid_ranks([abs(x) for x in d])
+    observed = sum(r for r, x in zip(ranks, d) if x > 0)
+    counts = {0: 1}
+    for r in ranks:
+        grown = Counter(counts)
+        for s, c in counts.items():
+            grown[s + r] += c
+        counts = grown
+    at_least = sum(c for s, c in counts.items() if s >= observed)
+    return log10_of(mpmath.mpf(at_least) / mpmath.mpf(2) ** len(d))
+
+
+def wilcoxon_enumerated_log10(d):
+    """The same by enumerating all 2^n sign assignments (n <= 16)."""
+    import itertools
+    d = [x for x in d if x != 0]
+    ranks = doubled_mid_ranks([abs(x) for x in d])
+    observed = sum(r for r, x in zip(ranks, d) if x > 0)
+    hits = sum(1 for signs in itertools.product((0, 1), repeat=len(d))
+               if sum(r for r, s in zip(ranks, signs) if s) >= observed)
+    return log10_of(mpmath.mpf(hits) / mpmath.mpf(2) ** len(d))
+
+
+def mann_whitney_conditional_log10(a, b):
+    """P(rank sum of a >= observed) over the C(N, n_a) equally likely splits of the pooled
+    values, ties kept: a dict over (values chosen, doubled rank sum), in exact integers."""
+    pooled = list(a) + list(b)
+    ranks = doubled_mid_ranks(pooled)
+    observed = sum(ranks[:len(a)])
+    counts = {(0, 0): 1}
+    for r in ranks:
+        grown = Counter(counts)
+        for (j, s), c in counts.items():
+            if j < len(a):
+                grown[(j + 1, s + r)] += c
+        counts = grown
+    at_least = sum(c for (j, s), c in counts.items() if j == len(a) and s >= observed)
+    return log10_of(mpmath.mpf(at_least) / math.comb(len(pooled), len(a)))
+
+
+def mann_whitney_enumerated_log10(a, b):
+    import itertools
+    pooled = list(a) + list(b)
+    ranks = doubled_mid_ranks(pooled)
+    observed = sum(ranks[:len(a)])
+    hits = sum(1 for chosen in itertools.combinations(ranks, len(a)) if sum(chosen) >= observed)
+    return log10_of(mpmath.mpf(hits) / math.comb(len(pooled), len(a)))
+
+
+# The sample sizes up to which mrcov uses the exact conditional distributions.
+WILCOXON_EXACT_LIMIT = 300  # non-zero differences
+MANN_WHITNEY_EXACT_LIMIT = 100  # pooled values
+
+
 # --- Cases ---------------------------------------------------------------------------------
 
 lines = []
@@ -270,18 +336,32 @@ def student_case(label, t, dof):
 
 def wilcoxon_case(label, counts, expect_branch):
     d = expand(counts)
-    zeros = int(np.sum(d == 0))
-    magnitudes = Counter(abs(int(x)) for x in d if x != 0)
+    nonzero = [int(x) for x in d if x != 0]
+    magnitudes = Counter(abs(x) for x in nonzero)
     ties = any(c > 1 for c in magnitudes.values())
-    # scipy 1.10.1 method="auto": exact iff len(d) <= 50 and no zero (ties are not looked at);
-    # mrcov also requires no tie, and uses the approximation scipy gives with method="approx".
-    exact = len(d) <= 50 and zeros == 0 and not ties
+    zeros = len(d) - len(nonzero)
+    # mrcov: exact conditional distribution (zeros dropped, ties kept) up to the limit; scipy
+    # 1.10.1 goes exact only without zeros and ties (it applies the untied distribution even
+    # with ties), so where there are ties or zeros the value is checked against an enumeration
+    # of all sign assignments (small n) or scipy.stats.permutation_test instead.
+    exact = len(nonzero) <= WILCOXON_EXACT_LIMIT
     assert expect_branch == ("exact" if exact else "approx"), label
     if exact:
-        log10_p = wilcoxon_exact_log10([int(x) for x in d])
-        auto = stats.wilcoxon(d, zero_method="wilcox", correction=False, alternative="greater",
-                              method="auto").pvalue
-        check_against_scipy(label, log10_p, auto, 1e-12)
+        log10_p = wilcoxon_conditional_log10(nonzero)
+        if not ties and zeros == 0:
+            p = stats.wilcoxon(d, zero_method="wilcox", correction=False, alternative="greater",
+                               method="exact").pvalue
+            check_against_scipy(label, log10_p, p, 1e-12)
+        if len(nonzero) <= 16:
+            enumerated = wilcoxon_enumerated_log10(nonzero)
+            assert abs(enumerated - log10_p) <= 1e-12 * max(1.0, abs(log10_p)), label
+        if 2 <= len(nonzero) <= 16:  # permutation_test wants two values
+            x = np.array(nonzero, dtype=float)
+            result = stats.permutation_test(
+                (x,), lambda v: np.sum(stats.rankdata(np.abs(x)) * (v > 0)),
+                permutation_type="samples", alternative="greater", n_resamples=np.inf,
+                vectorized=False)
+            check_against_scipy(label, log10_p, result.pvalue, 1e-12)
     else:
         log10_p = wilcoxon_normal_log10(counts)
         if max(magnitudes.values()) < SCIPY_TIE_LIMIT:
@@ -291,18 +371,39 @@ def wilcoxon_case(label, counts, expect_branch):
     emit("wilcoxon", label, [expect_branch, histogram_text(counts)], log10_p)
 
 
-def mann_whitney_case(label, a_counts, b_counts):
+def mann_whitney_case(label, a_counts, b_counts, expect_branch):
     a = expand(a_counts)
     b = expand(b_counts)
-    log10_p = mann_whitney_normal_log10(a_counts, b_counts)
     ties = Counter()
     for v, c in a_counts + b_counts:
         ties[v] += c
-    if max(ties.values()) < SCIPY_TIE_LIMIT:
-        p = stats.mannwhitneyu(a, b, alternative="greater", method="asymptotic",
-                               use_continuity=True).pvalue
-        check_log10(label, log10_p, p)
-    emit("mann_whitney", label, [histogram_text(a_counts), histogram_text(b_counts)], log10_p)
+    # mrcov: exact conditional distribution up to the limit (scipy 1.10.1's method="auto" is
+    # exact only without ties and with both samples below 8); scipy's asymptotic value beyond.
+    exact = len(a) + len(b) <= MANN_WHITNEY_EXACT_LIMIT
+    assert expect_branch == ("exact" if exact else "approx"), label
+    if exact:
+        log10_p = mann_whitney_conditional_log10(a, b)
+        if len(ties) == len(a) + len(b):  # no tie: scipy's exact distribution
+            p = stats.mannwhitneyu(a, b, alternative="greater", method="exact").pvalue
+            check_against_scipy(label, log10_p, p, 1e-12)
+        if len(a) + len(b) <= 16:
+            enumerated = mann_whitney_enumerated_log10(a, b)
+            assert abs(enumerated - log10_p) <= 1e-12 * max(1.0, abs(log10_p)), label
+        if len(a) + len(b) <= 16 and min(len(a), len(b)) >= 2:
+            result = stats.permutation_test(
+                (a.astype(float), b.astype(float)),
+                lambda x, y: stats.mannwhitneyu(x, y, method="asymptotic").statistic,
+                permutation_type="independent", alternative="greater", n_resamples=np.inf,
+                vectorized=False)
+            check_against_scipy(label, log10_p, result.pvalue, 1e-12)
+    else:
+        log10_p = mann_whitney_normal_log10(a_counts, b_counts)
+        if max(ties.values()) < SCIPY_TIE_LIMIT:
+            p = stats.mannwhitneyu(a, b, alternative="greater", method="asymptotic",
+                                   use_continuity=True).pvalue
+            check_log10(label, log10_p, p)
+    emit("mann_whitney", label,
+         [expect_branch, histogram_text(a_counts), histogram_text(b_counts)], log10_p)
 
 
 def main():
@@ -375,14 +476,25 @@ def main():
     wilcoxon_case("n50_all_positive", histogram(range(1, 51)), "exact")
     wilcoxon_case("n50_mixed", histogram(np.arange(1, 51) * np.where(np.arange(50) % 3, 1, -1)),
                   "exact")
-    # Approximate branch: more than 50, zeros, ties (for mrcov), huge counts.
     wilcoxon_case("n60", histogram(np.arange(1, 61) * np.where(np.arange(60) % 4, 1, -1)),
+                  "exact")
+    # Exact conditional on the ties (scipy: the normal approximation, or the untied exact
+    # distribution applied to a tied sample): zeros, ties, both.
+    wilcoxon_case("zeros_small", histogram([0, 0, 1, 2, -3, 4, 5, 6, -7, 8]), "exact")
+    wilcoxon_case("ties_small", histogram([1, 1, -1, 2, 2, 3, -4, 4, 5, 6]), "exact")
+    wilcoxon_case("ties_n2", [(-1, 1), (1, 1)], "exact")
+    wilcoxon_case("ties_same_sign", [(2, 3)], "exact")
+    wilcoxon_case("five_equal", [(16, 5)], "exact")  # 2^-5
+    wilcoxon_case("ties_zeros_16", histogram([0, 0, 0, 1, 1, -1, 2, 2, 2, -2, 3, 3, 5, -5, 5, 7,
+                                              8, 8, -9]), "exact")
+    wilcoxon_case("ints_zeros", histogram(rng.integers(-4, 5, 200)), "exact")
+    wilcoxon_case("collisions_300", [(-3, 9), (-2, 30), (-1, 100), (0, 9700), (1, 120), (2, 31),
+                                     (3, 8), (4, 2)], "exact")
+    # Approximate branch: more than 300 non-zero differences, huge counts.
+    wilcoxon_case("collisions_301", [(-3, 9), (-2, 30), (-1, 100), (0, 9700), (1, 121), (2, 31),
+                                     (3, 8), (4, 2)], "approx")
+    wilcoxon_case("n301", histogram(np.arange(1, 302) * np.where(np.arange(301) % 3, 1, -1)),
                   "approx")
-    wilcoxon_case("zeros_small", histogram([0, 0, 1, 2, -3, 4, 5, 6, -7, 8]), "approx")
-    wilcoxon_case("ties_small", histogram([1, 1, -1, 2, 2, 3, -4, 4, 5, 6]), "approx")
-    wilcoxon_case("ties_n2", [(-1, 1), (1, 1)], "approx")
-    wilcoxon_case("ties_same_sign", [(2, 3)], "approx")
-    wilcoxon_case("ints_zeros", histogram(rng.integers(-4, 5, 200)), "approx")
     wilcoxon_case("huge", [(-3, 1000000), (-1, 2000000), (0, 500000), (1, 2001000),
                            (3, 1000000), (5, 300)], "approx")
     wilcoxon_case("huge_balanced", [(-2, 2500000), (-1, 2500000), (1, 2500100),
@@ -390,22 +502,34 @@ def main():
     wilcoxon_case("large_scipy_checked", [(-2, 1500000), (-1, 1000000), (0, 7), (1, 1001000),
                                           (2, 1500000)], "approx")
 
-    # Mann-Whitney, asymptotic with continuity correction.
-    mann_whitney_case("n1_n1", [(2, 1)], [(1, 1)])
-    mann_whitney_case("n1_n1_tie", [(1, 1)], [(1, 1)])
-    mann_whitney_case("n2_n2", [(3, 1), (5, 1)], [(1, 1), (4, 1)])
-    mann_whitney_case("all_tied", [(4, 5)], [(4, 7)])
-    mann_whitney_case("distinct", histogram([5, 8, 11, 13, 20, 21]), histogram([1, 2, 6, 7, 9]))
-    mann_whitney_case("ties", histogram(rng.integers(0, 4, 40)), histogram(rng.integers(0, 3, 35)))
-    mann_whitney_case("reverse", histogram(rng.integers(0, 3, 30)), histogram(rng.integers(1, 5, 30)))
+    # Mann-Whitney: exact conditional on the ties up to 100 pooled values (scipy's exact
+    # distribution where there is no tie), asymptotic with continuity correction beyond.
+    mann_whitney_case("n1_n1", [(2, 1)], [(1, 1)], "exact")
+    mann_whitney_case("n1_n1_tie", [(1, 1)], [(1, 1)], "exact")
+    mann_whitney_case("n2_n2", [(3, 1), (5, 1)], [(1, 1), (4, 1)], "exact")
+    mann_whitney_case("all_tied", [(4, 5)], [(4, 7)], "exact")
+    mann_whitney_case("distinct", histogram([5, 8, 11, 13, 20, 21]), histogram([1, 2, 6, 7, 9]),
+                      "exact")
+    mann_whitney_case("five_vs_five", [(16, 5)], [(0, 5)], "exact")  # 1 / 252
+    mann_whitney_case("three_vs_three", [(16, 3)], [(0, 3)], "exact")  # 1 / 20
+    mann_whitney_case("ties_16", histogram([0, 1, 1, 2, 2, 2, 3, 5]),
+                      histogram([0, 0, 1, 1, 2, 3, 3, 4]), "exact")
+    mann_whitney_case("ties", histogram(rng.integers(0, 4, 40)), histogram(rng.integers(0, 3, 35)),
+                      "exact")
+    mann_whitney_case("reverse", histogram(rng.integers(0, 3, 30)), histogram(rng.integers(1, 5, 30)),
+                      "exact")
+    mann_whitney_case("p_1e-12", histogram(range(8, 38)), histogram(range(0, 30)), "exact")
+    mann_whitney_case("ties_100", histogram(rng.integers(0, 6, 50) + 1),
+                      histogram(rng.integers(0, 6, 50)), "exact")
+    mann_whitney_case("ties_101", histogram(rng.integers(0, 6, 51) + 1),
+                      histogram(rng.integers(0, 6, 50)), "approx")
     mann_whitney_case("huge", [(0, 3000000), (1, 1500000), (2, 500000)],
-                      [(0, 3010000), (1, 1495000), (2, 495000)])
+                      [(0, 3010000), (1, 1495000), (2, 495000)], "approx")
     mann_whitney_case("huge_shift", [(0, 1000000), (1, 2000000), (3, 1000000)],
-                      [(0, 2000000), (1, 2000000), (2, 1000)])
+                      [(0, 2000000), (1, 2000000), (2, 1000)], "approx")
     mann_whitney_case("large_scipy_checked", [(0, 1500000), (1, 1000000), (2, 500000)],
-                      [(0, 1500000), (1, 998000), (2, 500000)])
-    mann_whitney_case("p_1e-12", histogram(range(8, 38)), histogram(range(0, 30)))
-    mann_whitney_case("bound", histogram(range(100, 200)), histogram(range(0, 100)))
+                      [(0, 1500000), (1, 998000), (2, 500000)], "approx")
+    mann_whitney_case("bound", histogram(range(100, 200)), histogram(range(0, 100)), "approx")
 
     print(f"# Generated by tests/stats/hypothesis_reference.py with scipy {scipy.__version__} and "
           f"mpmath {mpmath.__version__}; rerun: /usr/bin/python3 "

@@ -2,16 +2,21 @@
 // approximate tests, 40-digit mpmath sums (checked against scipy where a double holds them) for
 // the exact ones, read from tests/stats/hypothesis_reference.txt (written by
 // hypothesis_reference.py next to it). Then mrcov's own definitions where scipy has none (NaN,
-// an error), and the p-value type, formatting and power functions by their defining identities.
+// an error), the rank tests' exact conditional distributions against an enumeration of every
+// sign assignment or split of small tied samples, the limits of their exact branches, and the
+// p-value type, formatting and power functions by their defining identities.
 
 #include "engine/hypothesis.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -181,7 +186,7 @@ TEST(HypothesisReference, StudentTUpperTail) {
 }
 
 TEST(HypothesisReference, Wilcoxon) {
-  ExpectCases("wilcoxon", 16);
+  ExpectCases("wilcoxon", 22);
   int exact = 0;
   for (const Case& c : Cases("wilcoxon")) {
     const PValue p = WilcoxonSignedRankGreater(ParseHistogram(c.arguments[1]));
@@ -192,15 +197,23 @@ TEST(HypothesisReference, Wilcoxon) {
       ExpectApproximate(p, c);
     }
   }
-  EXPECT_GE(exact, 8);
+  EXPECT_GE(exact, 17);
 }
 
 TEST(HypothesisReference, MannWhitney) {
-  ExpectCases("mann_whitney", 11);
+  ExpectCases("mann_whitney", 17);
+  int exact = 0;
   for (const Case& c : Cases("mann_whitney")) {
-    ExpectApproximate(
-        MannWhitneyGreater(ParseHistogram(c.arguments[0]), ParseHistogram(c.arguments[1])), c);
+    const PValue p =
+        MannWhitneyGreater(ParseHistogram(c.arguments[1]), ParseHistogram(c.arguments[2]));
+    if (c.arguments[0] == "exact") {
+      ++exact;
+      ExpectExact(p, c);
+    } else {
+      ExpectApproximate(p, c);
+    }
   }
+  EXPECT_GE(exact, 12);
 }
 
 // --- mrcov's definitions where scipy gives NaN or refuses -----------------------------------
@@ -260,29 +273,217 @@ Histogram Distinct(int n) {
   return h;
 }
 
-TEST(WilcoxonBranch, ExactUpToFiftyDistinctNonZero) {
-  // All 50 positive: W+ is the maximum, p = 2^-50 exactly (not the normal tail, ~5e-10).
-  const PValue p = WilcoxonSignedRankGreater(Distinct(50));
+TEST(WilcoxonBranch, ExactUpToThreeHundredNonZero) {
+  ASSERT_EQ(kMaxExactWilcoxon, 300);
+  // All 300 positive: W+ is the maximum, p = 2^-300 exactly (the normal tail is ~4e-52).
+  const PValue p = WilcoxonSignedRankGreater(Distinct(300));
   EXPECT_FALSE(p.bound);
-  EXPECT_DOUBLE_EQ(p.log10, -50 * std::log10(2.0));
-  // 51 distinct: the normal approximation, whose tail is far from 2^-51.
-  const PValue q = WilcoxonSignedRankGreater(Distinct(51));
-  EXPECT_GT(q.log10, -12.0);
+  EXPECT_NEAR(p.log10, -300 * std::log10(2.0), 1e-12);
+  // Zeros do not count towards the limit: they are dropped.
+  Histogram with_zeros = Distinct(300);
+  with_zeros.insert(with_zeros.begin(), {0, 10000});
+  EXPECT_EQ(WilcoxonSignedRankGreater(with_zeros).log10, p.log10);
+  // 301: the normal approximation, bounded at its resolution.
+  const PValue q = WilcoxonSignedRankGreater(Distinct(301));
+  EXPECT_TRUE(q.bound);
+  EXPECT_EQ(q.log10, std::log10(kApproximationResolution));
+  // 301 tied: approximate, 300 tied: exact.
+  EXPECT_FALSE(WilcoxonSignedRankGreater({{-1, 100}, {1, 200}}).bound);
+  EXPECT_NEAR(
+      WilcoxonSignedRankGreater({{-1, 100}, {1, 201}}).value(),
+      0.5 * std::erfc((201 * 151.0 - 301 * 302 / 4.0) /
+                      std::sqrt((301.0 * 302 * 603 - 0.5 * 300 * 301 * 302) / 24) / std::sqrt(2.0)),
+      1e-15);
 }
 
-TEST(WilcoxonBranch, AZeroOrATieForcesTheApproximation) {
+TEST(WilcoxonBranch, ZerosDroppedAndTiesKeptInTheExactDistribution) {
   Histogram with_zero = Distinct(10);
   with_zero.insert(with_zero.begin(), {0, 1});
-  Histogram with_tie = Distinct(10);
-  with_tie.insert(with_tie.begin(), {-1, 1});  // |-1| ties 1
-  Histogram no_zero_no_tie = Distinct(10);
-  const double exact = WilcoxonSignedRankGreater(no_zero_no_tie).value();
-  EXPECT_DOUBLE_EQ(exact, 1.0 / 1024.0);
-  // Zeros are dropped, so the statistic is the same as without the zero; only the
-  // distribution changes, to the normal one: z = (55 - 27.5) / sqrt(96.25).
-  EXPECT_NEAR(WilcoxonSignedRankGreater(with_zero).value(),
-              0.5 * std::erfc((55 - 27.5) / std::sqrt(96.25) / std::sqrt(2.0)), 1e-15);
-  EXPECT_GT(WilcoxonSignedRankGreater(with_tie).value(), exact);
+  EXPECT_DOUBLE_EQ(WilcoxonSignedRankGreater(Distinct(10)).value(), 1.0 / 1024.0);
+  EXPECT_DOUBLE_EQ(WilcoxonSignedRankGreater(with_zero).value(), 1.0 / 1024.0);
+  // Every difference tied: the only outcome as large is every sign positive.
+  EXPECT_DOUBLE_EQ(WilcoxonSignedRankGreater({{16, 5}}).value(), 1.0 / 32.0);
+  EXPECT_FALSE(WilcoxonSignedRankGreater({{16, 5}}).bound);
+  EXPECT_DOUBLE_EQ(WilcoxonSignedRankGreater({{0, 9995}, {16, 5}}).value(), 1.0 / 32.0);
+}
+
+TEST(WilcoxonBranch, TiedTailFarBelowTheApproximation) {
+  // |d| = 1 once, 3 299 times: W+ at least 299 times the mid-rank 151 only with all 299
+  // positive, whatever the sign of the 1: p = 2 / 2^300 (the normal tail is ~1e-51).
+  const PValue p = WilcoxonSignedRankGreater({{-1, 1}, {3, 299}});
+  EXPECT_FALSE(p.bound);
+  EXPECT_NEAR(p.log10, -299 * std::log10(2.0), 1e-12);
+}
+
+// --- The exact conditional distributions against brute force ---------------------------------
+//
+// Every sign assignment (Wilcoxon) or split of the pooled values (Mann-Whitney) of samples of
+// up to 16 values enumerated, the statistic computed from the values themselves with mid-ranks
+// counted afresh here.
+
+// Twice the mid-rank of every value: 2 (number below) + (number equal) + 1.
+std::vector<int64_t> TwiceMidRanks(const std::vector<int64_t>& values) {
+  std::vector<int64_t> ranks;
+  for (const int64_t v : values) {
+    int64_t below = 0;
+    int64_t equal = 0;
+    for (const int64_t x : values) {
+      below += x < v ? 1 : 0;
+      equal += x == v ? 1 : 0;
+    }
+    ranks.push_back(2 * below + equal + 1);
+  }
+  return ranks;
+}
+
+Histogram HistogramOfValues(const std::vector<int64_t>& values) {
+  std::map<int64_t, int64_t> counts;
+  for (const int64_t v : values) ++counts[v];
+  return {counts.begin(), counts.end()};
+}
+
+// P(W+ >= observed) over the 2^n sign assignments of the non-zero differences.
+double EnumeratedWilcoxon(const std::vector<int64_t>& differences) {
+  std::vector<int64_t> nonzero;
+  std::vector<int64_t> magnitudes;
+  for (const int64_t d : differences) {
+    if (d == 0) continue;
+    nonzero.push_back(d);
+    magnitudes.push_back(d < 0 ? -d : d);
+  }
+  const std::vector<int64_t> ranks = TwiceMidRanks(magnitudes);
+  const auto n = static_cast<int>(nonzero.size());
+  int64_t observed = 0;
+  for (int i = 0; i < n; ++i) observed += nonzero[i] > 0 ? ranks[i] : 0;
+  int64_t at_least = 0;
+  for (uint32_t signs = 0; signs < (1u << n); ++signs) {
+    int64_t sum = 0;
+    for (int i = 0; i < n; ++i) sum += (signs >> i) & 1u ? ranks[i] : 0;
+    at_least += sum >= observed ? 1 : 0;
+  }
+  return static_cast<double>(at_least) / static_cast<double>(1u << n);
+}
+
+// P(rank sum of a >= observed) over the C(N, n_a) splits of the pooled values.
+double EnumeratedMannWhitney(const std::vector<int64_t>& a, const std::vector<int64_t>& b) {
+  std::vector<int64_t> pooled = a;
+  pooled.insert(pooled.end(), b.begin(), b.end());
+  const std::vector<int64_t> ranks = TwiceMidRanks(pooled);
+  const auto n = static_cast<int>(pooled.size());
+  const auto na = static_cast<int>(a.size());
+  int64_t observed = 0;
+  for (int i = 0; i < na; ++i) observed += ranks[i];
+  int64_t at_least = 0;
+  int64_t splits = 0;
+  for (uint32_t chosen = 0; chosen < (1u << n); ++chosen) {
+    if (std::popcount(chosen) != na) continue;
+    int64_t sum = 0;
+    for (int i = 0; i < n; ++i) sum += (chosen >> i) & 1u ? ranks[i] : 0;
+    at_least += sum >= observed ? 1 : 0;
+    ++splits;
+  }
+  return static_cast<double>(at_least) / static_cast<double>(splits);
+}
+
+void ExpectEqualP(const PValue& p, double expected) {
+  EXPECT_FALSE(p.bound);
+  EXPECT_NEAR(p.value(), expected, 1e-12 * expected);
+}
+
+// Samples of `n` values uniform in [low, high] (a fixed generator, its raw output reduced, so
+// that the cases are the same everywhere).
+std::vector<int64_t> Draw(std::mt19937_64& rng, int n, int64_t low, int64_t high) {
+  std::vector<int64_t> values;
+  for (int i = 0; i < n; ++i) {
+    values.push_back(low + static_cast<int64_t>(rng() % static_cast<uint64_t>(high - low + 1)));
+  }
+  return values;
+}
+
+TEST(ExactConditional, WilcoxonAgainstEverySignAssignment) {
+  std::mt19937_64 rng(20261217);
+  int cases = 0;
+  for (int n = 1; n <= 16; ++n) {
+    // From everything tied (+-1) to hardly a tie (+-40); zeros included in [-k, k].
+    for (const int64_t k : {1, 2, 3, 6, 40}) {
+      for (const int64_t low : {-k, int64_t{1} - k / 2}) {
+        const std::vector<int64_t> d = Draw(rng, n, low, k);
+        if (std::all_of(d.begin(), d.end(), [](int64_t x) { return x == 0; })) continue;
+        SCOPED_TRACE(::testing::PrintToString(d));
+        ExpectEqualP(WilcoxonSignedRankGreater(HistogramOfValues(d)), EnumeratedWilcoxon(d));
+        ++cases;
+      }
+    }
+  }
+  EXPECT_GE(cases, 150);
+}
+
+TEST(ExactConditional, MannWhitneyAgainstEverySplit) {
+  std::mt19937_64 rng(20261218);
+  int cases = 0;
+  for (int n = 2; n <= 16; ++n) {
+    for (const int na : {1, n / 3, n / 2, n - 1}) {
+      if (na < 1 || na >= n) continue;
+      for (const int64_t k : {1, 2, 4, 100}) {
+        const std::vector<int64_t> a = Draw(rng, na, k / 4, k);  // shifted up a little
+        const std::vector<int64_t> b = Draw(rng, n - na, 0, k);
+        SCOPED_TRACE(::testing::PrintToString(a) + " " + ::testing::PrintToString(b));
+        const double expected = EnumeratedMannWhitney(a, b);
+        const PValue p = MannWhitneyGreater(HistogramOfValues(a), HistogramOfValues(b));
+        if (std::equal(a.begin() + 1, a.end(), a.begin()) &&
+            std::equal(b.begin(), b.end(), a.begin(),
+                       [&](int64_t x, int64_t) { return x == a[0]; })) {
+          EXPECT_TRUE(IsOne(p));  // every value tied
+        } else {
+          ExpectEqualP(p, expected);
+        }
+        ++cases;
+      }
+    }
+  }
+  EXPECT_GE(cases, 150);
+}
+
+// The cases where the normal approximation went below the smallest attainable p.
+TEST(ExactConditional, SmallTiedSamples) {
+  // Five pairs, every difference +16: 2^-5 (the normal approximation gave 0.013).
+  ExpectEqualP(WilcoxonSignedRankGreater({{16, 5}}), 0.03125);
+  // 16 five times against 0 five times: 1 / C(10, 5) = 1/252 (approximation: 0.002).
+  ExpectEqualP(MannWhitneyGreater({{16, 5}}, {{0, 5}}), 1.0 / 252.0);
+  // Three against three: 1/20 = 0.05, not below the level (approximation: 0.023).
+  const PValue p = MannWhitneyGreater({{16, 3}}, {{0, 3}});
+  ExpectEqualP(p, 0.05);
+  EXPECT_FALSE(p.Below(0.05));
+}
+
+TEST(MannWhitneyBranch, ExactUpToAHundredPooledValues) {
+  ASSERT_EQ(kMaxExactMannWhitney, 100);
+  // 50 values all above 50 others: 1 / C(100, 50) exactly.
+  Histogram low, high;
+  for (int v = 0; v < 50; ++v) low.emplace_back(v, 1);
+  for (int v = 50; v < 101; ++v) high.emplace_back(v, 1);
+  Histogram high50(high.begin(), high.end() - 1);
+  const PValue p = MannWhitneyGreater(high50, low);
+  EXPECT_FALSE(p.bound);
+  const double log10_choose = (std::lgamma(101.0) - 2 * std::lgamma(51.0)) / std::log(10.0);
+  EXPECT_NEAR(p.log10, -log10_choose, 1e-11);
+  // 101 pooled: the normal approximation, bounded at its resolution.
+  const PValue q = MannWhitneyGreater(high, low);
+  EXPECT_TRUE(q.bound);
+  // Tied small integers: exact at 100, approximate at 101 (the asymptotic formula).
+  const Histogram a{{1, 20}, {2, 20}, {3, 10}};
+  const Histogram b{{0, 10}, {1, 20}, {2, 20}};
+  const Histogram b51{{0, 10}, {1, 20}, {2, 21}};
+  EXPECT_FALSE(MannWhitneyGreater(a, b).bound);
+  // U = 20 (10 + 20 / 2) + 20 (30 + 21 / 2) + 10 * 51 with the variance corrected for the
+  // groups of 10, 40, 41 and 10 tied values, and the continuity correction 1/2.
+  const double u = 20 * 20.0 + 20 * 40.5 + 10 * 51.0;
+  const double n = 101;
+  auto cube = [](double t) { return t * t * t - t; };
+  const double ties = cube(10) + cube(40) + cube(41) + cube(10);
+  const double sd = std::sqrt(50.0 * 51 / 12 * (n + 1 - ties / (n * (n - 1))));
+  EXPECT_NEAR(MannWhitneyGreater(a, b51).value(),
+              0.5 * std::erfc((u - 50.0 * 51 / 2 - 0.5) / sd / std::sqrt(2.0)), 1e-14);
 }
 
 TEST(WilcoxonBranch, HugeCountsInBoundedTime) {
