@@ -22,17 +22,29 @@ bool IsStrictlyConvex(const Eigen::Ref<const Eigen::ArrayXd>& x,
                       const Eigen::Ref<const Eigen::ArrayXd>& y) {
   const Eigen::Index n = x.size();
   if (n < 3) return false;
-  // Relative to the polygon's size, so that the test does not depend on units.
   const double scale = std::max((x.maxCoeff() - x.minCoeff()), (y.maxCoeff() - y.minCoeff()));
   if (!(scale > 0.0)) return false;
-  const double tolerance = 1e-12 * scale * scale;
+  // The largest coordinate, which bounds the rounding of each edge vector.
+  const double magnitude = std::max(x.abs().maxCoeff(), y.abs().maxCoeff());
   int sign = 0;
   for (Eigen::Index v = 0; v < n; ++v) {
     const Eigen::Index a = v;
     const Eigen::Index b = (v + 1) % n;
     const Eigen::Index c = (v + 2) % n;
-    const double cross = (x[b] - x[a]) * (y[c] - y[b]) - (y[b] - y[a]) * (x[c] - x[b]);
-    if (std::abs(cross) <= tolerance) return false;
+    const double e1x = x[b] - x[a];
+    const double e1y = y[b] - y[a];
+    const double e2x = x[c] - x[b];
+    const double e2y = y[c] - y[b];
+    const double cross = e1x * e2y - e1y * e2x;
+    // A corner is flat when it turns by less than 1e-12 radians (relative to its own edges, so
+    // that the test depends neither on units nor on how many vertices share the turning: a
+    // circle of 1e5 vertices turns by 6e-5 at each), or by less than the rounding of its edge
+    // vectors could make it appear to.
+    const double l1 = std::hypot(e1x, e1y);
+    const double l2 = std::hypot(e2x, e2y);
+    const double rounding = 8 * std::numeric_limits<double>::epsilon() * magnitude * (l1 + l2);
+    const double tolerance = std::max(1e-12 * l1 * l2, rounding);
+    if (!(std::abs(cross) > tolerance)) return false;
     const int s = cross > 0 ? 1 : -1;
     if (sign != 0 && s != sign) return false;
     sign = s;

@@ -62,6 +62,29 @@ TEST(IsStrictlyConvex, AcceptsConvexPolygonsInBothOrientations) {
   EXPECT_TRUE(Convex(hexagon));
 }
 
+// Many vertices each turn a little: a circle of 1e5 turns by 6e-5 radians at each corner, and
+// its corners' areas are far below any tolerance relative to the whole polygon's size.
+TEST(IsStrictlyConvex, AcceptsCirclesOfManyVertices) {
+  for (const int n : {1000, 100000, 1000000}) {
+    for (const double radius : {1e-3, 1.0, 1e3}) {
+      Vertices circle;
+      circle.x.resize(n);
+      circle.y.resize(n);
+      for (int k = 0; k < n; ++k) {
+        circle.x[k] = 10 + radius * std::cos(2 * M_PI * k / n);
+        circle.y[k] = radius * std::sin(2 * M_PI * k / n);
+      }
+      EXPECT_TRUE(Convex(circle)) << n << " vertices, radius " << radius;
+      EXPECT_TRUE(Convex(Reversed(circle))) << n << " vertices, radius " << radius;
+      // One vertex pushed in beyond the chord of its neighbours (three times as far) is a dent.
+      const double sagitta = radius * (1 - std::cos(2 * M_PI / n));
+      circle.x[n / 3] -= (circle.x[n / 3] - 10) * 3 * sagitta / radius;
+      circle.y[n / 3] -= circle.y[n / 3] * 3 * sagitta / radius;
+      EXPECT_FALSE(Convex(circle)) << n << " vertices, radius " << radius;
+    }
+  }
+}
+
 TEST(IsStrictlyConvex, RejectsNonConvex) {
   // A square with one corner pushed in.
   EXPECT_FALSE(Convex(Make({{0, 0}, {10, 0}, {5, 2}, {10, 10}, {0, 10}})));
