@@ -85,7 +85,8 @@ int PlotCommand(const std::vector<std::string>& args) {
   const std::string out = a.Value("--out").value_or(default_out.string() + "_figures");
   CheckFigureDirectory(out, "--out");
 
-  const engine::Trace trace = io::TraceFromCsv(io::ReadFile(trace_path), trace_path);
+  const engine::Trace trace =
+      io::TraceFromCsv(io::ReadFile(trace_path, io::kMaxLargeInputBytes), trace_path);
   const engine::Model model = engine::Compile(scenario, algorithm);
   if (trace.n_robots != model.n_robots || trace.n_obstacles != model.n_obstacles) {
     throw io::InputError(trace_path + ": expected " + std::to_string(model.n_robots) +

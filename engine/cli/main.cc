@@ -65,13 +65,14 @@ int main(int argc, char** argv) {
     if (command == "check") return mrcov::cli::CheckCommand(args);
     if (command == "report") return mrcov::cli::ReportCommand(args);
     if (command == "plot") return mrcov::cli::PlotCommand(args);
-    std::fprintf(stderr, "mrcov: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
+    std::fprintf(stderr, "mrcov: unknown command \"%s\"\n\n%s", mrcov::io::Visible(command).c_str(),
+                 kUsage);
     return 2;
   } catch (const mrcov::io::InputError& e) {
     std::fprintf(stderr, "mrcov: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mrcov: error: %s\n", e.what());
+    std::fprintf(stderr, "mrcov: error: %s\n", mrcov::io::Visible(e.what()).c_str());
     return 1;
   }
 }

@@ -47,11 +47,7 @@ StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const c
 }
 
 std::vector<engine::Study> LoadStudies(const StudyArguments& a) {
-  std::vector<engine::Study> studies;
-  for (const std::string& file : io::StudyFilesOf(a.file)) {
-    studies.push_back(io::LoadStudy(file, a.changes));
-  }
-  return studies;
+  return io::LoadSuite(a.file, a.changes);
 }
 
 }  // namespace mrcov::cli

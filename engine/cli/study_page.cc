@@ -393,7 +393,7 @@ std::vector<std::string> RedrawStudyPage(const std::string& folder) {
                                std::to_string(p) + " " + algorithms[c % algorithms.size()] +
                                " (written by mrcov sweep)");
         }
-        engine::Trace trace = io::TraceFromCsv(io::ReadFile(path), path);
+        engine::Trace trace = io::TraceFromCsv(io::ReadFile(path, io::kMaxLargeInputBytes), path);
         if (trace.n_robots != model.n_robots || trace.n_obstacles != model.n_obstacles) {
           throw io::InputError(path + ": expected " + std::to_string(model.n_robots) +
                                " robots and " + std::to_string(model.n_obstacles) +

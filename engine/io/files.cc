@@ -1,24 +1,57 @@
 #include "engine/io/files.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include "engine/io/input_error.h"
 
 namespace mrcov::io {
 
-std::string ReadFile(const std::string& path) {
+std::string BytesText(size_t bytes) {
+  if (bytes >= (size_t{1} << 30) && bytes % (size_t{1} << 30) == 0) {
+    return std::to_string(bytes >> 30) + " GiB";
+  }
+  if (bytes >= (size_t{1} << 20) && bytes % (size_t{1} << 20) == 0) {
+    return std::to_string(bytes >> 20) + " MiB";
+  }
+  return std::to_string(bytes) + " bytes";
+}
+
+void RequireNotDirectory(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(path, "", "a file", "a directory");
+  }
+}
+
+std::string ReadFile(const std::string& path, size_t max_bytes) {
+  RequireNotDirectory(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot be read (no such file, or no permission)");
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
+  std::string content;
+  constexpr size_t kPiece = size_t{1} << 20;
+  while (in) {
+    // One byte beyond the limit tells a file of exactly max_bytes from a longer one.
+    const size_t want = std::min(kPiece, max_bytes + 1 - content.size());
+    const size_t had = content.size();
+    content.resize(had + want);
+    in.read(content.data() + had, static_cast<std::streamsize>(want));
+    content.resize(had + static_cast<size_t>(in.gcount()));
+    if (content.size() > max_bytes) {
+      throw InputError(path, "",
+                       "a file of at most " + BytesText(max_bytes) + " (the most mrcov reads)",
+                       "more");
+    }
+  }
+  if (in.bad()) throw InputError(path + ": cannot be read (a read error)");
+  return content;
 }
 
 namespace {

@@ -12,8 +12,23 @@
 
 namespace mrcov::io {
 
-// The whole file; throws InputError naming the file when it cannot be read.
-std::string ReadFile(const std::string& path);
+// The most mrcov reads of a file it holds whole: a scenario, a study, a suite or a shard
+// manifest (all far smaller), and a line of runs.csv or timing.csv.
+constexpr size_t kMaxInputBytes = size_t{64} << 20;  // 64 MiB
+// The most it reads of a file that grows with a run or a study: a trace (mrcov plot) or a
+// summary.json read as a reference (mrcov check and report).
+constexpr size_t kMaxLargeInputBytes = size_t{1} << 30;  // 1 GiB
+
+// "64 MiB": a limit above, for messages.
+std::string BytesText(size_t bytes);
+
+// Throws InputError naming `path` when it is a directory (or cannot be opened).
+void RequireNotDirectory(const std::string& path);
+
+// The whole file, read in pieces up to `max_bytes` whatever the file claims its size is (so
+// /dev/zero stops there too); throws InputError naming the file when it cannot be read, is a
+// directory or holds more than `max_bytes`.
+std::string ReadFile(const std::string& path, size_t max_bytes = kMaxInputBytes);
 
 // Writes `content` to `path` atomically; throws std::runtime_error on failure.
 void WriteFileAtomically(const std::string& path, const std::string& content);

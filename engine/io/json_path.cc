@@ -2,6 +2,9 @@
 
 #include <cctype>
 
+#include "engine/io/input_error.h"
+#include "engine/io/json_reader.h"
+
 namespace mrcov::io {
 
 nlohmann::json* FindAtPath(nlohmann::json& root, const std::string& path) {
@@ -39,10 +42,16 @@ nlohmann::json* FindAtPath(nlohmann::json& root, const std::string& path) {
   return node;
 }
 
-nlohmann::json ParseValueText(const std::string& text) {
-  nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) return nlohmann::json(text);
-  return value;
+nlohmann::json ParseValueText(const std::string& text, const std::string& where) {
+  if (!nlohmann::json::accept(text)) return nlohmann::json(text);
+  try {
+    return ParseJson(text, "command line");
+  } catch (const InputError& e) {
+    if (e.expected().empty()) return nlohmann::json(text);  // not JSON after all
+    throw InputError("command line",
+                     e.path().empty() ? where : where + " (in its value, at " + e.path() + ")",
+                     e.expected(), e.found());
+  }
 }
 
 std::vector<std::string> SplitTopLevel(const std::string& text) {

@@ -11,8 +11,10 @@ namespace mrcov::io {
 nlohmann::json* FindAtPath(nlohmann::json& root, const std::string& path);
 
 // Parses a command-line value: JSON when it is valid JSON ("3", "[1,4]", "true"), otherwise a
-// JSON string ("uniform").
-nlohmann::json ParseValueText(const std::string& text);
+// JSON string ("uniform"). JSON that ParseJson refuses for other reasons than its syntax (nested
+// too deep, a repeated key, a number out of range) is an InputError of the "command line" at
+// `where` (the assignment's path).
+nlohmann::json ParseValueText(const std::string& text, const std::string& where = "");
 
 // Splits "V1,V2,[1,2]" at the commas outside brackets and quotes.
 std::vector<std::string> SplitTopLevel(const std::string& text);

@@ -1,12 +1,15 @@
 #include "engine/io/json_reader.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <vector>
 
+#include "engine/io/files.h"
 #include "engine/io/input_error.h"
 
 namespace mrcov::io {
@@ -18,9 +21,25 @@ std::string Describe(const nlohmann::json& value) {
     case nlohmann::json::value_t::boolean:
       return value.get<bool>() ? "true" : "false";
     case nlohmann::json::value_t::string: {
-      std::string text = value.dump();
-      if (text.size() > 40) text = text.substr(0, 37) + "...\"";
-      return "the string " + text;
+      // Quoted, with quotes and backslashes escaped as JSON writes them, made Visible (a
+      // string from the command line need not be UTF-8) and cut to 40 characters, never inside
+      // one.
+      const std::string& raw = value.get_ref<const std::string&>();
+      std::vector<std::string> pieces;
+      size_t length = 2;
+      for (size_t i = 0; i < raw.size();) {
+        const size_t n = std::max<size_t>(Utf8SequenceLength(std::string_view(raw).substr(i)), 1);
+        pieces.push_back(raw[i] == '"' || raw[i] == '\\' ? std::string("\\") + raw[i]
+                                                         : Visible(raw.substr(i, n)));
+        length += pieces.back().size();
+        i += n;
+      }
+      std::string text = "\"";
+      for (const std::string& piece : pieces) {
+        if (length > 40 && text.size() + piece.size() > 37) return "the string " + text + "...\"";
+        text += piece;
+      }
+      return "the string " + text + "\"";
     }
     case nlohmann::json::value_t::array:
       return "an array of " + std::to_string(value.size()) + " elements";
@@ -42,17 +61,35 @@ namespace {
 // double) can name its JSON path.
 class PathTracker {
  public:
+  explicit PathTracker(const std::string& file) : file_(file) {}
+
+  // Also refuses, before the tree holds them, an object or array nested deeper than
+  // kMaxJsonDepth and a key that its object already has.
   bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using Event = nlohmann::json::parse_event_t;
     switch (event) {
       case Event::object_start:
       case Event::array_start:
+        // Checked first, so that the path names this value as an element of its array.
+        if (frames_.size() >= kMaxJsonDepth) {
+          throw InputError(
+              file_, Path(),
+              "JSON nested at most " + std::to_string(kMaxJsonDepth) + " objects and arrays deep",
+              "an " + std::string(event == Event::array_start ? "array" : "object") +
+                  " nested deeper");
+        }
         if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-        frames_.push_back({event == Event::array_start, "", -1});
+        frames_.push_back({event == Event::array_start, "", -1, {}});
         break;
-      case Event::key:
-        frames_.back().key = parsed.get<std::string>();
+      case Event::key: {
+        Frame& frame = frames_.back();
+        frame.key = parsed.get<std::string>();
+        if (!frame.keys.insert(frame.key).second) {
+          throw InputError(file_, Path(), "each key at most once in an object",
+                           "the key \"" + frame.key + "\" a second time");
+        }
         break;
+      }
       case Event::value:
         if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
         break;
@@ -99,7 +136,9 @@ class PathTracker {
     bool array;
     std::string key;
     int index;
+    std::set<std::string> keys;  // of an object, those seen so far
   };
+  std::string file_;
   std::vector<Frame> frames_;
 };
 
@@ -130,16 +169,17 @@ struct ElementFailed {
 }  // namespace
 
 nlohmann::json ParseJson(const std::string& text, const std::string& file) {
-  PathTracker tracker;
+  PathTracker tracker(file);
   return Parse(text, file, tracker, std::ref(tracker));
 }
 
 nlohmann::json ParseJsonFileStreamed(const std::string& file,
                                      const std::vector<std::string>& streamed,
                                      const StreamedElement& element) {
+  RequireNotDirectory(file);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file + ": cannot be read (no such file, or no permission)");
-  PathTracker tracker;
+  PathTracker tracker(file);
   auto callback = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     tracker(depth, event, parsed);
     using Event = nlohmann::json::parse_event_t;
@@ -199,17 +239,46 @@ bool IsFiniteNumber(const nlohmann::json& v) {
   return v.is_number() && std::isfinite(v.get<double>());
 }
 
-bool IsInt(const nlohmann::json& v) {
+// Whether `v` is an integer, whatever its range: 100.0 is one, 100.5 and 1e999 are not.
+bool IsInteger(const nlohmann::json& v) {
+  if (v.is_number_integer()) return true;  // signed or unsigned
+  if (!v.is_number_float()) return false;
+  const double d = v.get<double>();
+  return std::isfinite(d) && d == std::floor(d);
+}
+
+// The int `v` holds into `out`, converted without an undefined cast; false when `v` is not an
+// integer or is one beyond the range of int (18446744073709551615, -1e30).
+bool ToInt(const nlohmann::json& v, int& out) {
+  constexpr int kMin = std::numeric_limits<int>::min();
+  constexpr int kMax = std::numeric_limits<int>::max();
+  if (v.is_number_unsigned()) {
+    const uint64_t u = v.get<uint64_t>();
+    if (u > static_cast<uint64_t>(kMax)) return false;
+    out = static_cast<int>(u);
+    return true;
+  }
   if (v.is_number_integer()) {
-    return v.get<long long>() >= std::numeric_limits<int>::min() &&
-           v.get<long long>() <= std::numeric_limits<int>::max();
+    const int64_t i = v.get<int64_t>();
+    if (i < kMin || i > kMax) return false;
+    out = static_cast<int>(i);
+    return true;
   }
-  // 100.0 is accepted as an integer; 100.5 is not.
-  if (v.is_number_float()) {
-    const double d = v.get<double>();
-    return std::isfinite(d) && d == std::floor(d) && std::abs(d) < 2e9;
-  }
-  return false;
+  if (!IsInteger(v)) return false;
+  const double d = v.get<double>();
+  if (!(d >= static_cast<double>(kMin) && d <= static_cast<double>(kMax))) return false;
+  out = static_cast<int>(d);
+  return true;
+}
+
+// Reads the int at `key` (with `at` its place for errors) or fails saying what it is not.
+void ReadInt(const JsonReader& r, const std::string& at, const nlohmann::json& v, int& out) {
+  if (ToInt(v, out)) return;
+  r.Fail(at,
+         IsInteger(v) ? "an integer from " + std::to_string(std::numeric_limits<int>::min()) +
+                            " to " + std::to_string(std::numeric_limits<int>::max())
+                      : std::string("an integer"),
+         v);
 }
 
 }  // namespace
@@ -224,8 +293,7 @@ void JsonReader::Read(const char* key, double& out) {
 void JsonReader::Read(const char* key, int& out) {
   const nlohmann::json* v = Find(key);
   if (!v) return;
-  if (!IsInt(*v)) Fail(key, "an integer", *v);
-  out = static_cast<int>(v->get<double>());
+  ReadInt(*this, key, *v, out);
 }
 
 void JsonReader::Read(const char* key, bool& out) {
@@ -259,10 +327,7 @@ void JsonReader::Read(const char* key, std::array<int, 2>& out) {
   if (!v) return;
   if (!v->is_array() || v->size() != 2) Fail(key, "a pair of integers [a, b]", *v);
   for (size_t i = 0; i < 2; ++i) {
-    if (!IsInt((*v)[i])) {
-      Fail(std::string(key) + "[" + std::to_string(i) + "]", "an integer", (*v)[i]);
-    }
-    out[i] = static_cast<int>((*v)[i].get<double>());
+    ReadInt(*this, std::string(key) + "[" + std::to_string(i) + "]", (*v)[i], out[i]);
   }
 }
 

@@ -54,7 +54,13 @@ class JsonReader {
 // "a string \"x\"", "an array of 3 elements", "true", "-1.5" ... for error messages.
 std::string Describe(const nlohmann::json& value);
 
-// Parses JSON text; a syntax error is an InputError naming the file and the byte offset.
+// The deepest nesting of objects and arrays mrcov reads: nothing it reads nests more than
+// about 6 deep, and a tree this shallow is copied and compared without deep recursion.
+constexpr size_t kMaxJsonDepth = 64;
+
+// Parses JSON text. InputError naming the file: a syntax error (with the byte offset); and,
+// with the JSON path, objects and arrays nested deeper than kMaxJsonDepth, a key repeated in
+// one object and a number beyond the range of a double. The parse stops at the first.
 nlohmann::json ParseJson(const std::string& text, const std::string& file);
 
 // Called with each element of a streamed array: the array's key, the element's index, the

@@ -25,7 +25,7 @@ engine::SampleSummary SummaryOf(const engine::RunningStats& stats) {
 }
 
 Reference LoadReference(const std::string& file) {
-  return ParseReference(ParseJson(ReadFile(file), file), file);
+  return ParseReference(ParseJson(ReadFile(file, kMaxLargeInputBytes), file), file);
 }
 
 namespace {

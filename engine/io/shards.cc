@@ -97,13 +97,31 @@ std::string RangeText(const engine::JobRange& r) {
 class Lines {
  public:
   explicit Lines(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+    RequireNotDirectory(path);
     if (!in_) throw InputError(path + ": cannot be read");
   }
   // The next line without its newline; false at the end.
   bool Next(std::string& line) {
-    if (!std::getline(in_, line)) return false;
+    // std::getline, but refusing a line longer than kMaxInputBytes (a file of no newlines,
+    // such as /dev/zero, would be read whole).
+    line.clear();
     ++number_;
-    hash_.Add(in_.eof() ? line : line + "\n");
+    std::streambuf& buffer = *in_.rdbuf();
+    using Traits = std::char_traits<char>;
+    Traits::int_type c = Traits::eof();
+    while (!Traits::eq_int_type(c = buffer.sbumpc(), Traits::eof()) && c != '\n') {
+      if (line.size() == kMaxInputBytes) {
+        throw InputError(Where(), "(line)", "a line of at most " + BytesText(kMaxInputBytes),
+                         "a longer one");
+      }
+      line += Traits::to_char_type(c);
+    }
+    const bool last = Traits::eq_int_type(c, Traits::eof());
+    if (last && line.empty()) {
+      --number_;
+      return false;
+    }
+    hash_.Add(last ? line : line + "\n");
     return true;
   }
   std::string Where() const { return path_ + ":" + std::to_string(std::max<size_t>(number_, 1)); }
@@ -140,7 +158,10 @@ void CheckHeader(Lines& lines, const std::string& header) {
                    c < want.size() ? "column " + std::to_string(c + 1) + " \"" + want[c] + "\""
                                    : std::to_string(want.size()) + " columns",
                    !read            ? "an empty file"
-                   : c < got.size() ? "\"" + got[c] + "\""
+                   : c < got.size() ? "\"" + got[c] + "\"" +
+                                          (c < want.size() && got[c] == want[c] + "\r"
+                                               ? " (Windows line endings: \\r\\n)"
+                                               : "")
                                     : std::to_string(got.size()) + " columns");
 }
 

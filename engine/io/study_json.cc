@@ -50,6 +50,13 @@ engine::Scenario BaseScenario(JsonReader& r, const std::string& file) {
   if (node.is_string()) {
     const std::filesystem::path base =
         std::filesystem::path(file).parent_path() / node.get<std::string>();
+    std::error_code error;
+    const bool missing = !std::filesystem::exists(base, error);
+    if (missing || std::filesystem::is_directory(base, error)) {
+      throw InputError(file, "scenario", "the name of a scenario file (beside the study)",
+                       Describe(node) + ", but " + base.string() +
+                           (missing ? " does not exist" : " is a directory"));
+    }
     return LoadScenario(base.string());
   }
   if (node.is_object()) return ScenarioFromJson(node, file, "scenario");
@@ -187,9 +194,17 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
     const std::string path = assignment.substr(0, eq);
     std::vector<json> values;
     for (const std::string& part : SplitTopLevel(assignment.substr(eq + 1))) {
-      values.push_back(ParseValueText(part));
+      values.push_back(ParseValueText(part, path));
     }
     if (values.size() == 1) {
+      // A second assignment to a field (or inside it) would silently replace the first.
+      for (const std::string& other : overridden) {
+        if (Overlap(other, path)) {
+          throw InputError(kCommandLine, path, "a field that no other PATH=VALUE sets",
+                           other == path ? "a second assignment to it"
+                                         : "a field that overlaps \"" + other + "\", set before");
+        }
+      }
       overridden.push_back(path);
       *FieldOrFail(scenario, kCommandLine, path, path) = values[0];
       scenario = ScenarioToJson(Reparse(scenario, kCommandLine, path, path));
@@ -312,6 +327,26 @@ std::vector<std::string> StudyFilesOf(const std::string& file) {
         (std::filesystem::path(file).parent_path() / list[s].get<std::string>()).string());
   }
   return files;
+}
+
+std::vector<engine::Study> LoadSuite(const std::string& file, const StudyChanges& changes) {
+  const std::vector<std::string> files = StudyFilesOf(file);
+  std::vector<engine::Study> studies;
+  for (size_t s = 0; s < files.size(); ++s) {
+    engine::Study study = LoadStudy(files[s], changes);
+    for (const engine::Study& other : studies) {
+      if (other.name != study.name) continue;
+      std::error_code error;
+      const bool same_file = std::filesystem::equivalent(other.file, study.file, error);
+      throw InputError(file, "studies[" + std::to_string(s) + "]",
+                       "studies of different names (each writes the folder of its name)",
+                       same_file ? "\"" + study.file + "\" a second time"
+                                 : "\"" + study.file + "\", named \"" + study.name + "\" as \"" +
+                                       other.file + "\" is");
+    }
+    studies.push_back(std::move(study));
+  }
+  return studies;
 }
 
 }  // namespace mrcov::io

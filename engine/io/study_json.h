@@ -43,4 +43,9 @@ engine::Study LoadStudy(const std::string& file, const StudyChanges& changes = {
 // when it is a plain study.
 std::vector<std::string> StudyFilesOf(const std::string& file);
 
+// LoadStudy of every study of StudyFilesOf(file), in order. Each study writes the folder of
+// its name, so two of one name (the same file listed twice, or two files) are an InputError
+// naming the suite, both study files and the name.
+std::vector<engine::Study> LoadSuite(const std::string& file, const StudyChanges& changes = {});
+
 }  // namespace mrcov::io

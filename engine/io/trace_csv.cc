@@ -82,8 +82,12 @@ std::vector<std::string_view> SplitFields(std::string_view line) {
 }
 
 std::string Shown(std::string_view text) {
-  constexpr size_t kMax = 40;
-  return "\"" + std::string(text.substr(0, kMax)) + (text.size() > kMax ? "...\"" : "\"");
+  size_t cut = std::min<size_t>(text.size(), 40);
+  // Not inside a UTF-8 sequence.
+  while (cut < text.size() && cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) {
+    --cut;
+  }
+  return "\"" + std::string(text.substr(0, cut)) + (cut < text.size() ? "...\"" : "\"");
 }
 
 class RowReader {

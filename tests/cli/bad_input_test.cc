@@ -290,5 +290,98 @@ TEST_F(BadInput, UnknownAlgorithm) {
             "\"lloyd\"\n");
 }
 
+TEST_F(BadInput, IntegerBeyond64Bits) {
+  ExpectRefused(RunScenario(R"({"iterations": 18446744073709551615})"), "iterations",
+                "an integer from -2147483648 to 2147483647", "18446744073709551615");
+}
+
+TEST_F(BadInput, RepeatedKey) {
+  ExpectRefused(RunScenario(R"({"dt": 1, "dt": 2})"), "dt", "each key at most once in an object",
+                "the key \"dt\" a second time");
+}
+
+TEST_F(BadInput, NestedTooDeep) {
+  std::string path = "robots.starts";
+  for (int d = 0; d < 62; ++d) path += "[0]";
+  ExpectRefused(RunScenario(R"({"robots": {"starts": )" + std::string(100000, '[') +
+                            std::string(100000, ']') + "}}"),
+                path, "JSON nested at most 64 objects and arrays deep", "an array nested deeper");
+}
+
+TEST_F(BadInput, DirectoryForTheScenario) {
+  const Process p = RunFile(dir_.string());
+  ExpectRefused(p);
+  EXPECT_EQ(p.err,
+            "mrcov: " + dir_.string() + ": (top level): expected a file, found a directory\n");
+}
+
+// Read in pieces up to the limit, so a file that never ends is refused rather than read until
+// memory runs out.
+TEST_F(BadInput, EndlessFile) {
+  const Process p = RunFile("/dev/zero");
+  ExpectRefused(p);
+  EXPECT_EQ(p.err,
+            "mrcov: /dev/zero: (top level): expected a file of at most 64 MiB (the most mrcov "
+            "reads), found more\n");
+}
+
+// A string from the command line is echoed as typed, but what a terminal would not show as
+// itself is escaped.
+TEST_F(BadInput, BytesThatAreNotUtf8AreEscaped) {
+  const Process p = RunMrcov({"validate", "nowhere\xFF\r.json"}, dir_);
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_EQ(p.err,
+            "mrcov: nowhere\\xFF\\r.json: cannot be read (no such file, or no permission)\n");
+  WriteText(dir_ / "study.json", R"({"name": "x"})");
+  const Process value =
+      RunMrcov({"validate", (dir_ / "study.json").string(), "samples.kind=\xC3\x28\x0A"}, dir_);
+  EXPECT_EQ(value.exit_code, 2);
+  EXPECT_EQ(value.err,
+            "mrcov: command line: samples.kind: expected one of \"grid\", \"uniform\", found the "
+            "string \"\\xC3(\\n\"\n");
+}
+
+// The study of the issue's report: 150 000 deep in `overrides`, once a SIGSEGV.
+TEST_F(BadInput, StudyNestedTooDeepIsRefusedNotCrashed) {
+  const int d = 150000;
+  WriteText(dir_ / "d.json", R"({"name":"x","overrides":{"iterations":)" + std::string(d, '[') +
+                                 std::string(d, ']') + "}}");
+  const std::string file = (dir_ / "d.json").string();
+  const Process p = RunMrcov({"validate", file}, dir_);
+  EXPECT_EQ(p.exit_code, 2) << p.err;
+  EXPECT_EQ(p.out, "");
+  EXPECT_EQ(p.err.rfind("mrcov: " + file + ": overrides.iterations[0][0]", 0), 0u) << p.err;
+  EXPECT_NE(p.err.find(": expected JSON nested at most 64 objects and arrays deep, found an array "
+                       "nested deeper\n"),
+            std::string::npos)
+      << p.err;
+}
+
+TEST_F(BadInput, SuiteWithTwoStudiesOfOneName) {
+  WriteText(dir_ / "a.json", R"({"name": "same"})");
+  WriteText(dir_ / "b.json", R"({"name": "same", "overrides": {"iterations": 20}})");
+  WriteText(dir_ / "suite.json", R"({"name": "s", "studies": ["a.json", "b.json"]})");
+  const Process p = RunMrcov(
+      {"sweep", (dir_ / "suite.json").string(), "--seeds", "1", "--out", (dir_ / "out").string()},
+      dir_);
+  EXPECT_EQ(p.exit_code, 2) << p.err;
+  EXPECT_EQ(p.err, "mrcov: " + (dir_ / "suite.json").string() +
+                       ": studies[1]: expected studies of different names (each writes the "
+                       "folder of its name), found \"" +
+                       (dir_ / "b.json").string() + "\", named \"same\" as \"" +
+                       (dir_ / "a.json").string() + "\" is\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(BadInput, CommandLineFieldSetTwice) {
+  WriteText(dir_ / "study.json", R"({"name": "x"})");
+  const Process p = RunMrcov(
+      {"validate", (dir_ / "study.json").string(), "iterations=10", "iterations=20"}, dir_);
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_EQ(p.err,
+            "mrcov: command line: iterations: expected a field that no other PATH=VALUE sets, "
+            "found a second assignment to it\n");
+}
+
 }  // namespace
 }  // namespace mrcov::test

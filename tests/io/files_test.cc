@@ -71,6 +71,44 @@ TEST(ReadFile, ReadsBytesAndNamesAMissingFile) {
   EXPECT_THROW(ReadFile((dir / "none.txt").string()), InputError);
 }
 
+// A file is read in pieces up to the limit, whatever its size claims: /dev/zero once read
+// until memory ran out.
+TEST(ReadFile, StopsAtTheLimitAndNamesTheFileAndTheLimit) {
+  const test::fs::path dir = test::TestDirectory();
+  const std::string file = (dir / "in.txt").string();
+  test::WriteText(file, std::string(3000, 'x'));
+  EXPECT_EQ(ReadFile(file, 3000).size(), 3000u);
+  try {
+    ReadFile(file, 2999);
+    FAIL() << "accepted a file over the limit";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), file +
+                                         ": (top level): expected a file of at most 2999 bytes "
+                                         "(the most mrcov reads), found more");
+  }
+  try {
+    ReadFile("/dev/zero", size_t{3} << 20);
+    FAIL() << "read /dev/zero to its end";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/dev/zero: (top level): expected a file of at most 3 MiB (the most mrcov reads), "
+              "found more");
+  }
+  EXPECT_EQ(BytesText(kMaxInputBytes), "64 MiB");
+  EXPECT_EQ(BytesText(kMaxLargeInputBytes), "1 GiB");
+}
+
+TEST(ReadFile, NamesADirectoryAsOne) {
+  const test::fs::path dir = test::TestDirectory();
+  try {
+    ReadFile(dir.string());
+    FAIL() << "read a directory";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              dir.string() + ": (top level): expected a file, found a directory");
+  }
+}
+
 // Shortest text that reads back as the same double.
 TEST(FormatDouble, RoundTripsShortest) {
   EXPECT_EQ(FormatDouble(0.1), "0.1");

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -156,7 +157,63 @@ TEST(ScenarioJson, NumbersAndIntegers) {
   EXPECT_EQ(ErrorOf(R"({"iterations": 100.5})"),
             "f.json: iterations: expected an integer, found 100.5");
   EXPECT_EQ(ErrorOf(R"({"iterations": 1e10})"),
-            "f.json: iterations: expected an integer, found 10000000000.0");
+            "f.json: iterations: expected an integer from -2147483648 to 2147483647, found "
+            "10000000000.0");
+}
+
+// Once "found -2147483648": the value was cast to int through a double, undefined beyond its
+// range. Every integer field reports what was written.
+TEST(ScenarioJson, IntegersBeyondIntAreReportedAsWritten) {
+  const std::string range = "expected an integer from -2147483648 to 2147483647, found ";
+  EXPECT_EQ(ErrorOf(R"({"iterations": 18446744073709551615})"),
+            "f.json: iterations: " + range + "18446744073709551615");
+  EXPECT_EQ(ErrorOf(R"({"iterations": -9223372036854775808})"),
+            "f.json: iterations: " + range + "-9223372036854775808");
+  EXPECT_EQ(ErrorOf(R"({"samples": {"grid_cells": [10, 4294967297]}})"),
+            "f.json: samples.grid_cells[1]: " + range + "4294967297");
+  EXPECT_EQ(ErrorOf(R"({"samples": {"uniform_count": 1e300}})"),
+            "f.json: samples.uniform_count: " + range + "1e+300");
+  EXPECT_EQ(ErrorOf(R"({"sensing": {"window": -3000000000}})"),
+            "f.json: sensing.window: " + range + "-3000000000");
+  EXPECT_EQ(ErrorOf(R"({"avoidance": {"speeds": 2147483648}})"),
+            "f.json: avoidance.speeds: " + range + "2147483648");
+}
+
+TEST(ScenarioJson, RepeatedKeysAreRefused) {
+  EXPECT_EQ(ErrorOf(R"({"iterations": 10, "iterations": 20})"),
+            "f.json: iterations: expected each key at most once in an object, found the key "
+            "\"iterations\" a second time");
+  EXPECT_EQ(ErrorOf(R"({"avoidance": {"speeds": 4, "headings": 8, "speeds": 6}})"),
+            "f.json: avoidance.speeds: expected each key at most once in an object, found the "
+            "key \"speeds\" a second time");
+}
+
+// A circle of 1e5 vertices turns by 6e-5 radians at each: convex, though each corner is
+// nearly flat. It was called "non-convex or degenerate" by a tolerance on the corner's area
+// relative to the whole polygon's.
+TEST(ScenarioJson, ConvexBoundsOfManyVerticesAreAccepted) {
+  for (const int n : {1000, 100000}) {
+    json j = json::object();
+    j["bound"] = json::array();
+    for (int k = 0; k < n; ++k) {
+      const double angle = 2 * M_PI * k / n;
+      j["bound"].push_back({5 + 5 * std::cos(angle), 5 + 5 * std::sin(angle)});
+    }
+    j["samples"] = {{"grid_cells", {10, 10}}};
+    j["obstacles"] = json::array();
+    j["robots"] = {{"starts", {{4, 5}, {6, 5}}}};
+    const engine::Scenario s = ScenarioFromJson(j, "f.json");
+    EXPECT_EQ(s.bound.size(), static_cast<size_t>(n));
+  }
+  // Flat corners are still refused, among many vertices too.
+  json j = json::object();
+  j["bound"] = json::array();
+  for (int k = 0; k <= 1000; ++k) j["bound"].push_back({10.0 * k / 1000, 0.0});
+  j["bound"].push_back({10, 10});
+  j["bound"].push_back({0, 10});
+  EXPECT_EQ(ErrorOf(j.dump()),
+            "f.json: bound: expected the vertices of a convex polygon with non-zero area, in "
+            "order, found a non-convex or degenerate polygon");
 }
 
 TEST(ScenarioJson, UnknownKeys) {

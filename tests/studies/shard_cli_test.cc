@@ -183,6 +183,20 @@ TEST(ShardCliTest, MergeRefusesMissingForeignOrAlteredShardsAndWritesNothing) {
   EXPECT_NE(p.err.find("shard-2-of-2/runs.csv:3: (row): expected"), std::string::npos) << p.err;
   ExpectOnlyShards(out / "det");
 
+  // Windows line endings: the header differs from mrcov's by a carriage return, shown as one
+  // (it once read as two identical strings).
+  const size_t header_end = original.find('\n');
+  test::WriteText(runs, original.substr(0, header_end) + "\r" + original.substr(header_end));
+  p = merge(out);
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("shard-2-of-2/runs.csv:1: (header): expected column "), std::string::npos)
+      << p.err;
+  EXPECT_NE(p.err.find(" \"obstacle_exit_iteration\", found \"obstacle_exit_iteration\\r\" "
+                       "(Windows line endings: \\r\\n)\n"),
+            std::string::npos)
+      << p.err;
+  ExpectOnlyShards(out / "det");
+
   // A shard that did not finish has no manifest.
   test::WriteText(runs, original);
   test::fs::remove(out / "det" / "shard-2-of-2" / "shard.json");

@@ -349,11 +349,27 @@ TEST(LoadStudyTest, BaseScenarioByPathRelativeToTheStudyFile) {
 TEST(LoadStudyTest, BaseScenarioFileErrorsNameThatFile) {
   const fs::path dir = TestDir();
   WriteText(dir / "study.json", R"({"name": "missing_base", "scenario": "nowhere.json"})");
+  // A missing file is the study's error, at its key `scenario`, naming the file looked for.
   try {
     LoadStudy((dir / "study.json").string());
     ADD_FAILURE() << "accepted a missing base scenario";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("nowhere.json"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "study.json").string() +
+                  ": scenario: expected the name of a scenario file (beside the study), found "
+                  "the string \"nowhere.json\", but " +
+                  (dir / "nowhere.json").string() + " does not exist");
+  }
+  fs::create_directories(dir / "folder.json");
+  WriteText(dir / "study3.json", R"({"name": "folder_base", "scenario": "folder.json"})");
+  try {
+    LoadStudy((dir / "study3.json").string());
+    ADD_FAILURE() << "accepted a directory as the base scenario";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir / "study3.json").string()) << e.what();
+    EXPECT_EQ(e.path(), "scenario") << e.what();
+    EXPECT_NE(std::string(e.what()).find("folder.json is a directory"), std::string::npos)
+        << e.what();
   }
   WriteText(dir / "bad_base.json", R"({"iterations": -4})");
   WriteText(dir / "study2.json", R"({"name": "bad_base", "scenario": "bad_base.json"})");
@@ -566,6 +582,109 @@ TEST(ShippedStudiesTest, BadSuitesAreRefused) {
       EXPECT_NE(std::string(e.what()).find("suite.json"), std::string::npos) << e.what();
     }
   }
+}
+
+// Nested 150 000 deep, a value in `overrides` or `grid` once overflowed the stack when the
+// study copied it (SIGSEGV); refused as the file is parsed, at its path.
+TEST(LoadStudyTest, DeeplyNestedValuesAreRefusedNotCopied) {
+  const std::string deep = std::string(150000, '[') + std::string(150000, ']');
+  const InputError overrides = Refused(
+      R"({"name": "x", "overrides": {"iterations": )" + deep + "}}", "overrides.iterations[0][0]");
+  EXPECT_EQ(overrides.expected(), "JSON nested at most 64 objects and arrays deep");
+  const InputError grid = Refused(R"({"name": "x", "grid": {"iterations": [1, )" + deep + "]}}",
+                                  "grid.iterations[1][0]");
+  EXPECT_EQ(grid.found(), "an array nested deeper");
+  // And a command-line value.
+  StudyChanges changes;
+  changes.assignments = {"iterations=" + deep};
+  try {
+    LoadText(R"({"name": "x"})", changes);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "command line");
+    EXPECT_EQ(e.path().rfind("iterations (in its value, at [0][0]", 0), 0u) << e.what();
+  }
+}
+
+TEST(LoadStudyTest, RepeatedKeysAreRefused) {
+  Refused(R"({"name": "x", "name": "y"})", "name");
+  Refused(R"({"name": "x", "overrides": {"iterations": 10, "iterations": 20}})",
+          "overrides.iterations");
+  Refused(R"({"name": "x", "grid": [{"iterations": [1, 2]}, {"iterations": [3]}], )"
+          R"("grid": {"dt": [1]}})",
+          "grid");
+  Refused(R"({"name": "x", "seeds": {"count": 3, "count": 4}})", "seeds.count");
+  Refused(R"({"name": "x", "scenario": {"robots": {"radius": 1, "radius": 2}}})",
+          "scenario.robots.radius");
+}
+
+// `iterations=10 iterations=20` once ran with 20, silently.
+TEST(LoadStudyTest, AFieldSetTwiceOnTheCommandLineIsRefused) {
+  const struct {
+    std::vector<std::string> assignments;
+    const char* path;
+    const char* found;
+  } cases[] = {
+      {{"iterations=10", "iterations=20"}, "iterations", "a second assignment to it"},
+      {{"iterations=10", "dt=2", "iterations=10"}, "iterations", "a second assignment to it"},
+      {{"robots.starts=[[1,1]]", "robots.starts[0]=[2,2]"},
+       "robots.starts[0]",
+       "a field that overlaps \"robots.starts\", set before"},
+      {{"avoidance.speeds=4", "avoidance={\"speeds\":5}"},
+       "avoidance",
+       "a field that overlaps \"avoidance.speeds\", set before"},
+      {{"avoidance={\"speeds\":4,\"speeds\":5}"},
+       "avoidance (in its value, at speeds)",
+       "the key \"speeds\" a second time"},
+  };
+  for (const auto& c : cases) {
+    StudyChanges changes;
+    changes.assignments = c.assignments;
+    try {
+      LoadText(R"({"name": "twice"})", changes);
+      ADD_FAILURE() << "accepted " << c.assignments.back();
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "command line") << e.what();
+      EXPECT_EQ(e.path(), c.path) << e.what();
+      EXPECT_EQ(e.found(), c.found) << e.what();
+    }
+  }
+  // Different fields, and a value then an axis of another field, are fine.
+  StudyChanges fine;
+  fine.assignments = {"iterations=10", "dt=2", "avoidance.speeds=4,6"};
+  EXPECT_EQ(LoadText(R"({"name": "twice"})", fine).points.size(), 2u);
+}
+
+// Each study writes the folder of its name: a second study of one name replaced the first.
+TEST(LoadSuiteTest, TwoStudiesOfOneNameAreRefused) {
+  const fs::path dir = TestDir();
+  WriteText(dir / "a.json", R"({"name": "same", "grid": {"iterations": [10]}})");
+  WriteText(dir / "b.json", R"({"name": "same", "grid": {"iterations": [20]}})");
+  WriteText(dir / "c.json", R"({"name": "other"})");
+  WriteText(dir / "suite.json", R"({"name": "s", "studies": ["a.json", "c.json", "b.json"]})");
+  const std::string suite = (dir / "suite.json").string();
+  try {
+    LoadSuite(suite);
+    ADD_FAILURE() << "accepted two studies named \"same\"";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              suite +
+                  ": studies[2]: expected studies of different names (each writes the folder of "
+                  "its name), found \"" +
+                  (dir / "b.json").string() + "\", named \"same\" as \"" +
+                  (dir / "a.json").string() + "\" is");
+  }
+  WriteText(dir / "suite.json", R"({"name": "s", "studies": ["a.json", "a.json"]})");
+  try {
+    LoadSuite(suite);
+    ADD_FAILURE() << "accepted a study listed twice";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "studies[1]") << e.what();
+    EXPECT_EQ(e.found(), "\"" + (dir / "a.json").string() + "\" a second time") << e.what();
+  }
+  WriteText(dir / "suite.json", R"({"name": "s", "studies": ["a.json", "c.json"]})");
+  EXPECT_EQ(LoadSuite(suite).size(), 2u);
+  EXPECT_EQ(LoadSuite((dir / "c.json").string()).size(), 1u);
 }
 
 }  // namespace
