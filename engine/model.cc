@@ -1,6 +1,7 @@
 #include "engine/model.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -55,6 +56,7 @@ void CompileSamples(const Scenario& s, const Model* shared, Model& m) {
   samples->weight.resize(m.n_samples);
   kernels::EvaluateDensity(m.density, samples->x, samples->y, samples->weight);
   samples->weight *= m.bound_area / static_cast<double>(m.n_samples);
+  CheckDensityMass(samples->weight.sum(), m.n_samples, s);
   m.grid_samples = std::move(samples);
 }
 
@@ -123,6 +125,17 @@ void CompileCandidates(const AvoidanceDef& a, double speed_max, Model& m) {
 }
 
 }  // namespace
+
+void CheckDensityMass(double total_weight, Eigen::Index n_samples, const Scenario& scenario) {
+  const double share = total_weight / DensityWeight(scenario);
+  if (share >= kMinMassFraction && std::isfinite(total_weight)) return;
+  char text[64];
+  std::snprintf(text, sizeof text, "%g (%g of its weights)", total_weight, share);
+  throw RunError("density",
+                 "density: expected a density with mass in the bound (at least 1e-200 "
+                 "of its weights), found a sum of " +
+                     std::string(text) + " over its " + std::to_string(n_samples) + " samples");
+}
 
 bool SameSamples(const Scenario& a, const Scenario& b) {
   return a.bound == b.bound && a.density == b.density && a.samples == b.samples;

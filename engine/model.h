@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "engine/nominal_path.h"
 #include "engine/scenario.h"
@@ -101,6 +103,24 @@ struct Model {
   // Set by CompileStudy where NominalPathApplies. Speed only: results are the same either way.
   std::shared_ptr<NominalPathCache> nominal_path;
 };
+
+// A scenario that passed Validate() but cannot be run: its density has no mass in the bound on
+// the samples actually drawn, or a run's state became non-finite. `field` names the scenario
+// field at fault when one is ("density"), else is empty. The CLI reports it as bad input.
+class RunError : public std::runtime_error {
+ public:
+  RunError(std::string field, const std::string& message)
+      : std::runtime_error(message), field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+// Throws RunError unless the samples' weights, summed, are finite and at least
+// kMinMassFraction of the components' weights (eq. 3.9 integrates to their sum over the plane):
+// below that the density has no mass in the bound, only what rounding leaves.
+void CheckDensityMass(double total_weight, Eigen::Index n_samples, const Scenario& scenario);
 
 // Whether two scenarios give the same grid samples and weights: the same bound, density and
 // samples fields.

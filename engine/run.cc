@@ -1,6 +1,8 @@
 #include "engine/run.h"
 
 #include <chrono>
+#include <cmath>
+#include <string>
 
 #include "engine/state.h"
 
@@ -80,6 +82,17 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
   return s;
 }
 
+// Once per iteration: the position error is the mean distance of every robot to its goal, so
+// it is finite exactly when every position and goal is.
+void CheckFinite(const State& state, uint64_t seed, const char* what, double value) {
+  if (std::isfinite(value)) return;
+  throw RunError("", "seed " + std::to_string(seed) + ": the run's " + what +
+                         " is not finite at iteration " + std::to_string(state.k) + " (" +
+                         (std::isnan(value) ? "nan" : "inf") +
+                         "): positions or goals overflowed (dt, the density's weights or the "
+                         "bound's scale too extreme for double precision)");
+}
+
 }  // namespace
 
 RunSummary Run(const Model& model, uint64_t seed, Trace* trace, StageProfile* profile) {
@@ -89,14 +102,17 @@ RunSummary Run(const Model& model, uint64_t seed, Trace* trace, StageProfile* pr
   Scratch scratch = MakeScratch(model);
   Sense(model, state);
   PartitionAndGoals(model, state, scratch);
+  CheckFinite(state, seed, "position error", state.position_error);
   if (trace) {
     Reserve(model, *trace);
     Record(model, state, *trace);
   }
   for (int k = 0; k < model.iterations; ++k) {
     Step(model, state, scratch, profile);
+    CheckFinite(state, seed, "position error", state.position_error);
     if (trace) Record(model, state, *trace);
   }
+  CheckFinite(state, seed, "objective", state.objective);
   RunSummary summary = Summarise(model, state, seed);
   summary.compute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

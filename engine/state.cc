@@ -75,6 +75,9 @@ State MakeState(const Model& model, uint64_t seed) {
     const SampleView samples = Samples(model, state);
     kernels::EvaluateDensity(model.density, samples.x, samples.y, state.sample_weight);
     state.sample_weight *= model.bound_area / static_cast<double>(model.n_samples);
+    if (model.sample_kind == SampleKind::kUniform) {
+      CheckDensityMass(state.sample_weight.sum(), model.n_samples, model.scenario);
+    }
   }
   if (model.partition_route == kernels::Route::kIndexed) {
     if (model.sample_kind == SampleKind::kUniform) {

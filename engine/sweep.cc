@@ -3,6 +3,7 @@
 #include <chrono>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "engine/batch.h"
 #include "engine/rng.h"
@@ -24,6 +25,17 @@ const Model* ModelOfSameSamples(const std::vector<Model>& models, const std::vec
   return nullptr;
 }
 
+// "study.json: grid point 2 (dt=0.5), algorithm modified": where a run error came from.
+std::string PlaceOf(const Study& study, size_t point, Algorithm algorithm) {
+  std::string place = study.file + ": grid point " + std::to_string(point);
+  std::string label;
+  for (size_t a = 0; a < study.axes.size() && a < study.points[point].axis_values.size(); ++a) {
+    label += (label.empty() ? "" : ", ") + study.axes[a] + "=" + study.points[point].axis_values[a];
+  }
+  if (!label.empty()) place += " (" + label + ")";
+  return place + ", algorithm " + AlgorithmName(algorithm);
+}
+
 }  // namespace
 
 std::vector<Model> CompileStudy(const Study& study) {
@@ -32,11 +44,16 @@ std::vector<Model> CompileStudy(const Study& study) {
   // Points share their samples where they can: a study of thousands of points would otherwise
   // hold thousands of copies of the same samples (about 0.5 MB each).
   std::vector<size_t> firsts;  // the models that compiled their own samples
-  for (const StudyPoint& point : study.points) {
+  for (size_t p = 0; p < study.points.size(); ++p) {
+    const StudyPoint& point = study.points[p];
     for (Algorithm algorithm : study.algorithms) {
       const Model* like = ModelOfSameSamples(models, firsts, point.scenario);
       if (!like) firsts.push_back(models.size());
-      models.push_back(Compile(point.scenario, algorithm, like));
+      try {
+        models.push_back(Compile(point.scenario, algorithm, like));
+      } catch (const RunError& e) {
+        throw RunError(e.field(), PlaceOf(study, p, algorithm) + ": " + e.what());
+      }
       // One seed: the path would cost a run of its own for the one run that takes it.
       if (study.seed_count > 1 && NominalPathApplies(models.back())) {
         models.back().nominal_path = std::make_shared<NominalPathCache>();
@@ -118,8 +135,15 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
       const size_t m = result.index.point * study.algorithms.size() + result.index.algorithm;
       const RunMemo::Runs* made = earlier[m];
       const auto found = made ? made->find(result.run_seed) : RunMemo::Runs::const_iterator{};
-      result.summary =
-          made && found != made->end() ? found->second : Run(models[m], result.run_seed);
+      try {
+        result.summary =
+            made && found != made->end() ? found->second : Run(models[m], result.run_seed);
+      } catch (const RunError& e) {
+        throw RunError(
+            e.field(),
+            PlaceOf(study, result.index.point, study.algorithms[result.index.algorithm]) +
+                ", seed index " + std::to_string(result.index.seed_index) + ": " + e.what());
+      }
       if (jobs_left[m].fetch_sub(1) == 1 && models[m].nominal_path) {
         models[m].nominal_path->Release();
       }

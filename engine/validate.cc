@@ -1,11 +1,13 @@
 #include "engine/validate.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <sstream>
+#include <vector>
 
 #include "kernels/polygon.h"
-#include "kernels/samples.h"
 
 namespace mrcov::engine {
 namespace {
@@ -68,7 +70,43 @@ class Checker {
   }
 };
 
+// The grid's cell centres inside the bound, one by one in GridSamples's order, without storing
+// them: `visit(x, y)` returns false to stop.
+template <typename Visit>
+void ForEachGridCentre(const kernels::ConvexPolygon& bound, int cells_x, int cells_y, Visit visit) {
+  const double x0 = bound.x.minCoeff();
+  const double y0 = bound.y.minCoeff();
+  const double cell_w = (bound.x.maxCoeff() - x0) / cells_x;
+  const double cell_h = (bound.y.maxCoeff() - y0) / cells_y;
+  for (int row = 0; row < cells_y; ++row) {
+    const double qy = y0 + (row + 0.5) * cell_h;
+    for (int col = 0; col < cells_x; ++col) {
+      const double qx = x0 + (col + 0.5) * cell_w;
+      if (kernels::Contains(bound, qx, qy) && !visit(qx, qy)) return;
+    }
+  }
+}
+
+// eq. 3.9 at one point (kernels::EvaluateDensity, one sample at a time).
+double DensityAt(const std::vector<DensityComponent>& density, double x, double y) {
+  double sum = 0.0;
+  for (const DensityComponent& d : density) {
+    const double dx = (x - d.mean[0]) / d.sigma[0];
+    const double dy = (y - d.mean[1]) / d.sigma[1];
+    const double q = 1.0 - d.rho * d.rho;
+    sum += d.weight / (2.0 * std::numbers::pi * d.sigma[0] * d.sigma[1] * std::sqrt(q)) *
+           std::exp(-(dx * dx - 2.0 * d.rho * dx * dy + dy * dy) / (2.0 * q));
+  }
+  return sum;
+}
+
 }  // namespace
+
+double DensityWeight(const Scenario& scenario) {
+  double sum = 0.0;
+  for (const DensityComponent& d : scenario.density) sum += d.weight;
+  return sum;
+}
 
 std::optional<Problem> Validate(const Scenario& s) {
   Checker c;
@@ -89,7 +127,9 @@ std::optional<Problem> Validate(const Scenario& s) {
   }
   const kernels::ConvexPolygon bound = kernels::MakeConvexPolygon(bx, by);
 
-  c.Positive("dt", s.dt);
+  // Below 1e-9 the preferred velocity gain (C - x) / dt overflows for ordinary bounds; above
+  // 1e9 the obstacles' nominal positions v t do.
+  c.Between("dt", s.dt, kMinDt, kMaxDt, "a number in [1e-9, 1e9]");
   c.AtLeast("iterations", s.iterations, 1);
 
   if (s.density.empty()) return Problem{"density", "at least one component", "none"};
@@ -106,14 +146,65 @@ std::optional<Problem> Validate(const Scenario& s) {
     }
     c.FinitePoint(p + ".mean_velocity", d.mean_velocity);
   }
+  if (c.problem) return c.problem;
+  // The density's mass, its moments and H are sums of phi(q) A / S times 1, q and |q - x|^2:
+  // finite when every component's peak times A (1 + extent + diameter^2) is.
+  {
+    const double extent = std::max({bound.x.abs().maxCoeff(), bound.y.abs().maxCoeff(), 1.0});
+    const double diameter2 =
+        (bound.x.maxCoeff() - bound.x.minCoeff()) * (bound.x.maxCoeff() - bound.x.minCoeff()) +
+        (bound.y.maxCoeff() - bound.y.minCoeff()) * (bound.y.maxCoeff() - bound.y.minCoeff());
+    const double area = std::abs(kernels::SignedArea(bound.x, bound.y));
+    double total = 0.0;
+    for (size_t i = 0; i < s.density.size(); ++i) {
+      const DensityComponent& d = s.density[i];
+      const double peak = d.weight / (2.0 * std::numbers::pi * d.sigma[0] * d.sigma[1] *
+                                      std::sqrt(1.0 - d.rho * d.rho));
+      total += peak * area * (1.0 + extent + diameter2);
+      if (!std::isfinite(total)) {
+        const std::string p = Index("density", i);
+        const bool weight = d.sigma[0] * d.sigma[1] >= 1.0;
+        return Problem{
+            weight ? p + ".weight" : p + ".sigma",
+            "a component whose peak density weight / (2 pi sigma_x sigma_y sqrt(1 - rho^2)) "
+            "times the bound's area and squared diameter stays finite",
+            weight ? Format(d.weight) : Format(d.sigma)};
+      }
+    }
+  }
 
   c.AtLeast("samples.grid_cells[0]", s.samples.grid_cells[0], 1);
   c.AtLeast("samples.grid_cells[1]", s.samples.grid_cells[1], 1);
   c.AtLeast("samples.uniform_count", s.samples.uniform_count, 1);
-  if (!c.problem && s.samples.kind == SampleKind::kGrid &&
-      kernels::GridSamples(bound, s.samples.grid_cells[0], s.samples.grid_cells[1]).x.size() == 0) {
-    return Problem{"samples.grid_cells", "a grid with at least one cell centre inside the bound",
-                   "none inside"};
+  if (c.problem) return c.problem;
+  if (s.samples.kind == SampleKind::kGrid) {
+    // From the fields alone: the centres are visited, never stored.
+    const int cells_x = s.samples.grid_cells[0];
+    const int cells_y = s.samples.grid_cells[1];
+    bool any = false;
+    ForEachGridCentre(bound, cells_x, cells_y, [&](double, double) { return !(any = true); });
+    if (!any) {
+      return Problem{"samples.grid_cells", "a grid with at least one cell centre inside the bound",
+                     "none inside"};
+    }
+    // The density's mass over the samples, where that is cheap (larger grids: checked when
+    // the model is compiled).
+    if (static_cast<double>(cells_x) * cells_y <= kMassCheckCells) {
+      double sum = 0.0;
+      double count = 0.0;
+      ForEachGridCentre(bound, cells_x, cells_y, [&](double x, double y) {
+        sum += DensityAt(s.density, x, y);
+        count += 1.0;
+        return true;
+      });
+      const double mass = sum * std::abs(kernels::SignedArea(bound.x, bound.y)) / count;
+      if (!(mass >= kMinMassFraction * DensityWeight(s)) || !std::isfinite(mass)) {
+        return Problem{"density",
+                       "a density with mass in the bound (its sum over the grid samples at "
+                       "least 1e-200 of its weights)",
+                       "a sum of " + Format(mass)};
+      }
+    }
   }
   if (!c.problem && s.samples.partition == PartitionRoute::kGridRows) {
     if (s.samples.kind != SampleKind::kGrid) {

@@ -5,12 +5,14 @@
 
 #include "engine/cli/arguments.h"
 #include "engine/cli/commands.h"
+#include "engine/cli/study_arguments.h"
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
 #include "engine/io/run_json.h"
 #include "engine/io/scenario_json.h"
 #include "engine/io/trace_csv.h"
 #include "engine/model.h"
+#include "engine/resources.h"
 #include "engine/run.h"
 
 namespace mrcov::cli {
@@ -46,7 +48,8 @@ void PrintSummary(const std::string& source, const engine::Model& model,
 }  // namespace
 
 int RunCommand(const std::vector<std::string>& args) {
-  const Arguments a(args, {"--seed", "--algorithm", "--trace", "--json", "--plot"}, {});
+  const Arguments a(args,
+                    {"--seed", "--algorithm", "--trace", "--json", "--plot", "--memory-limit"}, {});
   if (a.positional().size() > 1) {
     throw io::InputError("command line: expected at most one scenario file, found " +
                          std::to_string(a.positional().size()));
@@ -68,10 +71,21 @@ int RunCommand(const std::vector<std::string>& args) {
   const std::optional<std::string> plot_dir = a.Value("--plot");
   if (plot_dir) CheckFigureDirectory(*plot_dir, "--plot");
 
-  const engine::Model model = engine::Compile(scenario, algorithm);
+  engine::ResourceLimits limits;
+  if (const auto limit = a.Value("--memory-limit")) limits.memory_bytes = ParseMemoryLimit(*limit);
+  if (const auto problem = engine::CheckResources(scenario, trace_path || plot_dir, 1, limits)) {
+    throw io::InputError(source, problem->path, problem->expected, problem->found);
+  }
+  std::optional<engine::Model> compiled;
   engine::Trace trace;
-  const engine::RunSummary summary =
-      engine::Run(model, seed, trace_path || plot_dir ? &trace : nullptr);
+  engine::RunSummary summary;
+  try {
+    compiled.emplace(engine::Compile(scenario, algorithm));
+    summary = engine::Run(*compiled, seed, trace_path || plot_dir ? &trace : nullptr);
+  } catch (const engine::RunError& e) {
+    throw io::InputError(source + ": " + e.what());
+  }
+  const engine::Model& model = *compiled;
 
   // The trace, the summary and the figures are written together: all or none.
   std::vector<std::pair<std::string, std::string>> outputs;

@@ -8,6 +8,7 @@
 
 #include "engine/cli/commands.h"
 #include "engine/io/input_error.h"
+#include "engine/model.h"
 
 namespace {
 
@@ -16,11 +17,11 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  run [scenario.json] [--seed N] [--algorithm existing|modified]\n"
-    "      [--trace trace.csv] [--json summary.json] [--plot DIR]\n"
+    "      [--trace trace.csv] [--json summary.json] [--plot DIR] [--memory-limit BYTES]\n"
     "      one run of a scenario (the reference scenario without a file)\n"
     "  scenario --print-default\n"
     "      write the reference scenario as JSON, a complete file to start from\n"
-    "  sweep STUDY.json [--seeds N] [--threads T] [--out DIR] [--shard I/K]\n"
+    "  sweep STUDY.json [--seeds N] [--threads T] [--out DIR] [--shard I/K] [--memory-limit B]\n"
     "      [PATH=VALUE | PATH=V1,V2 ...]\n"
     "      run a study (or a suite of studies) in parallel; results in DIR/<study>/\n"
     "      (DIR: results). PATH=VALUE overrides a base-scenario field, PATH=V1,V2 adds an axis.\n"
@@ -28,11 +29,13 @@ constexpr const char* kUsage =
     "  merge STUDY.json [--seeds N] [--out DIR] [PATH=VALUE ...]\n"
     "      merge the K finished shards of a sweep (same study arguments and --out, same\n"
     "      build) into what the unsharded sweep writes, byte for byte\n"
-    "  validate STUDY.json [--seeds N] [PATH=VALUE ...]\n"
+    "  validate STUDY.json [--seeds N] [--threads T] [--memory-limit B] [PATH=VALUE ...]\n"
     "      check a study file and print its job count without running anything\n"
     "  check STUDY.json --reference SUMMARY.json [--seeds N] [--alpha A] [PATH=VALUE ...]\n"
     "      rerun a study on fresh seeds and test every mean against reference statistics;\n"
     "      exit 1 when a metric moved\n"
+    "  --memory-limit BYTES|unlimited (run, sweep, validate, check): refuse scenarios whose\n"
+    "      estimated memory exceeds it (default 4G; suffixes K, M, G, T)\n"
     "  report [--reference DIR] [--out FILE]\n"
     "      write results/REPORT.md: the report's tables and findings against the reference\n"
     "      statistics in DIR (results/reference)\n"
@@ -68,6 +71,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mrcov: unknown command \"%s\"\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const mrcov::io::InputError& e) {
+    std::fprintf(stderr, "mrcov: %s\n", e.what());
+    return 2;
+  } catch (const mrcov::engine::RunError& e) {
+    // A scenario that validated but cannot be run: bad input too.
     std::fprintf(stderr, "mrcov: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 #include "engine/cli/study_arguments.h"
 
+#include "engine/batch.h"
 #include "engine/cli/arguments.h"
 #include "engine/io/input_error.h"
 
@@ -8,6 +9,8 @@ namespace mrcov::cli {
 StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const char* command,
                                    const std::set<std::string>& extra_options) {
   std::set<std::string> valued = {"--seeds", "--threads", "--out"};
+  const bool runs = std::string(command) != "merge";
+  if (runs) valued.insert("--memory-limit");
   valued.insert(extra_options.begin(), extra_options.end());
   const Arguments a(args, valued, {});
   StudyArguments parsed;
@@ -40,16 +43,62 @@ StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const c
     parsed.threads = static_cast<int>(*threads);
   }
   if (const auto out = a.Value("--out")) parsed.out = *out;
+  parsed.runs = runs;
+  if (const auto limit = runs ? a.Value("--memory-limit") : std::nullopt) {
+    parsed.limits.memory_bytes = ParseMemoryLimit(*limit);
+  }
   for (const std::string& option : extra_options) {
     if (const auto value = a.Value(option)) parsed.extra[option] = *value;
   }
   return parsed;
 }
 
+uint64_t ParseMemoryLimit(const std::string& text) {
+  if (text == "unlimited") return engine::kUnlimitedMemory;
+  const io::InputError bad(
+      "command line: --memory-limit: expected a byte count >= 1 (suffix K, M, G or T allowed) "
+      "or \"unlimited\", found \"" +
+      text + "\"");
+  size_t digits = 0;
+  while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
+  const std::string suffix = text.substr(digits);
+  int shift = 0;
+  if (suffix == "K") {
+    shift = 10;
+  } else if (suffix == "M") {
+    shift = 20;
+  } else if (suffix == "G") {
+    shift = 30;
+  } else if (suffix == "T") {
+    shift = 40;
+  } else if (!suffix.empty()) {
+    throw bad;
+  }
+  if (digits == 0 || digits > 15) throw bad;
+  const uint64_t value = std::stoull(text.substr(0, digits));
+  if (value == 0) throw bad;
+  return value << shift;
+}
+
 std::vector<engine::Study> LoadStudies(const StudyArguments& a) {
   std::vector<engine::Study> studies;
   for (const std::string& file : io::StudyFilesOf(a.file)) {
     studies.push_back(io::LoadStudy(file, a.changes));
+    if (!a.runs) continue;
+    const engine::Study& study = studies.back();
+    const int threads = engine::EffectiveThreadCount(a.threads);
+    if (const auto found = engine::CheckStudyResources(study, threads, a.limits)) {
+      std::string label;
+      for (size_t x = 0; x < study.axes.size(); ++x) {
+        label += (label.empty() ? "" : ", ") + study.axes[x] + "=" +
+                 study.points[found->point].axis_values[x];
+      }
+      throw io::InputError(file,
+                           "grid point " + std::to_string(found->point) +
+                               (label.empty() ? "" : " (" + label + ")") + ", scenario field " +
+                               found->problem.path,
+                           found->problem.expected, found->problem.found);
+    }
   }
   return studies;
 }

@@ -2,12 +2,14 @@
 // The arguments shared by the commands that take a study: STUDY.json, PATH=VALUE changes,
 // --seeds, --threads, --out, and each command's own valued options.
 
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "engine/io/study_json.h"
+#include "engine/resources.h"
 #include "engine/study.h"
 
 namespace mrcov::cli {
@@ -18,12 +20,20 @@ struct StudyArguments {
   int threads = 0;  // 0: all cores
   std::string out = "results";
   std::map<std::string, std::string> extra;  // the command's own options, by name
+  // --memory-limit, checked by LoadStudies for the commands that run the studies (not merge).
+  engine::ResourceLimits limits;
+  bool runs = true;
 };
+
+// --memory-limit's value: a byte count, optionally with a suffix K, M, G or T (powers of 1024),
+// or "unlimited". Throws InputError otherwise.
+uint64_t ParseMemoryLimit(const std::string& text);
 
 StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const char* command,
                                    const std::set<std::string>& extra_options = {});
 
-// The studies of the file (several for a suite), each read and checked.
+// The studies of the file (several for a suite), each read and checked; for the commands that
+// run them, also against the resource limits on the threads the sweep would use.
 std::vector<engine::Study> LoadStudies(const StudyArguments& a);
 
 }  // namespace mrcov::cli

@@ -2,3 +2,9 @@
 mrcov_test(engine_test avoidance_test.cc determinism_test.cc model_test.cc
            neighbour_index_test.cc nominal_path_test.cc partition_route_test.cc reference_scenario_test.cc
            rng_test.cc run_test.cc step_test.cc validate_test.cc)
+
+# The memory estimate against measured allocations: replaces the global allocation functions, a
+# program of its own (not under the sanitizers, which need those functions themselves).
+if(NOT MRCOV_SANITIZE)
+  mrcov_test(resources_test resources_test.cc ../support/allocation_counter.cc)
+endif()

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "engine/validate.h"
 #include "kernels/polygon.h"
 
 namespace mrcov::engine {
@@ -258,6 +260,49 @@ TEST(Run, DriftingDensityMovesTheGoals) {
     last += t.goal_x[5 * 200 + i] / 5;
   }
   EXPECT_GT(last - first, 0.5);
+}
+
+// A state that becomes non-finite ends the run with a RunError rather than a summary: NaN
+// positions once counted as "coverage complete from iteration 1". The model's dt is set past
+// what Validate allows, as arithmetic that overflows would.
+TEST(Run, NonFiniteStateIsAnError) {
+  Model model = Compile(Scenario{}, Algorithm::kModified);
+  model.dt = 1e-310;
+  try {
+    engine::Run(model, 1);
+    FAIL() << "a run of NaN positions returned a summary";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("seed 1: the run's position error is not finite at "
+                                         "iteration 1 (nan)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Uniform samples are drawn per run: a density with no mass on them is refused when drawn.
+TEST(Run, UniformSamplesWithoutMassAreAnError) {
+  Scenario s;
+  s.samples.kind = SampleKind::kUniform;
+  s.density[0].mean = {1e4, 1e4};
+  const Model model = Compile(s, Algorithm::kModified);
+  try {
+    engine::Run(model, 1);
+    FAIL() << "a run over a density of no mass returned a summary";
+  } catch (const RunError& e) {
+    EXPECT_EQ(e.field(), "density");
+    EXPECT_EQ(std::string(e.what()).rfind("density: expected a density with mass in the bound", 0),
+              0u)
+        << e.what();
+  }
+}
+
+// A grid density with no mass is refused when compiled (Validate checks the smaller grids).
+TEST(Run, GridSamplesWithoutMassAreRefusedByCompile) {
+  Scenario s;
+  s.samples.grid_cells = {1100, 1000};  // above the cells Validate sums over
+  s.density[0].mean = {1e4, 1e4};
+  ASSERT_FALSE(Validate(s).has_value());
+  EXPECT_THROW(Compile(s, Algorithm::kExisting), RunError);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -45,7 +46,10 @@ const Case kCases[] = {
      "a non-convex or degenerate polygon"},
     {"BoundVertexNotFinite", [](Scenario& s) { s.bound[2][1] = kInf; }, "bound[2][1]",
      "a finite number", "inf"},
-    {"DtZero", [](Scenario& s) { s.dt = 0; }, "dt", "a number > 0", "0"},
+    {"DtZero", [](Scenario& s) { s.dt = 0; }, "dt", "a number in [1e-9, 1e9]", "0"},
+    // A subnormal dt made (C - x) / dt infinite and every position NaN.
+    {"DtSubnormal", [](Scenario& s) { s.dt = 1e-310; }, "dt", "a number in [1e-9, 1e9]", "1e-310"},
+    {"DtHuge", [](Scenario& s) { s.dt = 1e10; }, "dt", "a number in [1e-9, 1e9]", "1e+10"},
     {"DtNaN", [](Scenario& s) { s.dt = kNaN; }, "dt", "a finite number", "nan"},
     {"IterationsZero", [](Scenario& s) { s.iterations = 0; }, "iterations", "an integer >= 1", "0"},
     {"NoDensity", [](Scenario& s) { s.density.clear(); }, "density", "at least one component",
@@ -138,6 +142,37 @@ const Case kCases[] = {
      "samples.partition",
      "\"grid_rows\" only with a static density (its prefix sums are built once)",
      "a drifting density[1]"},
+    // The sum of the samples' weights overflowed: centroids inf / inf, positions NaN.
+    {"DensityWeightOverflows", [](Scenario& s) { s.density[0].weight = 1e308; },
+     "density[0].weight",
+     "a component whose peak density weight / (2 pi sigma_x sigma_y sqrt(1 - rho^2)) times the "
+     "bound's area and squared diameter stays finite",
+     "1e+308"},
+    {"DensitySigmaTooSmall",
+     [](Scenario& s) {
+       s.density[0].sigma = {1e-160, 1e-160};
+     },
+     "density[0].sigma",
+     "a component whose peak density weight / (2 pi sigma_x sigma_y sqrt(1 - rho^2)) times the "
+     "bound's area and squared diameter stays finite",
+     "[1e-160, 1e-160]"},
+    // The density underflowed to 0 on every sample: H = 0, "complete at iteration 0".
+    {"DensityUnderflows",
+     [](Scenario& s) {
+       s.density[0].sigma = {1e300, 1e300};
+     },
+     "density",
+     "a density with mass in the bound (its sum over the grid samples at least 1e-200 of its "
+     "weights)",
+     "a sum of 0"},
+    {"DensityFarFromTheBound",
+     [](Scenario& s) {
+       s.density[0].mean = {1e4, 1e4};
+     },
+     "density",
+     "a density with mass in the bound (its sum over the grid samples at least 1e-200 of its "
+     "weights)",
+     "a sum of 0"},
     {"EpsilonZero", [](Scenario& s) { s.coverage.epsilon = 0; }, "coverage.epsilon", "a number > 0",
      "0"},
 };
@@ -207,6 +242,16 @@ TEST(Validate, GridWithNoCellCentreInTheBound) {
   const std::optional<Problem> p = Validate(s);
   ASSERT_TRUE(p.has_value()) << "accepted, but Compile() throws on it";
   EXPECT_EQ(p->path, "samples.grid_cells");
+}
+
+// Validate reads the fields and allocates nothing of the scenario's size: a 2e4 x 2e4 grid
+// (9.4 GB of samples) is checked at once, its memory left to engine/resources.h.
+TEST(Validate, HugeGridIsCheckedFromItsFieldsAtOnce) {
+  Scenario s;
+  s.samples.grid_cells = {20000, 20000};
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(Validate(s).has_value());
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
 }
 
 }  // namespace

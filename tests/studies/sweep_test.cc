@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -339,6 +340,29 @@ TEST(SweepTest, ProgressReportsTheFinalCount) {
   RunSweep(study, models, options);
   EXPECT_EQ(last_done.load(), 8u);
   EXPECT_EQ(last_total.load(), 8u);
+}
+
+// A run whose state turns non-finite fails the sweep with the place it happened: the study
+// file, the grid point with its axis values, the algorithm and the seed index. (It once
+// finished as "coverage complete" with NaN positions.)
+TEST(SweepTest, NonFiniteRunNamesItsPointAndSeed) {
+  Study study = SmallStudy(2, {Algorithm::kModified});
+  study.file = "small.json";
+  std::vector<Model> models = CompileStudy(study);
+  models[1].dt = 1e-310;  // past Validate's range, as an overflow would be
+  SweepOptions options;
+  options.threads = 1;
+  try {
+    RunSweep(study, models, options);
+    FAIL() << "the sweep finished";
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("small.json: grid point 1 (obstacles[0].aggressiveness=9)"
+                                          ", algorithm modified, seed index 0: seed ",
+                                          0),
+              0u)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("position error is not finite"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -12,4 +12,10 @@ void StartCountingAllocations();
 // Stops counting; returns the allocations made since StartCountingAllocations.
 long StopCountingAllocations();
 
+// Zeroes the peak and measures, from now on, the largest number of heap bytes (as
+// malloc_usable_size counts them) held at once beyond those held now.
+void StartMeasuringPeakBytes();
+// That peak, since StartMeasuringPeakBytes.
+long PeakBytes();
+
 }  // namespace mrcov::test_support
