@@ -354,136 +354,137 @@ TEST_F(BadInput, StudyNestedTooDeepIsRefusedNotCrashed) {
   EXPECT_EQ(p.err.rfind("mrcov: " + file + ": overrides.iterations[0][0]", 0), 0u) << p.err;
   EXPECT_NE(p.err.find(": expected JSON nested at most 64 objects and arrays deep, found an array "
                        "nested deeper\n"),
+            std::string::npos)
+      << p.err;
+}
+
+TEST_F(BadInput, SuiteWithTwoStudiesOfOneName) {
+  WriteText(dir_ / "a.json", R"({"name": "same"})");
+  WriteText(dir_ / "b.json", R"({"name": "same", "overrides": {"iterations": 20}})");
+  WriteText(dir_ / "suite.json", R"({"name": "s", "studies": ["a.json", "b.json"]})");
+  const Process p = RunMrcov(
+      {"sweep", (dir_ / "suite.json").string(), "--seeds", "1", "--out", (dir_ / "out").string()},
+      dir_);
+  EXPECT_EQ(p.exit_code, 2) << p.err;
+  EXPECT_EQ(p.err, "mrcov: " + (dir_ / "suite.json").string() +
+                       ": studies[1]: expected studies of different names (each writes the "
+                       "folder of its name), found \"" +
+                       (dir_ / "b.json").string() + "\", named \"same\" as \"" +
+                       (dir_ / "a.json").string() + "\" is\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(BadInput, CommandLineFieldSetTwice) {
+  WriteText(dir_ / "study.json", R"({"name": "x"})");
+  const Process p = RunMrcov(
+      {"validate", (dir_ / "study.json").string(), "iterations=10", "iterations=20"}, dir_);
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_EQ(p.err,
+            "mrcov: command line: iterations: expected a field that no other PATH=VALUE sets, "
+            "found a second assignment to it\n");
+}
 
 // A density whose mass overflows gave NaN positions and "coverage complete from iteration 1".
 TEST_F(BadInput, DensityWeightThatOverflows) {
-    const Process p = RunScenario(R"({"density": [{"weight": 1e308}]})");
-    ExpectRefusedAt(p, "density[0].weight");
+  const Process p = RunScenario(R"({"density": [{"weight": 1e308}]})");
+  ExpectRefusedAt(p, "density[0].weight");
 }
 
 // A subnormal dt gave NaN positions the same way.
 TEST_F(BadInput, SubnormalDt) {
-    const Process p = RunScenario(R"({"dt": 1e-310})");
-    ExpectRefused(p, "dt", "a number in [1e-9, 1e9]", "1e-310");
+  const Process p = RunScenario(R"({"dt": 1e-310})");
+  ExpectRefused(p, "dt", "a number in [1e-9, 1e9]", "1e-310");
 }
 
 // A density that underflows to 0 gave H = 0 and "complete at iteration 0", robots never moving.
 TEST_F(BadInput, DensityThatUnderflows) {
-    const Process p = RunScenario(R"({"density": [{"sigma": [1e300, 1e300]}]})");
-    ExpectRefusedAt(p, "density");
+  const Process p = RunScenario(R"({"density": [{"sigma": [1e300, 1e300]}]})");
+  ExpectRefusedAt(p, "density");
 }
 
 // Uniform samples are drawn by the run: a density with no mass on them ends it, exit 2 naming
 // the file and the cause.
 TEST_F(BadInput, UniformSamplesWithoutMass) {
-    const Process p = RunScenario(
-        R"({"samples": {"kind": "uniform", "uniform_count": 1000}, "density": [{"mean": [1e4, 1e4]}]})");
-    ExpectRefused(p);
-    EXPECT_EQ(p.err.rfind("mrcov: " + scenario_ +
-                              ": density: expected a density with mass in the "
-                              "bound",
-                          0),
-              0u)
-        << p.err;
+  const Process p = RunScenario(
+      R"({"samples": {"kind": "uniform", "uniform_count": 1000}, "density": [{"mean": [1e4, 1e4]}]})");
+  ExpectRefused(p);
+  EXPECT_EQ(p.err.rfind("mrcov: " + scenario_ +
+                            ": density: expected a density with mass in the "
+                            "bound",
+                        0),
+            0u)
+      << p.err;
 }
 
 // A 2e4 x 2e4 grid allocated 9.4 GB over 40 s before std::bad_alloc (exit 1, no path): now
 // refused from its fields at once.
 TEST_F(BadInput, GridThatDoesNotFitInMemory) {
-    const auto start = std::chrono::steady_clock::now();
-    const Process p = RunScenario(R"({"samples": {"grid_cells": [20000, 20000]}})");
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10);
-    ExpectRefusedAt(p, "samples.grid_cells");
-    EXPECT_NE(p.err.find("memory limit of 4.0 GiB (--memory-limit BYTES|unlimited)"),
-              std::string::npos)
-        << p.err;
+  const auto start = std::chrono::steady_clock::now();
+  const Process p = RunScenario(R"({"samples": {"grid_cells": [20000, 20000]}})");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10);
+  ExpectRefusedAt(p, "samples.grid_cells");
+  EXPECT_NE(p.err.find("memory limit of 4.0 GiB (--memory-limit BYTES|unlimited)"),
+            std::string::npos)
+      << p.err;
 }
 
-TEST_F(BadInput, SuiteWithTwoStudiesOfOneName) {
-    WriteText(dir_ / "a.json", R"({"name": "same"})");
-    WriteText(dir_ / "b.json", R"({"name": "same", "overrides": {"iterations": 20}})");
-    WriteText(dir_ / "suite.json", R"({"name": "s", "studies": ["a.json", "b.json"]})");
-    const Process p = RunMrcov(
-        {"sweep", (dir_ / "suite.json").string(), "--seeds", "1", "--out", (dir_ / "out").string()},
-        dir_);
-    EXPECT_EQ(p.exit_code, 2) << p.err;
-    EXPECT_EQ(p.err, "mrcov: " + (dir_ / "suite.json").string() +
-                         ": studies[1]: expected studies of different names (each writes the "
-                         "folder of its name), found \"" +
-                         (dir_ / "b.json").string() + "\", named \"same\" as \"" +
-                         (dir_ / "a.json").string() + "\" is\n");
-    EXPECT_FALSE(fs::exists(dir_ / "out"));
+TEST_F(BadInput, CandidateSetThatDoesNotFitInMemory) {
+  const Process p = RunScenario(R"({"avoidance": {"speeds": 100000, "headings": 100000}})");
+  ExpectRefusedAt(p, "avoidance.speeds");
 }
 
-TEST_F(BadInput, CommandLineFieldSetTwice) {
-    WriteText(dir_ / "study.json", R"({"name": "x"})");
-    const Process p = RunMrcov(
-        {"validate", (dir_ / "study.json").string(), "iterations=10", "iterations=20"}, dir_);
-    EXPECT_EQ(p.exit_code, 2);
-    EXPECT_EQ(p.err,
-              "mrcov: command line: iterations: expected a field that no other PATH=VALUE sets, "
-              "found a second assignment to it\n");
+// 2^31 - 1 iterations: hours of work per run (and a trace of hundreds of GB).
+TEST_F(BadInput, IterationsThatTakeForever) {
+  const Process p = RunScenario(R"({"iterations": 2147483647})");
+  ExpectRefusedAt(p, "iterations");
+  EXPECT_NE(p.err.find("operations"), std::string::npos) << p.err;
+}
 
-    TEST_F(BadInput, CandidateSetThatDoesNotFitInMemory) {
-      const Process p = RunScenario(R"({"avoidance": {"speeds": 100000, "headings": 100000}})");
-      ExpectRefusedAt(p, "avoidance.speeds");
-    }
+// The limit is the caller's: the reference scenario under 1 KiB is refused, and
+// --memory-limit unlimited lifts the limit.
+TEST_F(BadInput, MemoryLimitFromTheCommandLine) {
+  const Process p = RunScenario("{}", {"--memory-limit", "1K"});
+  ExpectRefusedAt(p, "samples.grid_cells");
+  EXPECT_NE(p.err.find("memory limit of 1.0 KiB"), std::string::npos) << p.err;
+  fs::remove(summary_);
+  const Process ok = RunScenario(R"({"iterations": 5})", {"--memory-limit", "unlimited"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
 
-    // 2^31 - 1 iterations: hours of work per run (and a trace of hundreds of GB).
-    TEST_F(BadInput, IterationsThatTakeForever) {
-      const Process p = RunScenario(R"({"iterations": 2147483647})");
-      ExpectRefusedAt(p, "iterations");
-      EXPECT_NE(p.err.find("operations"), std::string::npos) << p.err;
-    }
+TEST_F(BadInput, MemoryLimitNotABytecount) {
+  const Process p = RunScenario("{}", {"--memory-limit", "lots"});
+  ExpectRefused(p);
+  EXPECT_EQ(p.err,
+            "mrcov: command line: --memory-limit: expected a byte count >= 1 (suffix K, M, G or "
+            "T allowed) or \"unlimited\", found \"lots\"\n");
+}
 
-    // The limit is the caller's: the reference scenario under 1 KiB is refused, and
-    // --memory-limit unlimited lifts the limit.
-    TEST_F(BadInput, MemoryLimitFromTheCommandLine) {
-      const Process p = RunScenario("{}", {"--memory-limit", "1K"});
-      ExpectRefusedAt(p, "samples.grid_cells");
-      EXPECT_NE(p.err.find("memory limit of 1.0 KiB"), std::string::npos) << p.err;
-      fs::remove(summary_);
-      const Process ok = RunScenario(R"({"iterations": 5})", {"--memory-limit", "unlimited"});
-      EXPECT_EQ(ok.exit_code, 0) << ok.err;
-    }
-
-    TEST_F(BadInput, MemoryLimitNotABytecount) {
-      const Process p = RunScenario("{}", {"--memory-limit", "lots"});
-      ExpectRefused(p);
-      EXPECT_EQ(
-          p.err,
-          "mrcov: command line: --memory-limit: expected a byte count >= 1 (suffix K, M, G or "
-          "T allowed) or \"unlimited\", found \"lots\"\n");
-    }
-
-    // `validate` reads a study from its fields: it allocated the 2e4 x 2e4 grid, and accepted a
-    // candidate set that `sweep` could not run.
-    TEST_F(BadInput, ValidateRefusesMemoryBombsAtOnce) {
-      const fs::path study = dir_ / "study.json";
-      WriteText(study, R"({"name": "bomb", "seeds": {"count": 2}})");
-      const auto start = std::chrono::steady_clock::now();
-      const Process grid = RunMrcov(
-          {"validate", study.string(), "samples.grid_cells=[20000,20000]", "--threads", "1"}, dir_);
-      EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-                10);
-      EXPECT_EQ(grid.exit_code, 2) << grid.err;
-      EXPECT_EQ(grid.err.rfind("mrcov: " + study.string() +
-                                   ": grid point 0, scenario field samples.grid_cells: expected a "
-                                   "scenario whose runs fit in the memory limit",
-                               0),
-                0u)
-          << grid.err;
-      const Process candidates = RunMrcov(
-          {"validate", study.string(), "avoidance.speeds=100000", "avoidance.headings=100000"},
-          dir_);
-      EXPECT_EQ(candidates.exit_code, 2) << candidates.err;
-      EXPECT_NE(candidates.err.find("scenario field avoidance.speeds: expected"), std::string::npos)
-          << candidates.err;
-      const Process fits = RunMrcov({"validate", study.string(), "samples.grid_cells=[20000,20000]",
-                                     "--memory-limit", "unlimited"},
-                                    dir_);
-      EXPECT_EQ(fits.exit_code, 0) << fits.err;
-    }
+// `validate` reads a study from its fields: it allocated the 2e4 x 2e4 grid, and accepted a
+// candidate set that `sweep` could not run.
+TEST_F(BadInput, ValidateRefusesMemoryBombsAtOnce) {
+  const fs::path study = dir_ / "study.json";
+  WriteText(study, R"({"name": "bomb", "seeds": {"count": 2}})");
+  const auto start = std::chrono::steady_clock::now();
+  const Process grid = RunMrcov(
+      {"validate", study.string(), "samples.grid_cells=[20000,20000]", "--threads", "1"}, dir_);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10);
+  EXPECT_EQ(grid.exit_code, 2) << grid.err;
+  EXPECT_EQ(grid.err.rfind("mrcov: " + study.string() +
+                               ": grid point 0, scenario field samples.grid_cells: expected a "
+                               "scenario whose runs fit in the memory limit",
+                           0),
+            0u)
+      << grid.err;
+  const Process candidates = RunMrcov(
+      {"validate", study.string(), "avoidance.speeds=100000", "avoidance.headings=100000"}, dir_);
+  EXPECT_EQ(candidates.exit_code, 2) << candidates.err;
+  EXPECT_NE(candidates.err.find("scenario field avoidance.speeds: expected"), std::string::npos)
+      << candidates.err;
+  const Process fits = RunMrcov({"validate", study.string(), "samples.grid_cells=[20000,20000]",
+                                 "--memory-limit", "unlimited"},
+                                dir_);
+  EXPECT_EQ(fits.exit_code, 0) << fits.err;
+}
 
 }  // namespace
 }  // namespace mrcov::test
