@@ -1,7 +1,12 @@
 // `mrcov run`: one run of one scenario, with a human summary and optional trace and JSON.
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 
 #include "engine/cli/arguments.h"
 #include "engine/cli/commands.h"
@@ -43,6 +48,46 @@ void PrintSummary(const std::string& source, const engine::Model& model,
   std::printf("compute time %.2f ms\n", s.compute_seconds * 1e3);
 }
 
+// Throws InputError unless `path` (given by `option`) can be written: not a folder, in a folder
+// that exists and is writable, or can be made in one that is.
+void CheckOutputFile(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  const std::string where = "command line: " + option + ": ";
+  if (path.empty()) throw io::InputError(where + "expected a file name, found \"\"");
+  std::error_code error;
+  if (fs::is_directory(path, error)) {
+    throw io::InputError(where + "expected a file, found the folder \"" + path + "\"");
+  }
+  // The nearest folder that exists: the file's, or the one its missing folders are made in.
+  fs::path folder = fs::path(path).parent_path();
+  while (!folder.empty() && !fs::exists(folder, error)) folder = folder.parent_path();
+  if (folder.empty()) folder = ".";
+  if (!fs::is_directory(folder, error)) {
+    throw io::InputError(where + "\"" + path + "\" cannot be written: \"" + folder.string() +
+                         "\" is not a folder");
+  }
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    throw io::InputError(where + "\"" + path + "\" cannot be written: \"" + folder.string() +
+                         "\": " + std::strerror(errno));
+  }
+}
+
+// Throws InputError when two outputs are one file.
+void CheckDistinct(const std::vector<std::pair<std::string, std::string>>& files,
+                   const std::vector<std::string>& options) {
+  std::error_code error;
+  for (size_t i = 0; i < files.size(); ++i) {
+    for (size_t j = i + 1; j < files.size(); ++j) {
+      if (std::filesystem::weakly_canonical(files[i].first, error) ==
+          std::filesystem::weakly_canonical(files[j].first, error)) {
+        throw io::InputError("command line: " + options[i] + " and " + options[j] +
+                             " name the same file \"" + files[j].first +
+                             "\": give each output a file of its own");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int RunCommand(const std::vector<std::string>& args) {
@@ -66,7 +111,16 @@ int RunCommand(const std::vector<std::string>& args) {
   const std::optional<std::string> json_path = a.Value("--json");
   // --plot draws from the trace, so it records one even without --trace.
   const std::optional<std::string> plot_dir = a.Value("--plot");
-  if (plot_dir) CheckFigureDirectory(*plot_dir, "--plot");
+  // Every output is checked before the run, and written all or none after it.
+  if (trace_path) CheckOutputFile(*trace_path, "--trace");
+  if (json_path) CheckOutputFile(*json_path, "--json");
+  if (plot_dir) {
+    CheckFigureDirectory(*plot_dir, "--plot");
+    CheckOutputFile((std::filesystem::path(*plot_dir) / "run.html").string(), "--plot");
+  }
+  if (trace_path && json_path) {
+    CheckDistinct({{*trace_path, ""}, {*json_path, ""}}, {"--trace", "--json"});
+  }
 
   const engine::Model model = engine::Compile(scenario, algorithm);
   engine::Trace trace;
@@ -75,20 +129,28 @@ int RunCommand(const std::vector<std::string>& args) {
 
   // The trace, the summary and the figures are written together: all or none.
   std::vector<std::pair<std::string, std::string>> outputs;
-  if (trace_path) outputs.emplace_back(*trace_path, io::TraceToCsv(trace));
+  std::vector<std::string> options;  // of each output
+  if (trace_path) {
+    outputs.emplace_back(*trace_path, io::TraceToCsv(trace));
+    options.push_back("--trace");
+  }
   if (json_path) {
     nlohmann::json j = io::RunSummaryToJson(summary, true);
     j["algorithm"] = engine::AlgorithmName(algorithm);
     j["scenario"] = io::ScenarioToJson(scenario);
     outputs.emplace_back(*json_path, j.dump(2) + "\n");
+    options.push_back("--json");
   }
   if (plot_dir) {
     for (auto& file : RunFigureFiles(
              *plot_dir, model, trace,
              source + ", " + engine::AlgorithmName(algorithm) + ", seed " + std::to_string(seed))) {
       outputs.push_back(std::move(file));
+      options.push_back("--plot");
     }
   }
+  for (size_t i = 0; i < outputs.size(); ++i) CheckOutputFile(outputs[i].first, options[i]);
+  CheckDistinct(outputs, options);
   io::WriteFilesAtomically(outputs);
   PrintSummary(source, model, summary);
   if (plot_dir) std::printf("figures written to %s/ (open run.html)\n", plot_dir->c_str());

@@ -1,9 +1,11 @@
 #include "engine/io/files.h"
 
 #include <unistd.h>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -27,22 +29,36 @@ std::string TemporaryFor(const std::string& path) {
   return path + ".tmp." + std::to_string(::getpid());
 }
 
+// ": <strerror>" of an errno value, when it says anything.
+std::string Reason(int error) {
+  return error ? std::string(": ") + std::strerror(error) : std::string();
+}
+
 // Opens the temporary of `path`, creating its folder.
-void OpenTemporary(const std::string& path, std::ofstream& out) {
+void OpenTemporary(const std::string& path, ErrnoFileBuffer& buffer, std::ostream& out) {
   const std::filesystem::path target(path);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  out.open(TemporaryFor(path), std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path + ": cannot be written");
+  if (target.has_parent_path()) {
+    std::error_code error;
+    std::filesystem::create_directories(target.parent_path(), error);
+    if (error) {
+      throw std::runtime_error(target.parent_path().string() +
+                               ": cannot be created: " + error.message());
+    }
+  }
+  errno = 0;
+  if (!buffer.open(TemporaryFor(path), std::ios::out | std::ios::binary | std::ios::trunc)) {
+    throw std::runtime_error(path + ": cannot be written" + Reason(errno));
+  }
+  out.clear();
 }
 
 // Flushes and closes the temporary of `path`; removes it when a write failed.
-void CloseTemporary(const std::string& path, std::ofstream& out) {
+void CloseTemporary(const std::string& path, ErrnoFileBuffer& buffer, std::ostream& out) {
   out.flush();
-  const bool failed = !out;
-  out.close();
-  if (failed || !out) {
+  const bool failed = !out || !buffer.close();
+  if (failed) {
     std::remove(TemporaryFor(path).c_str());
-    throw std::runtime_error(path + ": write failed");
+    throw std::runtime_error(path + ": write failed" + Reason(buffer.error()));
   }
 }
 
@@ -58,26 +74,48 @@ void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>
   batch.Commit();
 }
 
+ErrnoFileBuffer::int_type ErrnoFileBuffer::overflow(int_type c) {
+  errno = 0;
+  const int_type result = std::filebuf::overflow(c);
+  Note(traits_type::eq_int_type(result, traits_type::eof()), errno);
+  return result;
+}
+
+std::streamsize ErrnoFileBuffer::xsputn(const char* s, std::streamsize n) {
+  errno = 0;
+  const std::streamsize written = std::filebuf::xsputn(s, n);
+  Note(written < n, errno);
+  return written;
+}
+
+int ErrnoFileBuffer::sync() {
+  errno = 0;
+  const int result = std::filebuf::sync();
+  Note(result != 0, errno);
+  return result;
+}
+
 FileBatch::~FileBatch() {
   if (committed_) return;
   if (!open_path_.empty()) {
-    open_.close();
+    open_buffer_.close();
     std::remove(TemporaryFor(open_path_).c_str());
   }
   for (const std::string& path : paths_) std::remove(TemporaryFor(path).c_str());
 }
 
 void FileBatch::Write(const std::string& path, const std::string& content) {
-  std::ofstream out;
-  OpenTemporary(path, out);
+  ErrnoFileBuffer buffer;
+  std::ostream out(&buffer);
+  OpenTemporary(path, buffer, out);
   paths_.push_back(path);
   out << content;
-  CloseTemporary(path, out);
+  CloseTemporary(path, buffer, out);
 }
 
 std::ostream& FileBatch::Open(const std::string& path) {
   Close();
-  OpenTemporary(path, open_);
+  OpenTemporary(path, open_buffer_, open_);
   open_path_ = path;
   return open_;
 }
@@ -86,13 +124,22 @@ void FileBatch::Close() {
   if (open_path_.empty()) return;
   const std::string path = std::move(open_path_);
   open_path_.clear();
-  CloseTemporary(path, open_);
+  CloseTemporary(path, open_buffer_, open_);
   paths_.push_back(path);
 }
 
 void FileBatch::Commit() {
   Close();
-  for (const std::string& path : paths_) std::filesystem::rename(TemporaryFor(path), path);
+  for (size_t i = 0; i < paths_.size(); ++i) {
+    std::error_code error;
+    std::filesystem::rename(TemporaryFor(paths_[i]), paths_[i], error);
+    if (error) {
+      // The temporaries not yet renamed go; the destructor must not touch the renamed ones.
+      for (size_t j = i; j < paths_.size(); ++j) std::remove(TemporaryFor(paths_[j]).c_str());
+      committed_ = true;
+      throw std::runtime_error(paths_[i] + ": cannot be put in place: " + error.message());
+    }
+  }
   committed_ = true;
 }
 

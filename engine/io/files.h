@@ -2,6 +2,7 @@
 // File input and output. Outputs are written to a temporary file beside the target and renamed
 // over it only when complete, so a failed or interrupted write never leaves a partial file.
 
+#include <cerrno>
 #include <cstdint>
 #include <fstream>
 #include <ostream>
@@ -20,6 +21,24 @@ void WriteFileAtomically(const std::string& path, const std::string& content);
 
 // Writes several files, all or none: every temporary is written before any is renamed.
 void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files);
+
+// A file's buffer that remembers why its first failed write failed (errno), which a stream
+// forgets.
+class ErrnoFileBuffer : public std::filebuf {
+ public:
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override;
+  std::streamsize xsputn(const char* s, std::streamsize n) override;
+  int sync() override;
+
+ private:
+  void Note(bool failed, int error) {
+    if (failed && error_ == 0) error_ = error ? error : EIO;
+  }
+  int error_ = 0;
+};
 
 // Files written one after another, each to a temporary beside its target, and renamed into
 // place together by Commit(): all or none, like WriteFilesAtomically, without holding them all
@@ -45,8 +64,9 @@ class FileBatch {
   void Close();
 
   std::vector<std::string> paths_;
-  std::ofstream open_;     // the file of the last Open(), until closed
-  std::string open_path_;  // its target; empty once closed
+  ErrnoFileBuffer open_buffer_;
+  std::ostream open_{&open_buffer_};  // the file of the last Open(), until closed
+  std::string open_path_;             // its target; empty once closed
   bool committed_ = false;
 };
 

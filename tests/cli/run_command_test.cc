@@ -144,6 +144,40 @@ TEST(RunCommand, MoreThanOneScenarioFileIsRefused) {
   EXPECT_EQ(p.err, "mrcov: command line: expected at most one scenario file, found 2\n");
 }
 
+TEST(RunCommand, OutputsThatCannotAllBeWrittenAreRefusedBeforeAnyIs) {
+  const fs::path dir = TestDirectory();
+  fs::create_directories(dir / "folder");
+  WriteText(dir / "file", "x");
+  const std::string trace = (dir / "ok.csv").string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"--trace", trace, "--json", (dir / "folder").string()},
+       "--json: expected a file, found the folder \"" + (dir / "folder").string() + "\""},
+      {{"--trace", trace, "--json", trace},
+       "--trace and --json name the same file \"" + trace + "\""},
+      {{"--trace", trace, "--json", (dir / "." / "ok.csv").string()},
+       "--trace and --json name the same file"},
+      {{"--json", (dir / "file" / "s.json").string(), "--trace", trace},
+       "--json: \"" + (dir / "file" / "s.json").string() + "\" cannot be written: \"" +
+           (dir / "file").string() + "\" is not a folder"},
+      {{"--trace", (dir / "folder").string(), "--plot", (dir / "figs").string()},
+       "--trace: expected a file, found the folder"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"run"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const Process p = RunMrcov(args, dir);
+    EXPECT_EQ(p.exit_code, 2) << c.message << "\n" << p.err;
+    EXPECT_NE(p.err.find(c.message), std::string::npos) << p.err;
+    EXPECT_EQ(p.out, "") << "ran although its outputs could not be written";
+    EXPECT_EQ(Listing(dir), (std::vector<std::string>{"file", "folder"})) << c.message;
+    EXPECT_EQ(Listing(dir / "folder"), std::vector<std::string>{}) << c.message;
+  }
+}
+
 TEST(ScenarioCommand, PrintDefaultIsTheReferenceScenarioAsJson) {
   const fs::path dir = TestDirectory();
   const Process p = RunMrcov({"scenario", "--print-default"}, dir);

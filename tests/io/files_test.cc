@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -62,6 +64,40 @@ TEST(FileBatch, LeavesNothingWhenNotCommitted) {
   }
   EXPECT_EQ(test::Listing(dir), std::vector<std::string>{"old.txt"});
   EXPECT_EQ(test::ReadText(dir / "old.txt"), "old");
+}
+
+TEST(FileBatch, AFailedRenameLeavesNoTemporaryAndNamesTheFile) {
+  const test::fs::path dir = test::TestDirectory();
+  test::fs::create_directories(dir / "taken" / "inside");  // a folder where a file should go
+  FileBatch batch;
+  batch.Write((dir / "a.txt").string(), "a");
+  batch.Write((dir / "taken").string(), "b");
+  batch.Write((dir / "c.txt").string(), "c");
+  try {
+    batch.Commit();
+    ADD_FAILURE() << "the rename over a folder succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "taken").string() + ": cannot be put in place: "),
+              std::string::npos)
+        << e.what();
+  }
+  for (const std::string& name : test::Listing(dir)) {
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name << " left behind";
+  }
+}
+
+TEST(FileBatch, AFailedWriteNamesTheFileAndTheReason) {
+  const test::fs::path dir = test::TestDirectory();
+  if (!test::fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  // The temporary of "<dir>/full" is a link to /dev/full: every write fails with ENOSPC.
+  const std::string target = (dir / "full").string();
+  test::fs::create_symlink("/dev/full", target + ".tmp." + std::to_string(::getpid()));
+  try {
+    WriteFileAtomically(target, std::string(1 << 16, 'x'));
+    ADD_FAILURE() << "a write to /dev/full succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), target + ": write failed: No space left on device");
+  }
 }
 
 TEST(ReadFile, ReadsBytesAndNamesAMissingFile) {
