@@ -1,8 +1,11 @@
 #include "engine/sweep.h"
 
 #include <chrono>
+#include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include "engine/batch.h"
 #include "engine/rng.h"
@@ -107,53 +110,103 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
   using Clock = std::chrono::steady_clock;
   Clock::time_point last_progress = Clock::now();
 
+  // A slot is read while others are written only when aborting: each says when it is done.
+  std::vector<std::atomic<bool>> ready(slots.size());
+  // The missing jobs so far and, at an interruption, the rest of [end, last).
+  auto note_missing = [&](size_t from, size_t to) {
+    if (from >= to) return;
+    if (!outcome.missing.empty() && outcome.missing.back().end == from) {
+      outcome.missing.back().end = to;
+    } else {
+      outcome.missing.push_back({from, to});
+    }
+  };
+  // Delivers the finished slots of [begin, end) in job order.
+  auto deliver = [&](size_t begin, size_t end) {
+    for (size_t job = begin; job < end; ++job) {
+      std::optional<JobResult>& slot = slots[job - begin];
+      if (ready[job - begin].load(std::memory_order_acquire)) {
+        ++outcome.finished;
+        if (options.on_result) options.on_result(*slot);
+      } else {
+        note_missing(job, job + 1);
+      }
+    }
+  };
+
   for (size_t begin = first; begin < last; begin += chunk) {
     const size_t end = std::min(begin + chunk, last);
     for (auto& slot : slots) slot.reset();
-    ParallelFor(begin, end, options.threads, options.stop, [&](size_t job) {
-      JobResult result;
-      result.job = job;
-      result.index = JobAt(study, job);
-      result.run_seed = RunSeedOf(study, result.index);
-      const size_t m = result.index.point * study.algorithms.size() + result.index.algorithm;
-      const RunMemo::Runs* made = earlier[m];
-      const auto found = made ? made->find(result.run_seed) : RunMemo::Runs::const_iterator{};
-      result.summary =
-          made && found != made->end() ? found->second : Run(models[m], result.run_seed);
-      if (jobs_left[m].fetch_sub(1) == 1 && models[m].nominal_path) {
-        models[m].nominal_path->Release();
-      }
-      slots[job - begin] = std::move(result);
-      const size_t finished = done.fetch_add(1) + 1;
-      if (options.on_progress && progress_mutex.try_lock()) {
-        const Clock::time_point now = Clock::now();
-        if (now - last_progress > std::chrono::milliseconds(200) || finished == outcome.total) {
-          last_progress = now;
-          options.on_progress(finished, outcome.total);
+    for (auto& flag : ready) flag.store(false, std::memory_order_relaxed);
+    auto run_chunk = [&] {
+      ParallelFor(begin, end, options.threads, options.stop, [&](size_t job) {
+        JobResult result;
+        result.job = job;
+        result.index = JobAt(study, job);
+        result.run_seed = RunSeedOf(study, result.index);
+        const size_t m = result.index.point * study.algorithms.size() + result.index.algorithm;
+        const RunMemo::Runs* made = earlier[m];
+        const auto found = made ? made->find(result.run_seed) : RunMemo::Runs::const_iterator{};
+        result.summary =
+            made && found != made->end() ? found->second : Run(models[m], result.run_seed);
+        if (jobs_left[m].fetch_sub(1) == 1 && models[m].nominal_path) {
+          models[m].nominal_path->Release();
         }
-        progress_mutex.unlock();
+        slots[job - begin] = std::move(result);
+        ready[job - begin].store(true, std::memory_order_release);
+        const size_t finished = done.fetch_add(1) + 1;
+        if (options.on_progress && progress_mutex.try_lock()) {
+          const Clock::time_point now = Clock::now();
+          if (now - last_progress > std::chrono::milliseconds(200) || finished == outcome.total) {
+            last_progress = now;
+            options.on_progress(finished, outcome.total);
+          }
+          progress_mutex.unlock();
+        }
+      });
+    };
+    if (!options.abort) {
+      run_chunk();
+    } else {
+      // The chunk runs on a thread of its own while this one watches for an abort.
+      std::mutex mutex;
+      std::condition_variable chunk_done;
+      bool finished = false;
+      std::exception_ptr error;
+      std::thread runner([&] {
+        try {
+          run_chunk();
+        } catch (...) {
+          error = std::current_exception();
+        }
+        const std::lock_guard<std::mutex> lock(mutex);
+        finished = true;
+        chunk_done.notify_one();
+      });
+      std::unique_lock<std::mutex> lock(mutex);
+      while (!finished) {
+        chunk_done.wait_for(lock, std::chrono::milliseconds(20));
+        if (!finished && options.abort->load()) {
+          lock.unlock();
+          std::exception_ptr delivery_error;
+          try {
+            deliver(begin, end);
+          } catch (...) {
+            delivery_error = std::current_exception();
+          }
+          note_missing(end, last);
+          if (options.on_abort) options.on_abort(outcome, delivery_error);
+          std::terminate();  // on_abort must not return: the runner still uses this frame
+        }
       }
-    });
-    // Deliver in job order; note the jobs an interruption left out.
-    for (size_t job = begin; job < end; ++job) {
-      std::optional<JobResult>& slot = slots[job - begin];
-      if (slot) {
-        ++outcome.finished;
-        if (options.on_result) options.on_result(*slot);
-      } else if (!outcome.missing.empty() && outcome.missing.back().end == job) {
-        outcome.missing.back().end = job + 1;
-      } else {
-        outcome.missing.push_back({job, job + 1});
-      }
+      lock.unlock();
+      runner.join();
+      if (error) std::rethrow_exception(error);
     }
+    // Deliver in job order; note the jobs an interruption left out.
+    deliver(begin, end);
     if (options.stop && options.stop->load()) {
-      if (end < last) {
-        if (!outcome.missing.empty() && outcome.missing.back().end == end) {
-          outcome.missing.back().end = last;
-        } else {
-          outcome.missing.push_back({end, last});
-        }
-      }
+      note_missing(end, last);
       break;
     }
   }

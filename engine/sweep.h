@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -54,6 +55,8 @@ class RunMemo {
   size_t runs_ = 0;
 };
 
+struct SweepOutcome;
+
 struct SweepOptions {
   // The jobs to run (clipped to the study's): all of them, or one shard's.
   JobRange jobs = {0, std::numeric_limits<size_t>::max()};
@@ -66,6 +69,12 @@ struct SweepOptions {
   std::function<void(size_t done, size_t total)> on_progress;
   // Runs made before, taken instead of running them again (unchanged during the sweep).
   const RunMemo* earlier = nullptr;
+  // Set (e.g. by a second SIGINT) to stop waiting for the runs in progress: within 20 ms the
+  // calling thread delivers the finished runs of the chunk, in job order, and calls on_abort
+  // with the outcome so far (and what on_result threw, if it did), while the runs in progress
+  // go on. on_abort must end the process.
+  const std::atomic<bool>* abort = nullptr;
+  std::function<void(const SweepOutcome&, std::exception_ptr)> on_abort;
 };
 
 struct SweepOutcome {

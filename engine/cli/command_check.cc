@@ -101,7 +101,7 @@ int CheckCommand(const std::vector<std::string>& args) {
   if (!outcome.missing.empty()) {
     std::fprintf(stderr, "%s: interrupted after %zu of %zu runs; nothing checked\n",
                  study.name.c_str(), outcome.finished, outcome.total);
-    return 130;
+    return InterruptExitCode();
   }
 
   // Pair every metric with its reference, then test them as one family.

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -19,6 +21,7 @@
 #include "engine/cli/study_page.h"
 #include "engine/comparison.h"
 #include "engine/io/input_error.h"
+#include "engine/io/output_folder.h"
 #include "engine/io/provenance.h"
 #include "engine/io/shards.h"
 #include "engine/io/study_json.h"
@@ -40,33 +43,34 @@ std::string Describe(const engine::Study& study, const engine::JobRange& range) 
          name(last);
 }
 
-// Prints the runs an interrupted sweep left out.
+// Prints the runs an interrupted sweep left out, and where the finished ones are.
 void ReportMissing(const engine::Study& study, const engine::SweepOutcome& outcome,
-                   const std::string& folder) {
+                   const std::string& partial, const std::string& target) {
   std::fprintf(stderr,
                "\n%s: interrupted: %zu of %zu runs finished and are in %s/runs.csv; no "
-               "summary written. Missing:\n",
-               study.name.c_str(), outcome.finished, outcome.total, folder.c_str());
+               "summary written; %s %s. Missing:\n",
+               study.name.c_str(), outcome.finished, outcome.total, partial.c_str(), target.c_str(),
+               std::filesystem::exists(target) ? "keeps the previous complete results unchanged"
+                                               : "was not created");
   for (const engine::JobRange& range : outcome.missing) {
     std::fprintf(stderr, "  %s\n", Describe(study, range).c_str());
   }
 }
 
 // The end of a complete sweep, sharded or not: the summaries, their tables on stdout, and the
-// study page (drawn from summary.json: the cells are dropped first).
-void WriteResults(const std::string& folder, const engine::Study& study,
+// study page (drawn from summary.json: the cells are dropped first), all into the new folder.
+void WriteResults(const io::FolderUpdate& update, const engine::Study& study,
                   std::vector<engine::Aggregate> cells,
                   const engine::ComparisonAccumulator& comparisons, const io::RunInfo& info,
                   const std::vector<engine::Model>& models) {
   {
     const std::vector<engine::ComparisonResult> compared = comparisons.Results();
     const io::SweepReport report{study, cells, info, compared};
-    io::WriteSummaries(folder, report);
+    io::WriteSummaries(update.folder(), report);
     std::cout << io::SummaryMarkdown(report) << "\n";
   }
   cells = {};
-  const std::string page = WriteStudyPage(folder, study, models);
-  std::fprintf(stderr, "%s: page %s\n", study.name.c_str(), page.c_str());
+  WriteStudyPage(update.folder(), study, models);
 }
 
 // "I/K" with 1 <= I <= K <= kMaxShards.
@@ -89,6 +93,7 @@ io::Shard ParseShard(const std::string& text) {
 struct Schedule {
   int threads = 0;
   const std::atomic<bool>* stop = nullptr;
+  const std::atomic<bool>* abort = nullptr;
   std::optional<io::Shard> shard;
 };
 
@@ -123,12 +128,11 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
               engine::RunMemo& memo, const std::vector<bool>& record) {
   const std::vector<engine::Model> models = engine::CompileStudy(study);
   const std::string study_folder = a.out + "/" + study.name;
-  const std::string folder =
+  const std::string target =
       schedule.shard ? io::ShardFolder(study_folder, *schedule.shard) : study_folder;
-  // Summaries of an earlier sweep into the same folder would no longer match its runs.
-  io::RemoveSummaries(study_folder);
-  if (schedule.shard) io::RemoveShardManifest(folder);
-  io::RunsWriter writer(folder, study);
+  // Everything goes into a new folder, put in place of the target once complete.
+  io::FolderUpdate update(target);
+  io::RunsWriter writer(update.folder(), study);
   std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
   engine::ComparisonAccumulator comparisons(study);
   Progress progress(study.name);
@@ -136,6 +140,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   if (schedule.shard) options.jobs = io::ShardJobs(engine::JobCount(study), *schedule.shard);
   options.threads = schedule.threads;
   options.stop = schedule.stop;
+  options.abort = schedule.abort;
   std::vector<engine::JobResult> made;  // for the memo, added once the sweep is over
   options.on_result = [&](const engine::JobResult& r) {
     writer.Write(r);
@@ -145,21 +150,45 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
     if (record[m] && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
   };
   options.on_progress = [&](size_t done, size_t total) { progress.Update(done, total); };
+  // An interruption keeps the finished runs in <target>.partial and leaves the target as it was.
+  auto keep_partial = [&](const engine::SweepOutcome& outcome) {
+    writer.Finish();
+    ReportMissing(study, outcome, update.KeepAsPartial(), target);
+  };
+  // A second signal: the finished runs are kept and the process ends, the runs in progress
+  // with it.
+  options.on_abort = [&](const engine::SweepOutcome& outcome, std::exception_ptr error) {
+    std::fprintf(stderr, "\n%s: interrupted again: ending without the runs in progress\n",
+                 study.name.c_str());
+    int code = InterruptExitCode();
+    try {
+      if (error) std::rethrow_exception(error);
+      keep_partial(outcome);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mrcov: error: %s\n", e.what());
+      code = 1;
+    }
+    std::fflush(nullptr);
+    std::_Exit(code);
+  };
   options.earlier = &memo;
-  const engine::SweepOutcome outcome = engine::RunSweep(study, models, options);
+  engine::SweepOutcome outcome;
+  {
+    const AbortScope abortable;
+    outcome = engine::RunSweep(study, models, options);
+    if (!outcome.missing.empty()) {
+      keep_partial(outcome);
+      return false;
+    }
+  }
   for (const engine::JobResult& r : made) {
     memo.Add(models[r.index.point * study.algorithms.size() + r.index.algorithm], r.run_seed,
              r.summary);
   }
   writer.Finish();
   const double wall = progress.Elapsed();
-  if (!outcome.missing.empty()) {
-    ReportMissing(study, outcome, folder);
-    return false;
-  }
-  std::fprintf(stderr, "%s: %zu runs in %.1f s (%.0f runs/s, %d threads); results in %s/\n",
-               study.name.c_str(), outcome.finished, wall, outcome.finished / wall, options.threads,
-               folder.c_str());
+  std::fprintf(stderr, "%s: %zu runs in %.1f s (%.0f runs/s, %d threads)\n", study.name.c_str(),
+               outcome.finished, wall, outcome.finished / wall, options.threads);
   if (schedule.shard) {
     io::ShardManifest manifest = io::ManifestOf(study, *schedule.shard);
     manifest.runs_sha256 = writer.RunsSha256();
@@ -167,15 +196,19 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
     manifest.threads = options.threads;
     manifest.wall_seconds = wall;
     manifest.peak_resident_bytes = io::PeakResidentBytes();
-    io::WriteShardManifest(folder, manifest);
+    io::WriteShardManifest(update.folder(), manifest);
+    update.Commit();
     std::fprintf(stderr,
-                 "%s: shard %zu of %zu done; once all are, `mrcov merge` with the same "
-                 "study arguments and --out writes the summaries\n",
-                 study.name.c_str(), schedule.shard->index, schedule.shard->count);
+                 "%s: results in %s/; shard %zu of %zu done; once all are, `mrcov merge` with "
+                 "the same study arguments and --out writes the summaries\n",
+                 study.name.c_str(), target.c_str(), schedule.shard->index, schedule.shard->count);
     return true;
   }
-  WriteResults(study_folder, study, std::move(cells), comparisons,
+  WriteResults(update, study, std::move(cells), comparisons,
                {options.threads, wall, outcome.finished, io::PeakResidentBytes()}, models);
+  update.Commit();
+  std::fprintf(stderr, "%s: results in %s/\n", study.name.c_str(), target.c_str());
+  std::fprintf(stderr, "%s: page %s/index.html\n", study.name.c_str(), target.c_str());
   return true;
 }
 
@@ -184,6 +217,7 @@ struct StudyMerge {
   const engine::Study* study;
   std::string folder;
   std::vector<io::ShardManifest> shards;
+  std::unique_ptr<io::FolderUpdate> update;  // the merged results, put in place of `folder`
   std::unique_ptr<io::RunsWriter> writer;
   std::vector<engine::Aggregate> cells;
   std::unique_ptr<engine::ComparisonAccumulator> comparisons;
@@ -195,7 +229,8 @@ void ReadAllShards(std::vector<StudyMerge>& merges) {
   try {
     for (StudyMerge& m : merges) {
       const engine::Study& study = *m.study;
-      m.writer = std::make_unique<io::RunsWriter>(m.folder, study);
+      m.update = std::make_unique<io::FolderUpdate>(m.folder);
+      m.writer = std::make_unique<io::RunsWriter>(m.update->folder(), study);
       m.cells = engine::EmptyCells(study);
       m.comparisons = std::make_unique<engine::ComparisonAccumulator>(study);
       io::ReadShardRuns(m.folder, study, m.shards, [&](const engine::JobResult& r) {
@@ -207,6 +242,7 @@ void ReadAllShards(std::vector<StudyMerge>& merges) {
   } catch (...) {
     for (StudyMerge& m : merges) {
       if (m.writer) m.writer->Discard();  // leave every folder as it was
+      m.update.reset();
     }
     throw;
   }
@@ -215,7 +251,6 @@ void ReadAllShards(std::vector<StudyMerge>& merges) {
 // Puts one study's merged rows in place and writes what the unsharded sweep writes.
 void FinishMerge(StudyMerge& m) {
   const engine::Study& study = *m.study;
-  io::RemoveSummaries(m.folder);
   m.writer->Finish();
   io::RunInfo info;
   info.runs = engine::JobCount(study);
@@ -228,8 +263,36 @@ void FinishMerge(StudyMerge& m) {
   }
   std::fprintf(stderr, "%s: %zu runs merged from %zu shards into %s/\n", study.name.c_str(),
                info.runs, m.shards.size(), m.folder.c_str());
-  WriteResults(m.folder, study, std::move(m.cells), *m.comparisons, info,
+  WriteResults(*m.update, study, std::move(m.cells), *m.comparisons, info,
                engine::CompileStudy(study));
+  m.update->Commit();
+  std::fprintf(stderr, "%s: page %s/index.html\n", study.name.c_str(), m.folder.c_str());
+}
+
+// The command as the lock file records it.
+std::string CommandLine(const char* command, const std::vector<std::string>& args) {
+  std::string line = std::string("mrcov ") + command;
+  for (const std::string& arg : args) line += " " + arg;
+  return line;
+}
+
+// The locks of a sweep or merge into `a.out`: the output folder's, exclusive, or for a shard
+// sweep shared, with each study's shard's, exclusive (io/output_folder.h).
+std::vector<std::unique_ptr<io::FolderLock>> LockOutput(const StudyArguments& a,
+                                                        const std::vector<engine::Study>& studies,
+                                                        const std::optional<io::Shard>& shard,
+                                                        const std::string& command) {
+  std::vector<std::unique_ptr<io::FolderLock>> locks;
+  locks.push_back(std::make_unique<io::FolderLock>(
+      io::LockFile(a.out), a.out,
+      shard ? io::FolderLock::Mode::kShared : io::FolderLock::Mode::kExclusive, command));
+  for (size_t s = 0; shard && s < studies.size(); ++s) {
+    const std::string folder = io::ShardFolder(a.out + "/" + studies[s].name, *shard);
+    locks.push_back(
+        std::make_unique<io::FolderLock>(io::ShardLockFile(a.out, studies[s].name, *shard), folder,
+                                         io::FolderLock::Mode::kExclusive, command));
+  }
+  return locks;
 }
 
 }  // namespace
@@ -245,10 +308,20 @@ int SweepCommand(const std::vector<std::string>& args) {
     std::fprintf(stderr, "--threads %d: this machine runs at most %d\n", a.threads,
                  schedule.threads);
   }
+  // One writer per folder, before anything is written or removed.
+  const auto locks = LockOutput(a, studies, schedule.shard, CommandLine("sweep", args));
   schedule.stop = StopOnInterrupt();
+  schedule.abort = AbortOnSecondInterrupt();
   engine::RunMemo memo;
   for (size_t s = 0; s < studies.size(); ++s) {
-    if (!SweepOne(studies[s], a, schedule, memo, SeenAgain(studies, s))) return 130;
+    if (schedule.stop->load()) {  // interrupted while the last study wrote its results
+      std::fprintf(stderr, "interrupted: %s and the studies after it not started\n",
+                   studies[s].name.c_str());
+      return InterruptExitCode();
+    }
+    if (!SweepOne(studies[s], a, schedule, memo, SeenAgain(studies, s))) {
+      return InterruptExitCode();
+    }
   }
   return 0;
 }
@@ -256,12 +329,18 @@ int SweepCommand(const std::vector<std::string>& args) {
 int MergeCommand(const std::vector<std::string>& args) {
   const StudyArguments a = ParseStudyArguments(args, "merge");
   const std::vector<engine::Study> studies = LoadStudies(a);
+  // A folder that does not exist has no shards to merge (FindShards says so) and is not made.
+  std::vector<std::unique_ptr<io::FolderLock>> locks;
+  if (std::filesystem::is_directory(a.out)) {
+    locks = LockOutput(a, studies, std::nullopt, CommandLine("merge", args));
+  }
   // Every study's manifests, then every row, are checked before any study's results are put
   // in place: a bad shard anywhere leaves every folder as it was.
   std::vector<StudyMerge> merges;
   for (const engine::Study& study : studies) {
     const std::string folder = a.out + "/" + study.name;
-    merges.push_back({&study, folder, io::FindShards(folder, study), nullptr, {}, nullptr});
+    merges.push_back(
+        {&study, folder, io::FindShards(folder, study), nullptr, nullptr, {}, nullptr});
   }
   ReadAllShards(merges);
   for (StudyMerge& m : merges) FinishMerge(m);

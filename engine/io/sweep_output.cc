@@ -1,7 +1,9 @@
 #include "engine/io/sweep_output.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "engine/hypothesis.h"
@@ -57,8 +59,9 @@ RunsWriter::RunsWriter(const std::string& folder, const engine::Study& study)
     : folder_(folder), csv_(study) {
   std::filesystem::create_directories(folder);
   runs_.open(folder + "/runs.csv.partial", std::ios::trunc);
+  if (!runs_) Fail(folder + "/runs.csv.partial: cannot be written");
   timing_.open(folder + "/timing.csv.partial", std::ios::trunc);
-  if (!runs_ || !timing_) throw std::runtime_error(folder + ": cannot write run files");
+  if (!timing_) Fail(folder + "/timing.csv.partial: cannot be written");
   Put(runs_, runs_hash_, csv_.Header());
   Put(timing_, timing_hash_, RunsCsv::TimingHeader());
 }
@@ -68,17 +71,26 @@ void RunsWriter::Write(const engine::JobResult& r) {
   Put(timing_, timing_hash_, csv_.TimingRow(r));
 }
 
+void RunsWriter::Fail(const std::string& what) {
+  const int error = errno;
+  Discard();
+  throw std::runtime_error(what + (error ? std::string(": ") + std::strerror(error) : ""));
+}
+
 void RunsWriter::Put(std::ofstream& out, Sha256& hash, const std::string& text) {
+  errno = 0;
   out << text;
   hash.Add(text);
+  if (!out)
+    Fail(folder_ + (&out == &runs_ ? "/runs.csv" : "/timing.csv") + ".partial: write failed");
 }
 
 void RunsWriter::Finish() {
-  runs_.close();
-  timing_.close();
-  if (!runs_ || !timing_) {
-    Discard();
-    throw std::runtime_error(folder_ + ": writing runs.csv or timing.csv failed (disk full?)");
+  for (std::ofstream* out : {&runs_, &timing_}) {
+    errno = 0;
+    out->close();
+    if (!*out)
+      Fail(folder_ + (out == &runs_ ? "/runs.csv" : "/timing.csv") + ".partial: write failed");
   }
   std::filesystem::rename(folder_ + "/runs.csv.partial", folder_ + "/runs.csv");
   std::filesystem::rename(folder_ + "/timing.csv.partial", folder_ + "/timing.csv");
@@ -87,8 +99,9 @@ void RunsWriter::Finish() {
 void RunsWriter::Discard() {
   runs_.close();
   timing_.close();
-  std::filesystem::remove(folder_ + "/runs.csv.partial");
-  std::filesystem::remove(folder_ + "/timing.csv.partial");
+  std::error_code error;
+  std::filesystem::remove(folder_ + "/runs.csv.partial", error);
+  std::filesystem::remove(folder_ + "/timing.csv.partial", error);
 }
 
 namespace {
@@ -439,12 +452,6 @@ std::string SummaryMarkdown(const SweepReport& r) {
   }
   out += ComparisonsMarkdown(r);
   return out;
-}
-
-void RemoveSummaries(const std::string& folder) {
-  for (const char* name : {"summary.json", "summary.csv", "summary.md"}) {
-    std::filesystem::remove(folder + "/" + name);
-  }
 }
 
 void WriteSummaries(const std::string& folder, const SweepReport& report) {

@@ -6,7 +6,8 @@
 //   summary.csv   the same statistics, one row per (point, algorithm, metric, robot)
 //   summary.md    report-shaped tables, readable in a terminal
 // runs.csv and timing.csv are written as they come to "<name>.partial" and renamed when the
-// sweep ends; the summaries are written only for a complete sweep.
+// sweep ends; the summaries are written only for a complete sweep. The caller writes them all
+// into a new folder that replaces the previous results as a set (io/output_folder.h).
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -27,7 +28,8 @@ class RunsWriter {
  public:
   RunsWriter(const std::string& folder, const engine::Study& study);
   void Write(const engine::JobResult& result);
-  // Renames the files into place; throws std::runtime_error when a write failed.
+  // Closes the files and renames them into place. Write() and Finish() discard the files and
+  // throw std::runtime_error naming the file and the reason as soon as a write fails.
   void Finish();
   // Closes and removes the files written so far.
   void Discard();
@@ -44,6 +46,8 @@ class RunsWriter {
   Sha256 timing_hash_;
 
   void Put(std::ofstream& out, Sha256& hash, const std::string& text);
+  // Discards the files and throws std::runtime_error: `what` and the reason (errno).
+  [[noreturn]] void Fail(const std::string& what);
 };
 
 // Facts about how the sweep ran; excluded from determinism comparisons.
@@ -72,8 +76,6 @@ void WriteSummaryJson(std::ostream& out, const SweepReport& report);
 void WriteSummaryCsv(std::ostream& out, const SweepReport& report);
 std::string SummaryMarkdown(const SweepReport& report);
 
-// Removes stale summaries of an earlier sweep into the same folder.
-void RemoveSummaries(const std::string& folder);
 // Writes summary.json, summary.csv and summary.md, all or none.
 void WriteSummaries(const std::string& folder, const SweepReport& report);
 

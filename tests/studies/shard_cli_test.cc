@@ -226,10 +226,13 @@ TEST(ShardCliTest, MergeRefusesMissingForeignOrAlteredShardsAndWritesNothing) {
   p = merge(out);
   EXPECT_EQ(p.exit_code, 0) << p.err;
 
-  // Re-running a shard into a merged folder removes the now stale summaries at its start.
-  ASSERT_TRUE(test::fs::exists(out / "det" / "summary.json"));
+  // Re-running a shard into a merged folder leaves the merged results, a complete set, as they
+  // are until the next merge replaces them.
+  const std::string merged = test::ReadText(out / "det" / "summary.json");
+  ASSERT_FALSE(merged.empty());
   RunShards(dir, out, 2, {1});
-  EXPECT_FALSE(test::fs::exists(out / "det" / "summary.json"));
+  EXPECT_EQ(test::ReadText(out / "det" / "summary.json"), merged);
+  EXPECT_TRUE(test::fs::exists(out / "det" / "shard-1-of-2" / "shard.json"));
 }
 
 TEST(ShardCliTest, ASuiteMergesOnlyWhenEveryStudysShardsAreSound) {

@@ -1,6 +1,7 @@
 // `mrcov sweep` and `mrcov validate` as a user runs them: outputs identical across thread
-// counts and repeats, a row of runs.csv reproduced by `mrcov run`, SIGINT leaving a valid
-// partial runs.csv and no summary, and validation that runs nothing.
+// counts and repeats, a row of runs.csv reproduced by `mrcov run`, SIGINT leaving the previous
+// results and a valid partial runs.csv beside them without a summary, and validation that runs
+// nothing.
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -315,16 +316,17 @@ TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
   constexpr size_t kTotal = 200000;
   const fs::path folder = dir / "out" / "intr";
 
-  // A complete sweep first leaves summaries that the interrupted one must remove.
+  // A complete sweep first leaves results that the interrupted one must leave as they are.
   const Outcome complete = Mrcov("sweep intr.json --seeds 2 --threads 2 --out out", dir);
   ASSERT_EQ(complete.code, 0) << complete.err;
   ASSERT_TRUE(fs::exists(folder / "summary.json"));
+  const std::string complete_runs = ReadText(folder / "runs.csv");
 
   const pid_t pid = Spawn({"sweep", "intr.json", "--threads", "2", "--out", "out"}, dir);
   ASSERT_GT(pid, 0);
-  // Waits (polling, up to a minute) for the first delivered runs: runs.csv.partial longer than
-  // its header line.
-  const fs::path partial = folder / "runs.csv.partial";
+  // Waits (polling, up to a minute) for the first delivered runs: runs.csv.partial, in the
+  // sweep's new folder, longer than its header line.
+  const fs::path partial = dir / "out" / ("intr.new-" + std::to_string(pid)) / "runs.csv.partial";
   for (int poll = 0; poll < 3000; ++poll) {
     std::error_code error;
     const std::string text = fs::exists(partial, error) ? ReadText(partial) : std::string();
@@ -337,15 +339,20 @@ TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
   EXPECT_EQ(WaitFor(pid, 30.0), 130);
   const std::string err = ReadText(dir / "stderr.txt");
 
-  // No summary claims to be complete; the run files are in place.
-  for (const char* name : {"summary.json", "summary.csv", "summary.md"}) {
-    EXPECT_FALSE(fs::exists(folder / name)) << name;
+  // The complete results are as they were; the finished runs are in intr.partial, without a
+  // summary, and no new folder is left.
+  EXPECT_TRUE(fs::exists(folder / "summary.json"));
+  EXPECT_EQ(ReadText(folder / "runs.csv"), complete_runs);
+  const fs::path kept = dir / "out" / "intr.partial";
+  for (const char* name : {"summary.json", "summary.csv", "summary.md", "index.html"}) {
+    EXPECT_FALSE(fs::exists(kept / name)) << name;
   }
-  ASSERT_TRUE(fs::exists(folder / "runs.csv"));
-  EXPECT_FALSE(fs::exists(folder / "runs.csv.partial"));
-  EXPECT_TRUE(fs::exists(folder / "timing.csv"));
+  ASSERT_TRUE(fs::exists(kept / "runs.csv"));
+  EXPECT_FALSE(fs::exists(kept / "runs.csv.partial"));
+  EXPECT_TRUE(fs::exists(kept / "timing.csv"));
+  EXPECT_FALSE(fs::exists(partial.parent_path()));
 
-  const Csv csv = ReadCsv(folder / "runs.csv");
+  const Csv csv = ReadCsv(kept / "runs.csv");
   EXPECT_TRUE(csv.ends_with_newline);
   ASSERT_FALSE(csv.header.empty());
   EXPECT_GT(csv.rows.size(), 0u);

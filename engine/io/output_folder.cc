@@ -1,0 +1,170 @@
+#include "engine/io/output_folder.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+#include <vector>
+
+#include "engine/io/input_error.h"
+#include "engine/io/provenance.h"
+
+namespace mrcov::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void Fail(const std::string& what, int error) {
+  throw std::runtime_error(what + ": " + std::strerror(error));
+}
+
+void Check(const std::error_code& error, const std::string& what) {
+  if (error) throw std::runtime_error(what + ": " + error.message());
+}
+
+// The holder's record, without its newline; empty when there is none.
+std::string ReadHolder(int fd) {
+  char buffer[1024];
+  const ssize_t n = ::pread(fd, buffer, sizeof buffer - 1, 0);
+  std::string text(buffer, n > 0 ? static_cast<size_t>(n) : 0);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\0')) text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+std::string LockFile(const std::string& folder) { return folder + "/.mrcov.lock"; }
+
+std::string ShardLockFile(const std::string& out, const std::string& study, const Shard& shard) {
+  return out + "/." + study + ".shard-" + std::to_string(shard.index) + "-of-" +
+         std::to_string(shard.count) + ".lock";
+}
+
+FolderLock::FolderLock(const std::string& file, const std::string& folder, Mode mode,
+                       const std::string& command) {
+  std::error_code error;
+  const fs::path parent = fs::path(file).parent_path();
+  if (!parent.empty()) fs::create_directories(parent, error);
+  Check(error, parent.string() + ": cannot be created");
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) Fail(file + ": cannot be opened to lock " + folder, errno);
+  const int operation = (mode == Mode::kExclusive ? LOCK_EX : LOCK_SH) | LOCK_NB;
+  if (::flock(fd_, operation) != 0) {
+    const int flock_error = errno;
+    const std::string holder = ReadHolder(fd_);
+    ::close(fd_);
+    fd_ = -1;
+    if (flock_error != EWOULDBLOCK) Fail(file + ": cannot be locked", flock_error);
+    throw InputError(
+        folder + ": another mrcov is writing into this folder (" +
+        (holder.empty() ? std::string("a shard sweep, or one just starting") : holder) + "; lock " +
+        file + "): wait for it to end, or give another --out");
+  }
+  // A shared holder leaves no record: there may be several.
+  if (::ftruncate(fd_, 0) != 0) Fail(file + ": cannot be written", errno);
+  if (mode == Mode::kExclusive) {
+    const std::string record =
+        "pid " + std::to_string(::getpid()) + " on host " + HostName() + ": " + command + "\n";
+    if (::pwrite(fd_, record.data(), record.size(), 0) != static_cast<ssize_t>(record.size())) {
+      Fail(file + ": cannot be written", errno);
+    }
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock; the file stays for the next holder
+}
+
+bool IsResultEntry(const std::string& name) {
+  for (const char* result : {"runs.csv", "timing.csv", "summary.json", "summary.csv", "summary.md",
+                             "index.html", "figures", "replays", "shard.json"}) {
+    if (name == result) return true;
+  }
+  const std::string partial = ".partial";
+  return name.find(".tmp.") != std::string::npos ||
+         (name.size() > partial.size() &&
+          name.compare(name.size() - partial.size(), partial.size(), partial) == 0);
+}
+
+FolderUpdate::FolderUpdate(std::string target) : target_(std::move(target)) {
+  const fs::path path(target_);
+  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code error;
+  fs::create_directories(parent, error);
+  Check(error, parent.string() + ": cannot be created");
+  // A new folder another process left (it ended: the caller holds the lock).
+  const std::string stale = path.filename().string() + ".new-";
+  std::vector<fs::path> stale_folders;
+  for (const fs::directory_entry& entry : fs::directory_iterator(parent, error)) {
+    if (entry.path().filename().string().rfind(stale, 0) == 0)
+      stale_folders.push_back(entry.path());
+  }
+  for (const fs::path& folder : stale_folders) fs::remove_all(folder, error);
+  folder_ = target_ + ".new-" + std::to_string(::getpid());
+  fs::remove_all(folder_, error);
+  fs::create_directory(folder_, error);
+  Check(error, folder_ + ": cannot be created");
+}
+
+FolderUpdate::~FolderUpdate() {
+  if (done_) return;
+  std::error_code error;
+  fs::remove_all(folder_, error);
+}
+
+void FolderUpdate::Commit() {
+  std::error_code error;
+  std::string old;  // where the previous results are once the new ones are in place
+  if (!fs::exists(target_)) {
+    fs::rename(folder_, target_, error);
+    Check(error, "cannot rename " + folder_ + " to " + target_);
+  } else if (::renameat2(AT_FDCWD, folder_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) ==
+             0) {
+    old = folder_;
+  } else {
+    if (errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP) {
+      Fail("cannot exchange " + folder_ + " and " + target_, errno);
+    }
+    // No atomic exchange on this file system: two renames.
+    old = target_ + ".old-" + std::to_string(::getpid());
+    fs::remove_all(old, error);
+    fs::rename(target_, old, error);
+    Check(error, "cannot rename " + target_ + " to " + old);
+    fs::rename(folder_, target_, error);
+    Check(error, "cannot rename " + folder_ + " to " + target_);
+  }
+  done_ = true;
+  if (!old.empty()) {
+    std::vector<fs::path> kept;
+    for (const fs::directory_entry& entry : fs::directory_iterator(old, error)) {
+      const std::string name = entry.path().filename().string();
+      if (!IsResultEntry(name) && !fs::exists(fs::path(target_) / name))
+        kept.push_back(entry.path());
+    }
+    for (const fs::path& entry : kept) {
+      fs::rename(entry, fs::path(target_) / entry.filename(), error);
+      Check(error, "cannot move " + entry.string() + " to " + target_);
+    }
+    fs::remove_all(old, error);
+  }
+  // The finished runs of an earlier interrupted sweep are superseded.
+  fs::remove_all(target_ + ".partial", error);
+}
+
+std::string FolderUpdate::KeepAsPartial() {
+  const std::string partial = target_ + ".partial";
+  std::error_code error;
+  fs::remove_all(partial, error);
+  fs::rename(folder_, partial, error);
+  Check(error, "cannot rename " + folder_ + " to " + partial);
+  done_ = true;
+  return partial;
+}
+
+}  // namespace mrcov::io
