@@ -37,6 +37,20 @@ std::string ReadHolder(int fd) {
   return text;
 }
 
+// Moves the entries of `from` that are not results into `to`, where it has none of that name.
+void CarryOver(const fs::path& from, const fs::path& to) {
+  std::error_code error;
+  std::vector<fs::path> kept;
+  for (const fs::directory_entry& entry : fs::directory_iterator(from, error)) {
+    const std::string name = entry.path().filename().string();
+    if (!IsResultEntry(name) && !fs::exists(to / name)) kept.push_back(entry.path());
+  }
+  for (const fs::path& entry : kept) {
+    fs::rename(entry, to / entry.filename(), error);
+    Check(error, "cannot move " + entry.string() + " to " + to.string());
+  }
+}
+
 }  // namespace
 
 std::string LockFile(const std::string& folder) { return folder + "/.mrcov.lock"; }
@@ -98,14 +112,25 @@ FolderUpdate::FolderUpdate(std::string target) : target_(std::move(target)) {
   std::error_code error;
   fs::create_directories(parent, error);
   Check(error, parent.string() + ": cannot be created");
-  // A new folder another process left (it ended: the caller holds the lock).
-  const std::string stale = path.filename().string() + ".new-";
-  std::vector<fs::path> stale_folders;
-  for (const fs::directory_entry& entry : fs::directory_iterator(parent, error)) {
-    if (entry.path().filename().string().rfind(stale, 0) == 0)
-      stale_folders.push_back(entry.path());
+  // Folders another process left (it ended: the caller holds the lock). Killed between the two
+  // renames of a swap without exchange, it left no target: its .old- folder is the target again.
+  // Killed between the swap and carrying the old folder's entries over, it left them in its
+  // .new- folder: they go to the target before the rest is removed.
+  for (const char* kind : {".old-", ".new-"}) {
+    const std::string prefix = path.filename().string() + kind;
+    std::vector<fs::path> stale;
+    for (const fs::directory_entry& entry : fs::directory_iterator(parent, error)) {
+      if (entry.path().filename().string().rfind(prefix, 0) == 0) stale.push_back(entry.path());
+    }
+    for (const fs::path& folder : stale) {
+      if (std::string(kind) == ".old-" && !fs::exists(target_, error)) {
+        fs::rename(folder, target_, error);
+        if (!error) continue;
+      }
+      if (fs::is_directory(target_, error)) CarryOver(folder, target_);
+      fs::remove_all(folder, error);
+    }
   }
-  for (const fs::path& folder : stale_folders) fs::remove_all(folder, error);
   folder_ = target_ + ".new-" + std::to_string(::getpid());
   fs::remove_all(folder_, error);
   fs::create_directory(folder_, error);
@@ -141,16 +166,7 @@ void FolderUpdate::Commit() {
   }
   done_ = true;
   if (!old.empty()) {
-    std::vector<fs::path> kept;
-    for (const fs::directory_entry& entry : fs::directory_iterator(old, error)) {
-      const std::string name = entry.path().filename().string();
-      if (!IsResultEntry(name) && !fs::exists(fs::path(target_) / name))
-        kept.push_back(entry.path());
-    }
-    for (const fs::path& entry : kept) {
-      fs::rename(entry, fs::path(target_) / entry.filename(), error);
-      Check(error, "cannot move " + entry.string() + " to " + target_);
-    }
+    CarryOver(old, target_);
     fs::remove_all(old, error);
   }
   // The finished runs of an earlier interrupted sweep are superseded.

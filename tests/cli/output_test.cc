@@ -169,6 +169,21 @@ TEST_F(OutputTest, ARerunThatFailsWritingThePageLeavesThePreviousSet) {
       static_cast<int>((largest_summary * 3 / 2) / 512), "index.html");
 }
 
+TEST_F(OutputTest, WhatAKilledSwapLeftIsTidiedAndNothingButResultsIsLost) {
+  ASSERT_EQ(Sweep({}).exit_code, 0);
+  // Killed after swapping its folder in, before carrying the old one's shard folder over: the
+  // old results and the shard are in its .new- folder.
+  const fs::path left = out_ / "det.new-999999999";
+  fs::create_directories(left / "shard-1-of-2");
+  WriteText(left / "shard-1-of-2" / "runs.csv", "kept\n");
+  WriteText(left / "runs.csv", "old results\n");
+  const Process p = Sweep({"--seeds", "3"});
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_EQ(Listing(out_), (std::vector<std::string>{".mrcov.lock", "det"}));
+  EXPECT_EQ(ReadText(out_ / "det" / "shard-1-of-2" / "runs.csv"), "kept\n");
+  EXPECT_EQ(Rows(ReadText(out_ / "det" / "runs.csv")), 6u);
+}
+
 // Interrupts a long rerun over a complete result with `signals` once it reported finished runs;
 // returns its exit code and checks what it left.
 int InterruptRerun(const fs::path& dir, const fs::path& out, const std::string& name, size_t runs,
