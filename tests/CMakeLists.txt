@@ -13,12 +13,13 @@ function(mrcov_test name)
                                              MRCOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MRCOV_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
   add_dependencies(${name} mrcov)
-  # In a sanitizer build the unit tier is also the sanitizer tier.
-  set(labels ${MRCOV_TEST_TIER})
+  # In a sanitizer build the unit tier is the sanitizer tier (one label: gtest_discover_tests
+  # would split a list of them into separate properties).
+  set(label ${MRCOV_TEST_TIER})
   if(MRCOV_SANITIZE AND MRCOV_TEST_TIER STREQUAL "unit")
-    list(APPEND labels sanitizer)
+    set(label sanitizer)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${labels}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${label})
 endfunction()
 
 foreach(layer kernels engine io cli plot studies stats findings bench)
