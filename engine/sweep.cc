@@ -179,6 +179,7 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
         slots[job - begin] = std::move(result);
         ready[job - begin].store(true, std::memory_order_release);
         const size_t finished = done.fetch_add(1) + 1;
+        if (options.on_finished) options.on_finished(finished);
         if (options.on_progress && progress_mutex.try_lock()) {
           const Clock::time_point now = Clock::now();
           if (now - last_progress > std::chrono::milliseconds(200) || finished == outcome.total) {

@@ -67,6 +67,9 @@ struct SweepOptions {
   std::function<void(const JobResult&)> on_result;
   // Called from a worker now and then (at most every 0.2 s) with the finished count.
   std::function<void(size_t done, size_t total)> on_progress;
+  // Called from the worker that finished a job, with the count finished so far: a point at
+  // which a test can stop a sweep exactly (e.g. set `stop` after 30 runs).
+  std::function<void(size_t done)> on_finished;
   // Runs made before, taken instead of running them again (unchanged during the sweep).
   const RunMemo* earlier = nullptr;
   // Set (e.g. by a second SIGINT) to stop waiting for the runs in progress: within 20 ms the

@@ -51,11 +51,37 @@ TEST(GoldenRuns, ReportStudiesAndVariantsAreUnchanged) {
         dir);
     ASSERT_EQ(p.exit_code, 0) << variant << ": " << p.err;
   }
-  EXPECT_EQ(recorded.size(), 9u);
+  size_t studies = 0;
   for (const auto& [study, hash] : recorded) {
+    if (study.rfind("trace_", 0) == 0) continue;
+    ++studies;
     EXPECT_EQ(io::Sha256Hex(test::ReadText(dir / study / "runs.csv")), hash)
         << study << ": runs.csv differs from the recorded one";
   }
+  EXPECT_EQ(studies, 9u);
+}
+
+// The trace of single runs, every iteration of every robot, obstacle and objective: the
+// reference scenario with each algorithm at one seed with obstacle and sensing noise.
+TEST(GoldenRuns, TracesOfFixedRunsAreUnchanged) {
+  const std::map<std::string, std::string> recorded = RecordedHashes(io::InstructionSet());
+  if (recorded.empty()) {
+    GTEST_SKIP() << "no golden hashes recorded for instruction set " << io::InstructionSet();
+  }
+  const fs::path dir = test::TestDirectory();
+  size_t traces = 0;
+  for (const char* algorithm : {"existing", "modified"}) {
+    const fs::path trace = dir / (std::string(algorithm) + ".csv");
+    const test::Process p = test::RunMrcov(
+        {"run", "--algorithm", algorithm, "--seed", "12345", "--trace", trace.string()}, dir);
+    ASSERT_EQ(p.exit_code, 0) << p.err;
+    const auto hash = recorded.find(std::string("trace_") + algorithm);
+    ASSERT_NE(hash, recorded.end()) << "no hash recorded for trace_" << algorithm;
+    EXPECT_EQ(io::Sha256Hex(test::ReadText(trace)), hash->second)
+        << algorithm << ": the trace differs from the recorded one";
+    ++traces;
+  }
+  EXPECT_EQ(traces, 2u);
 }
 
 }  // namespace

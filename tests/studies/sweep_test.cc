@@ -38,13 +38,15 @@ Study SmallStudy(int seeds,
 
 std::vector<JobResult> Sweep(const Study& study, int threads, size_t chunk = 1024,
                              SweepOutcome* outcome = nullptr,
-                             const std::atomic<bool>* stop = nullptr) {
+                             const std::atomic<bool>* stop = nullptr,
+                             std::function<void(size_t)> on_finished = {}) {
   const std::vector<Model> models = CompileStudy(study);
   std::vector<JobResult> results;
   SweepOptions options;
   options.threads = threads;
   options.chunk = chunk;
   options.stop = stop;
+  options.on_finished = std::move(on_finished);
   options.on_result = [&](const JobResult& r) { results.push_back(r); };
   const SweepOutcome o = RunSweep(study, models, options);
   if (outcome) *outcome = o;
@@ -252,18 +254,19 @@ TEST(SweepTest, StopBetweenChunksKeepsTheFinishedChunks) {
 }
 
 TEST(SweepTest, InterruptedSweepAccountsForEveryJob) {
-  // Stopped from another thread in the middle of a chunk: whatever finished is delivered in
-  // order, equal to the same jobs of a full sweep, and the missing ranges cover the rest.
+  // Stopped by a worker in the middle of a chunk, once 30 of 160 runs have finished: whatever
+  // finished is delivered in order, equal to the same jobs of a full sweep, and the missing
+  // ranges cover the rest.
   const Study study = SmallStudy(40);
   const std::vector<JobResult> full = Sweep(study, 2);
   std::atomic<bool> stop{false};
-  std::thread stopper([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(60));
-    stop = true;
-  });
   SweepOutcome outcome;
-  const std::vector<JobResult> partial = Sweep(study, 2, 1024, &outcome, &stop);
-  stopper.join();
+  const std::vector<JobResult> partial = Sweep(study, 2, 1024, &outcome, &stop, [&](size_t done) {
+    if (done == 30) stop = true;
+  });
+  // The runs already started when the stop came may finish after it; no new one starts.
+  EXPECT_GE(outcome.finished, 30u);
+  EXPECT_LT(outcome.finished, outcome.total);
 
   EXPECT_EQ(outcome.total, full.size());
   EXPECT_EQ(outcome.finished, partial.size());
