@@ -168,12 +168,12 @@ auto Guarded(const std::string& file, Read read) {
 plot::SweepCell CellFromResult(const json& result, size_t r, const std::string& file) {
   plot::SweepCell cell = Guarded(file, [&] {
     plot::SweepCell c;
-    c.runs = result.at("runs").get<int64_t>();
+    c.runs = io::Integer<int64_t>(result.at("runs"));
     for (const json& m : result.at("metrics")) {
       plot::CellMetric metric;
       metric.name = m.at("name").get<std::string>();
-      metric.robot = m.at("robot").is_null() ? -1 : m.at("robot").get<int>() - 1;
-      metric.n = m.at("n").get<int64_t>();
+      metric.robot = m.at("robot").is_null() ? -1 : io::Integer<int>(m.at("robot")) - 1;
+      metric.n = io::Integer<int64_t>(m.at("n"));
       metric.mean = NumberOr(m.at("mean"));
       if (m.at("ci95").is_array()) {
         metric.ci_low = NumberOr(m.at("ci95").at(0));
@@ -301,7 +301,7 @@ StudySummary ReadStudySummary(const std::string& file) {
         }
         cells.push_back(CellFromResult(element, index, file));
         declared.emplace_back(Guarded(file, [&] {
-          return std::make_pair(element.at("point").get<size_t>(),
+          return std::make_pair(io::Integer<size_t>(element.at("point")),
                                 element.at("algorithm").get<std::string>());
         }));
       });

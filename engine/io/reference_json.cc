@@ -44,14 +44,14 @@ auto Guarded(const std::string& file, Read read) {
 engine::Histogram ParseHistogram(const nlohmann::json& bins) {
   engine::Histogram histogram;
   for (const auto& bin : bins) {
-    histogram.emplace_back(bin.at(0).get<int64_t>(), bin.at(1).get<int64_t>());
+    histogram.emplace_back(Integer<int64_t>(bin.at(0)), Integer<int64_t>(bin.at(1)));
   }
   return histogram;
 }
 
 ReferenceSide ParseSide(const nlohmann::json& side) {
-  return {side.at("point").get<size_t>(), side.at("algorithm").get<std::string>(),
-          side.at("robot").is_null() ? -1 : side.at("robot").get<int>() - 1};
+  return {Integer<size_t>(side.at("point")), side.at("algorithm").get<std::string>(),
+          side.at("robot").is_null() ? -1 : Integer<int>(side.at("robot")) - 1};
 }
 
 ReferenceComparison ParseComparison(const nlohmann::json& c) {
@@ -60,24 +60,24 @@ ReferenceComparison ParseComparison(const nlohmann::json& c) {
   r.a = ParseSide(c.at("a"));
   r.b = ParseSide(c.at("b"));
   r.paired = c.at("paired").get<bool>();
-  r.pairs = c.at("pairs").get<int64_t>();
+  r.pairs = Integer<int64_t>(c.at("pairs"));
   const nlohmann::json& d = c.at("difference");
   r.difference.n = r.pairs;
   if (r.pairs > 0) {
     r.difference.mean = d.at("mean").get<double>();
     r.difference.sd = d.at("sd").get<double>();
   }
-  r.positive = d.at("positive").get<int64_t>();
-  r.negative = d.at("negative").get<int64_t>();
-  r.zero = d.at("zero").get<int64_t>();
+  r.positive = Integer<int64_t>(d.at("positive"));
+  r.negative = Integer<int64_t>(d.at("negative"));
+  r.zero = Integer<int64_t>(d.at("zero"));
   r.counts = c.contains("difference_histogram");
   if (r.counts) {
     r.differences = ParseHistogram(c.at("difference_histogram"));
     const nlohmann::json& any = c.at("any");
-    r.a_only = any.at("a_only").get<int64_t>();
-    r.b_only = any.at("b_only").get<int64_t>();
-    r.both = any.at("both").get<int64_t>();
-    r.neither = any.at("neither").get<int64_t>();
+    r.a_only = Integer<int64_t>(any.at("a_only"));
+    r.b_only = Integer<int64_t>(any.at("b_only"));
+    r.both = Integer<int64_t>(any.at("both"));
+    r.neither = Integer<int64_t>(any.at("neither"));
   }
   return r;
 }
@@ -93,8 +93,8 @@ Reference ParseReferenceHead(const nlohmann::json& root, const std::string& file
     }
     ref.study = root.at("study").at("name").get<std::string>();
     ref.commit = root.at("mrcov").at("commit").get<std::string>();
-    ref.seed_count = root.at("seeds").at("count").get<int>();
-    ref.base_seed = root.at("seeds").at("base").get<uint64_t>();
+    ref.seed_count = Integer<int>(root.at("seeds").at("count"));
+    ref.base_seed = Integer<uint64_t>(root.at("seeds").at("base"));
     ref.streams = root.at("seeds").value("streams", "independent");
     if (root.contains("comparisons")) {
       for (const auto& c : root.at("comparisons")) ref.comparisons.push_back(ParseComparison(c));
@@ -111,13 +111,13 @@ std::string ParseReferenceLabel(const nlohmann::json& point, const std::string& 
 ReferenceCell ParseReferenceCell(const nlohmann::json& r, const std::string& file) {
   return Guarded(file, [&] {
     ReferenceCell cell;
-    cell.point = r.at("point").get<size_t>();
+    cell.point = Integer<size_t>(r.at("point"));
     cell.algorithm = r.at("algorithm").get<std::string>();
     for (const auto& m : r.at("metrics")) {
       ReferenceMetric metric;
       metric.name = m.at("name").get<std::string>();
-      metric.robot = m.at("robot").is_null() ? -1 : m.at("robot").get<int>() - 1;
-      metric.sample.n = m.at("n").get<int64_t>();
+      metric.robot = m.at("robot").is_null() ? -1 : Integer<int>(m.at("robot")) - 1;
+      metric.sample.n = Integer<int64_t>(m.at("n"));
       if (metric.sample.n > 0) {
         metric.sample.mean = m.at("mean").get<double>();
         metric.sample.sd = m.at("sd").get<double>();
@@ -131,8 +131,8 @@ ReferenceCell ParseReferenceCell(const nlohmann::json& r, const std::string& fil
     }
     if (r.contains("total_collisions_histogram")) {
       for (const auto& bin : r.at("total_collisions_histogram")) {
-        cell.total_collisions_histogram.emplace_back(bin.at(0).get<int>(),
-                                                     bin.at(1).get<int64_t>());
+        cell.total_collisions_histogram.emplace_back(Integer<int>(bin.at(0)),
+                                                     Integer<int64_t>(bin.at(1)));
       }
     }
     return cell;

@@ -68,6 +68,21 @@ struct Reference {
   const ReferenceCell* Find(size_t point, const std::string& algorithm) const;
 };
 
+// An integer of type T, refused with a JSON type error (turned into an InputError naming the
+// file by the readers) when `value` is not an integer or does not fit: mrcov writes these
+// fields, and a changed file must not reach an undefined conversion.
+template <typename T>
+T Integer(const nlohmann::json& value) {
+  const bool fits = value.is_number_unsigned()  ? std::in_range<T>(value.get<uint64_t>())
+                    : value.is_number_integer() ? std::in_range<T>(value.get<int64_t>())
+                                                : false;
+  if (!fits) {
+    throw nlohmann::json::type_error::create(
+        302, "expected an integer that fits its field, found " + value.dump(), &value);
+  }
+  return value.get<T>();
+}
+
 // Reads a summary.json written by `mrcov sweep`; InputError on anything else.
 Reference LoadReference(const std::string& file);
 // The same from the parsed JSON (`file` names it in errors).

@@ -1,0 +1,61 @@
+// Reference statistics read back: a summary.json whose integer fields were changed to values
+// that are not integers or do not fit is refused with an InputError naming the file, never
+// converted (an out-of-range float-to-int conversion is undefined behaviour).
+
+#include "engine/io/reference_json.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/io/input_error.h"
+#include "engine/io/study_json.h"
+#include "engine/io/sweep_output.h"
+#include "engine/sweep.h"
+
+namespace mrcov::io {
+namespace {
+
+nlohmann::json SmallSummary() {
+  engine::Study study;
+  study.name = "small";
+  study.algorithms = {engine::Algorithm::kModified};
+  study.seed_count = 2;
+  study.points.push_back({{}, engine::Scenario{}});
+  study.points[0].scenario.iterations = 10;
+  const std::vector<engine::Model> models = engine::CompileStudy(study);
+  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
+  engine::SweepOptions options;
+  options.on_result = [&](const engine::JobResult& r) { cells[0].Add(r.summary); };
+  engine::RunSweep(study, models, options);
+  return SummaryJson({study, cells, {}});
+}
+
+TEST(ReferenceJson, IntegersThatDoNotFitAreRefused) {
+  const nlohmann::json good = SmallSummary();
+  EXPECT_EQ(ParseReference(good, "s.json").seed_count, 2);
+  const auto refused = [](nlohmann::json bad, const char* what) {
+    try {
+      ParseReference(bad, "s.json");
+      ADD_FAILURE() << "accepted " << what;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("s.json"), std::string::npos) << e.what();
+    }
+  };
+  nlohmann::json bad = good;
+  bad["seeds"]["count"] = 1e30;
+  refused(bad, "a count of 1e30");
+  bad = good;
+  bad["seeds"]["count"] = 4294967296LL;
+  refused(bad, "a count beyond int");
+  bad = good;
+  bad["seeds"]["base"] = -1;
+  refused(bad, "a negative base");
+  bad = good;
+  bad["results"][0]["metrics"][0]["robot"] = 2.5;
+  refused(bad, "a fractional robot");
+  bad = good;
+  bad["results"][0]["point"] = -3;
+  refused(bad, "a negative point");
+}
+
+}  // namespace
+}  // namespace mrcov::io
