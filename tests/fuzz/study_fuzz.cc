@@ -18,10 +18,9 @@ namespace {
 
 // One file per fuzzing process, rewritten for every input.
 const std::string& StudyFile() {
-  static const std::string file =
-      (std::filesystem::temp_directory_path() / ("mrcov_fuzz_study_" + std::to_string(getpid()) +
-                                                 ".json"))
-          .string();
+  static const std::string file = (std::filesystem::temp_directory_path() /
+                                   ("mrcov_fuzz_study_" + std::to_string(getpid()) + ".json"))
+                                      .string();
   return file;
 }
 
