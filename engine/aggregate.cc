@@ -4,13 +4,14 @@
 
 namespace mrcov::engine {
 
-Aggregate::Aggregate(int n_robots) : n_robots_(n_robots) {
+Aggregate::Aggregate(int n_robots, TaskKind task) : n_robots_(n_robots) {
   for (const MetricDefinition& m : Metrics()) {
-    if (!m.per_robot) continue;
+    if (!m.per_robot || !MetricApplies(m, task)) continue;
     for (int i = 0; i < n_robots; ++i) metrics_.push_back({m.name, i, m.counts, &m, {}, {}});
   }
   for (const MetricDefinition& m : Metrics()) {
-    if (!m.per_robot) metrics_.push_back({m.name, -1, m.counts, &m, {}, {}});
+    if (!m.per_robot && MetricApplies(m, task))
+      metrics_.push_back({m.name, -1, m.counts, &m, {}, {}});
   }
   total_collisions_ = static_cast<size_t>(Find("total_collisions") - metrics_.data());
 }

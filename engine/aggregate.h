@@ -28,7 +28,8 @@ Histogram HistogramOf(const std::map<int64_t, int64_t>& counts);
 
 class Aggregate {
  public:
-  explicit Aggregate(int n_robots);
+  // The metrics that apply to runs of `task` (MetricApplies).
+  explicit Aggregate(int n_robots, TaskKind task = TaskKind::kCoverage);
 
   // Runs must be added in job order for results that do not depend on scheduling.
   void Add(const RunSummary& run);

@@ -31,6 +31,12 @@ constexpr MetricDefinition kMetrics[] = {
     {"min_separation", true, false,
      [](const RunSummary& r, int i) { return Finite(r.min_separation[i]); }},
     {"path_length", true, false, [](const RunSummary& r, int i) { return r.path_length[i]; }},
+    // The first iteration within the goal tolerance, of the robots that got there.
+    {"arrival_iteration", true, false,
+     [](const RunSummary& r, int i) {
+       return r.arrival_iteration[i] >= 0 ? 1.0 * r.arrival_iteration[i] : kNone;
+     },
+     MetricTask::kNavigation},
     {"total_collisions", false, true,
      [](const RunSummary& r, int) { return 1.0 * r.total_collisions; }},
     {"total_events", false, true, [](const RunSummary& r, int) { return 1.0 * r.total_events; }},
@@ -41,14 +47,26 @@ constexpr MetricDefinition kMetrics[] = {
     {"path_length", false, false, [](const RunSummary& r, int) { return TotalPathLength(r); }},
     {"final_position_error", false, false,
      [](const RunSummary& r, int) { return r.final_position_error; }},
-    {"final_objective", false, false, [](const RunSummary& r, int) { return r.final_objective; }},
+    {"final_objective", false, false, [](const RunSummary& r, int) { return r.final_objective; },
+     MetricTask::kCoverage},
     {"coverage_complete", false, false,
-     [](const RunSummary& r, int) { return r.coverage_complete ? 1.0 : 0.0; }},
+     [](const RunSummary& r, int) { return r.coverage_complete ? 1.0 : 0.0; },
+     MetricTask::kCoverage},
     // The completion iteration of the runs that completed; the fraction is coverage_complete.
     {"completion_iteration", false, false,
      [](const RunSummary& r, int) {
        return r.coverage_complete ? 1.0 * r.completion_iteration : kNone;
-     }},
+     },
+     MetricTask::kCoverage},
+    // Every robot within its goal tolerance at once before K; then the first such iteration.
+    {"success", false, false,
+     [](const RunSummary& r, int) { return r.all_arrived_iteration >= 0 ? 1.0 : 0.0; },
+     MetricTask::kNavigation},
+    {"all_arrived_iteration", false, false,
+     [](const RunSummary& r, int) {
+       return r.all_arrived_iteration >= 0 ? 1.0 * r.all_arrived_iteration : kNone;
+     },
+     MetricTask::kNavigation},
     {"obstacle_exit_iteration", false, false,
      [](const RunSummary& r, int) {
        return r.obstacle_exit_iteration >= 0 ? 1.0 * r.obstacle_exit_iteration : kNone;
@@ -58,6 +76,18 @@ constexpr MetricDefinition kMetrics[] = {
 }  // namespace
 
 std::span<const MetricDefinition> Metrics() { return kMetrics; }
+
+bool MetricApplies(const MetricDefinition& metric, TaskKind task) {
+  switch (metric.task) {
+    case MetricTask::kAny:
+      return true;
+    case MetricTask::kCoverage:
+      return task == TaskKind::kCoverage;
+    case MetricTask::kNavigation:
+      return task == TaskKind::kNavigation;
+  }
+  return true;
+}
 
 const MetricDefinition* FindMetric(const std::string& name, bool per_robot) {
   for (const MetricDefinition& m : kMetrics) {

@@ -11,6 +11,9 @@
 
 namespace mrcov::engine {
 
+// Which task's runs a metric describes; the others' outputs leave it out (absent, not zero).
+enum class MetricTask { kAny, kCoverage, kNavigation };
+
 struct MetricDefinition {
   const char* name;
   bool per_robot;  // one value per robot (else one per run)
@@ -19,7 +22,11 @@ struct MetricDefinition {
   // The value of `robot` (per-robot metrics) in `run`; NaN when the run has none (a separation
   // never measured, a completion that never came, an obstacle that never left).
   double (*value)(const RunSummary& run, int robot);
+  MetricTask task = MetricTask::kAny;
 };
+
+// Whether `metric` describes runs of a scenario of task `task`.
+bool MetricApplies(const MetricDefinition& metric, TaskKind task);
 
 // Per-robot metrics first, then the whole-run metrics. "min_separation" and "path_length" are
 // both: per robot, and over the whole run (the smallest, the sum).

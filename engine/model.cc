@@ -201,23 +201,51 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   m.history_length =
       s.sensing.velocity_estimator == VelocityEstimator::kLeastSquares ? s.sensing.window : 2;
 
-  const bool modified = algorithm == Algorithm::kModified;
-  m.patrol_enabled = modified;
+  const Scenario preset = ApplyAlgorithm(s, algorithm);
+  m.patrol_enabled = preset.patrol.enabled;
   m.patrol_radius = s.patrol.radius;
   m.patrol_speed = s.patrol.speed;
   m.patrol_until =
       s.iterations - static_cast<int>(std::lround(s.patrol.settle_fraction * s.iterations));
 
-  m.avoidance_enabled = modified;
+  m.avoidance = preset.avoidance.method;
   m.safety_margin = s.avoidance.safety_margin;
   m.clearance = s.avoidance.clearance;
   m.horizon = s.avoidance.horizon;
   m.robot_horizon = s.avoidance.robot_horizon;
   m.robots_are_threats = s.avoidance.robots_are_threats;
+  m.robot_responsibility.setConstant(m.n_robots, s.robots.responsibility);
+  m.obstacle_responsibility.resize(m.n_obstacles);
+  for (Eigen::Index o = 0; o < m.n_obstacles; ++o) {
+    m.obstacle_responsibility[o] = s.obstacles[static_cast<size_t>(o)].responsibility;
+  }
+  m.orca = s.avoidance.orca;
+  m.apf = s.avoidance.apf;
   CompileCandidates(s.avoidance, s.robots.speed_max, m);
 
   m.epsilon = s.coverage.epsilon;
+
+  m.navigation = s.task.kind == TaskKind::kNavigation;
+  m.task_goal_x.resize(m.navigation ? m.n_robots : 0);
+  m.task_goal_y.resize(m.navigation ? m.n_robots : 0);
+  for (Eigen::Index i = 0; i < m.task_goal_x.size(); ++i) {
+    m.task_goal_x[i] = s.task.goals[static_cast<size_t>(i)][0];
+    m.task_goal_y[i] = s.task.goals[static_cast<size_t>(i)][1];
+  }
+  m.preferred_speed = s.task.preferred_speed;
+  m.goal_tolerance = s.task.goal_tolerance > 0.0 ? s.task.goal_tolerance : s.robots.radius;
+  m.start_noise = s.task.start_noise;
+  m.goal_noise = s.task.goal_noise;
+  m.preferred_jitter = s.task.preferred_jitter;
   return m;
+}
+
+Scenario ApplyAlgorithm(Scenario scenario, Algorithm algorithm) {
+  if (algorithm == Algorithm::kExisting) {
+    scenario.avoidance.method = AvoidanceMethod::kNone;
+    scenario.patrol.enabled = false;
+  }
+  return scenario;
 }
 
 const char* AlgorithmName(Algorithm algorithm) {

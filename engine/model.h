@@ -81,22 +81,37 @@ struct Model {
   VelocityEstimator velocity_estimator = VelocityEstimator::kFiniteDifference;
   int history_length = 2;  // observations kept per obstacle
 
-  bool patrol_enabled = false;
+  bool patrol_enabled = false;  // patrol.enabled, off in the `existing` preset
   double patrol_radius = 0.0;
   double patrol_speed = 0.0;
   int patrol_until = 0;  // patrol only while k < K - K_settle
 
-  bool avoidance_enabled = false;
+  // avoidance.method, "none" in the `existing` preset. Each method reads its own fields below.
+  AvoidanceMethod avoidance = AvoidanceMethod::kNone;
   double safety_margin = 0.0;
   double clearance = 0.0;
   double horizon = 0.0;
   double robot_horizon = 0.0;
   bool robots_are_threats = true;
+  Eigen::ArrayXd robot_responsibility;     // (n_robots)
+  Eigen::ArrayXd obstacle_responsibility;  // (n_obstacles)
+  OrcaDef orca;
+  PotentialFieldDef apf;
   // Candidate velocities: [u* (filled per decision), 0, polar set]. (n_candidates)
   Eigen::ArrayXd candidate_x;
   Eigen::ArrayXd candidate_y;
 
   double epsilon = 0.0;
+
+  // Navigation (task.kind): fixed goals instead of centroids, no partition at all.
+  bool navigation = false;
+  Eigen::ArrayXd task_goal_x;  // (n_robots) before the run's goal noise
+  Eigen::ArrayXd task_goal_y;  // (n_robots)
+  double preferred_speed = 0.0;
+  double goal_tolerance = 0.0;  // task.goal_tolerance, or the robots' radius when 0
+  double start_noise = 0.0;
+  double goal_noise = 0.0;
+  double preferred_jitter = 0.0;
 
   // Where the runs of a sweep find the model's nominal path (engine/nominal_path.h), shared by
   // them and filled by the first; null (a model compiled alone): every run partitions itself.

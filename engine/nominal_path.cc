@@ -19,13 +19,13 @@ void Record(const State& state, NominalPath& path) {
 }  // namespace
 
 bool NominalPathApplies(const Model& model) {
-  return model.sample_kind == SampleKind::kGrid &&
+  return !model.navigation && model.sample_kind == SampleKind::kGrid &&
          model.n_robots * (Eigen::Index{model.iterations} + 1) <= kNominalPathMaxEntries;
 }
 
 NominalPath ComputeNominalPath(const Model& model) {
   Model without_avoidance = model;
-  without_avoidance.avoidance_enabled = false;
+  without_avoidance.avoidance = AvoidanceMethod::kNone;
   without_avoidance.nominal_path.reset();  // the path is what this run computes
   const Eigen::Index n = model.n_robots;
   const Eigen::Index columns = Eigen::Index{model.iterations} + 1;

@@ -21,7 +21,14 @@
 
 namespace mrcov::engine {
 
-enum class Stream : uint64_t { kObstacleMotion = 1, kSensing = 2, kSamples = 3, kBootstrap = 4 };
+enum class Stream : uint64_t {
+  kObstacleMotion = 1,
+  kSensing = 2,
+  kSamples = 3,
+  kBootstrap = 4,
+  kTask = 5,             // navigation: the noise on starts and goals
+  kPreferredJitter = 6,  // navigation: the jitter of the preferred velocities
+};
 
 // SplitMix64 (Steele, Lea and Flood): a bijective mixer, good for seeding.
 inline uint64_t SplitMix64(uint64_t& state) {

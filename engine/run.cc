@@ -67,9 +67,14 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
     s.total_events += state.events[e];
     s.robots_in_collision += state.collisions[e] > 0 ? 1 : 0;
   }
+  s.navigation = model.navigation;
+  if (model.navigation) {
+    s.arrival_iteration.assign(state.arrival_iteration.begin(), state.arrival_iteration.end());
+    s.all_arrived_iteration = state.all_arrived_iteration;
+  }
   s.final_position_error = state.position_error;
   s.final_objective = state.objective;
-  s.coverage_complete = state.last_iteration_above_epsilon < model.iterations;
+  s.coverage_complete = !model.navigation && state.last_iteration_above_epsilon < model.iterations;
   s.completion_iteration = s.coverage_complete ? state.last_iteration_above_epsilon + 1 : -1;
   for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
     if (state.obstacle_exit_iteration[o] < 0) {
@@ -112,7 +117,7 @@ RunSummary Run(const Model& model, uint64_t seed, Trace* trace, StageProfile* pr
     CheckFinite(state, seed, "position error", state.position_error);
     if (trace) Record(model, state, *trace);
   }
-  CheckFinite(state, seed, "objective", state.objective);
+  if (!model.navigation) CheckFinite(state, seed, "objective", state.objective);
   RunSummary summary = Summarise(model, state, seed);
   summary.compute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -26,7 +26,12 @@ struct RunSummary {
   bool coverage_complete = false;
   int completion_iteration = -1;     // first k after which the error stays < epsilon; -1: never
   int obstacle_exit_iteration = -1;  // when the last obstacle left the bound; -1: never
-  double compute_seconds = 0.0;      // wall time of the run (not part of its results)
+  // Navigation only (coverage runs leave them empty and -1); coverage_complete,
+  // completion_iteration and final_objective mean nothing in a navigation run.
+  bool navigation = false;
+  std::vector<int> arrival_iteration;  // first k within the goal tolerance; -1: never
+  int all_arrived_iteration = -1;      // first k with every robot there at once; -1: never
+  double compute_seconds = 0.0;        // wall time of the run (not part of its results)
 };
 
 // Per-iteration record, rows k = 0..K, flattened row-major: entry (k, i) of a per-robot field

@@ -49,6 +49,10 @@ struct RobotsDef {
   double speed_max = 1.5;  // per time unit
   double gain = 0.4;       // u* = gain (C_i - x_i) / dt (Table 4.1)
   std::vector<Vec2> starts = {{0.2, 0.4}, {0.4, 0.5}, {0.8, 0.3}, {0.2, 0.6}, {0.7, 0.65}};
+  // The share of a pairwise avoidance a robot takes against a partner of responsibility r_B:
+  // r_A / (r_A + r_B) (rvo, hrvo, orca). Two robots of 0.5 share it evenly, as RVO and ORCA
+  // do; against the report's obstacle (0) a robot takes all of it; a robot of 0 never avoids.
+  double responsibility = 0.5;
 
   bool operator==(const RobotsDef&) const = default;
 };
@@ -62,6 +66,10 @@ struct ObstacleDef {
   // Whether contact with the obstacle still counts after its nominal path has left the bound
   // and it has stopped; MODEL.md calls it "no longer a threat", so by default it is gone.
   bool collides_after_exit = false;
+  // Its share of a pairwise avoidance (see RobotsDef::responsibility). Obstacles follow their
+  // path and never avoid, so a robot assumes this share of the work is done by the obstacle:
+  // 0, the report's obstacle, leaves all of it to the robot.
+  double responsibility = 0.0;
 
   bool operator==(const ObstacleDef&) const = default;
 };
@@ -79,6 +87,7 @@ struct SensingDef {
 };
 
 struct PatrolDef {
+  bool enabled = true;           // the `existing` preset turns it off
   double radius = 0.5;           // r_patrol
   double speed = 0.5;            // v_patrol, tangent speed
   double settle_fraction = 0.1;  // K_settle = settle_fraction * K
@@ -86,20 +95,52 @@ struct PatrolDef {
   bool operator==(const PatrolDef&) const = default;
 };
 
-enum class AvoidanceMethod { kVelocityObstacle };
+// How a robot turns its preferred velocity u* into the velocity it applies (docs/model.md,
+// "Avoidance"). One switch in engine/avoidance.cc; each method's parameters are its own.
+enum class AvoidanceMethod {
+  kNone,                     // u* unchanged (the `existing` preset)
+  kVelocityObstacle,         // "vo": the report's sampled VO (eqs. 3.19-3.21, Appendix D)
+  kReciprocal,               // "rvo": sampled, the apex moved by the robot's share
+  kHybridReciprocal,         // "hrvo": sampled, RVO on one side and VO on the other
+  kOptimalReciprocal,        // "orca": half-planes and a linear program (RVO2's semantics)
+  kArtificialPotentialField  // "apf": repulsion within an influence distance added to u*
+};
+
+// ORCA's parameters, named as RVO2 names them (its examples' values by default).
+struct OrcaDef {
+  double neighbor_dist = 15.0;     // robots and obstacles within this centre distance count
+  int max_neighbors = 10;          // the nearest this many robots among them
+  double time_horizon = 5.0;       // against robots, time units
+  double time_horizon_obst = 5.0;  // against obstacles, which never avoid back
+
+  bool operator==(const OrcaDef&) const = default;
+};
+
+// The potential field's repulsion (Khatib 1986): a threat whose surface is nearer than
+// `influence` adds gain (1/d - 1/influence) / d^2 along the direction away from it.
+struct PotentialFieldDef {
+  double influence = 2.0;  // d_0, surface distance
+  double gain = 1.0;       // eta, velocity units times distance^3
+
+  bool operator==(const PotentialFieldDef&) const = default;
+};
 
 struct AvoidanceDef {
   AvoidanceMethod method = AvoidanceMethod::kVelocityObstacle;
+  // vo, rvo, hrvo and apf: the threats considered and their clearance.
   double safety_margin = 5.0;  // d_safe: a threat whose centre is nearer than this is avoided
-  double clearance = 0.25;     // c, added to the sum of radii
-  double horizon = 10.0;       // t_lim against obstacles, time units
+  double clearance = 0.25;     // c, added to the sum of radii (all methods)
+  // vo, rvo, hrvo: the sampled cones.
+  double horizon = 10.0;  // t_lim against obstacles, time units
   // t_lim against other robots. Extrapolating a slow robot's approach to its goal over the
   // obstacle horizon carries it into its settled neighbours and deadlocks it short of the
   // goal; robots re-plan every step, so a short look-ahead suffices between them.
   double robot_horizon = 2.0;
   int speeds = 8;                  // candidate grid: speeds in (0, v_max] ...
   int headings = 32;               // ... times headings
-  bool robots_are_threats = true;  // other robots count as moving obstacles too
+  bool robots_are_threats = true;  // other robots count as moving obstacles too (all methods)
+  OrcaDef orca;
+  PotentialFieldDef apf;
 
   bool operator==(const AvoidanceDef&) const = default;
 };
@@ -108,6 +149,29 @@ struct CoverageDef {
   double epsilon = 0.05;  // coverage is complete once the position error stays below this
 
   bool operator==(const CoverageDef&) const = default;
+};
+
+// What the robots are asked to do: cover the density (the report's task), or reach fixed goals.
+enum class TaskKind { kCoverage, kNavigation };
+
+struct TaskDef {
+  TaskKind kind = TaskKind::kCoverage;
+  // Navigation: one goal per robot; the preferred velocity is the vector to it clipped to
+  // preferred_speed, as in RVO2's examples.
+  std::vector<Vec2> goals;
+  double preferred_speed = 1.0;
+  // A robot has arrived within this distance of its goal; 0 means its radius.
+  double goal_tolerance = 0.0;
+  // Per run, every start and goal moves by Gaussian noise of this standard deviation per axis
+  // (Douthwaite et al.'s ring-to-ring trials), from a stream of its own.
+  double start_noise = 0.0;
+  double goal_noise = 0.0;
+  // Each step, each preferred velocity moves by up to this much in a random direction (RVO2's
+  // examples do the same with 1e-4): a perfectly symmetric crowd, such as agents evenly on a
+  // circle, otherwise stays symmetric under ORCA and can stall in the middle.
+  double preferred_jitter = 0.0;
+
+  bool operator==(const TaskDef&) const = default;
 };
 
 struct Scenario {
@@ -122,13 +186,18 @@ struct Scenario {
   PatrolDef patrol;
   AvoidanceDef avoidance;
   CoverageDef coverage;
+  TaskDef task;
 
   bool operator==(const Scenario&) const = default;
 };
 
-// The two algorithms of the report (MODEL.md §4): `existing` is Lloyd's algorithm alone,
-// `modified` adds patrol and avoidance.
+// The two algorithms of the report, as presets over the scenario: `existing` is Lloyd's
+// algorithm alone (avoidance.method "none", patrol off); `modified` runs the scenario as it
+// is written (by default the report's VO with patrol). ApplyAlgorithm gives the scenario a
+// preset runs.
 enum class Algorithm { kExisting, kModified };
+
+Scenario ApplyAlgorithm(Scenario scenario, Algorithm algorithm);
 
 const char* AlgorithmName(Algorithm algorithm);
 bool ParseAlgorithm(const std::string& name, Algorithm& algorithm);

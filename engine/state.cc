@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "engine/step.h"
+#include "kernels/polygon.h"
 #include "kernels/samples.h"
 
 namespace mrcov::engine {
@@ -23,6 +24,25 @@ void DrawUniformSamples(const Model& model, uint64_t seed, State& state) {
   state.sample_x.resize(n);
   state.sample_y.resize(n);
   kernels::UniformSamples(model.bound, u_triangle, u_a, u_b, state.sample_x, state.sample_y);
+}
+
+// Navigation: the starts and goals of this run, moved by the task's noise (its own stream, so
+// the obstacles' and the sensing noise stay what they are) and kept inside the bound.
+void PlaceNavigationTask(const Model& model, uint64_t seed, State& state) {
+  state.goal_x = model.task_goal_x;
+  state.goal_y = model.task_goal_y;
+  if (model.start_noise == 0.0 && model.goal_noise == 0.0) return;
+  Rng rng(seed, Stream::kTask);
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    state.x[i] += model.start_noise * rng.Normal();
+    state.y[i] += model.start_noise * rng.Normal();
+    state.goal_x[i] += model.goal_noise * rng.Normal();
+    state.goal_y[i] += model.goal_noise * rng.Normal();
+    kernels::ProjectInto(model.bound, state.x[i], state.y[i]);
+    kernels::ProjectInto(model.bound, state.goal_x[i], state.goal_y[i]);
+  }
+  state.previous_x = state.x;
+  state.previous_y = state.y;
 }
 
 }  // namespace
@@ -52,6 +72,7 @@ State MakeState(const Model& model, uint64_t seed) {
   state.goal_y = model.start_y;
   state.velocity_x.setZero(n);
   state.velocity_y.setZero(n);
+  if (model.navigation) PlaceNavigationTask(model, seed, state);
 
   state.obstacle_x = model.obstacle_start_x;
   state.obstacle_y = model.obstacle_start_y;
@@ -68,9 +89,12 @@ State MakeState(const Model& model, uint64_t seed) {
 
   state.obstacle_rng = Rng(seed, Stream::kObstacleMotion);
   state.sensing_rng = Rng(seed, Stream::kSensing);
+  state.jitter_rng = Rng(seed, Stream::kPreferredJitter);
 
-  if (model.sample_kind == SampleKind::kUniform) DrawUniformSamples(model, seed, state);
-  if (model.sample_kind == SampleKind::kUniform || model.density_varies) {
+  // Navigation never partitions: no samples of its own.
+  const bool own_samples = !model.navigation && model.sample_kind == SampleKind::kUniform;
+  if (own_samples) DrawUniformSamples(model, seed, state);
+  if (!model.navigation && (own_samples || model.density_varies)) {
     state.sample_weight.resize(model.n_samples);
     const SampleView samples = Samples(model, state);
     kernels::EvaluateDensity(model.density, samples.x, samples.y, state.sample_weight);
@@ -79,7 +103,7 @@ State MakeState(const Model& model, uint64_t seed) {
       CheckDensityMass(state.sample_weight.sum(), model.n_samples, model.scenario);
     }
   }
-  if (model.partition_route == kernels::Route::kIndexed) {
+  if (!model.navigation && model.partition_route == kernels::Route::kIndexed) {
     if (model.sample_kind == SampleKind::kUniform) {
       kernels::MakeSampleTiles(state.sample_x, state.sample_y, state.sample_weight, model.tile_size,
                                state.tiles);
@@ -98,6 +122,7 @@ State MakeState(const Model& model, uint64_t seed) {
   state.in_collision.setConstant(n, false);
   state.min_separation.setConstant(n, std::numeric_limits<double>::infinity());
   state.path_length.setZero(n);
+  state.arrival_iteration.setConstant(n, -1);
   return state;
 }
 
@@ -124,9 +149,14 @@ Scratch MakeScratch(const Model& model) {
   scratch.robot_gap.setZero(c);
   scratch.robot_first_contact.setZero(c);
   for (Eigen::ArrayXd* a : {&scratch.threat_rel_x, &scratch.threat_rel_y, &scratch.threat_vel_x,
-                            &scratch.threat_vel_y, &scratch.threat_radius}) {
+                            &scratch.threat_vel_y, &scratch.threat_radius, &scratch.threat_share}) {
     a->setZero(threats);
   }
+  // Every threat and every edge of the bound.
+  const auto lines = static_cast<size_t>(threats + model.bound.x.size());
+  scratch.orca_lines.reserve(lines);
+  scratch.orca_projected.reserve(lines);
+  scratch.orca_order.reserve(static_cast<size_t>(n));
   scratch.density_now = model.density;
   if (model.index_neighbours) scratch.robot_index.Reserve(n);
   if (model.partition_route == kernels::Route::kIndexed) {

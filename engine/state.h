@@ -11,6 +11,7 @@
 #include "engine/model.h"
 #include "engine/rng.h"
 #include "kernels/density.h"
+#include "kernels/orca.h"
 #include "kernels/partition_indexed.h"
 #include "kernels/robot_index.h"
 #include "kernels/velocity_obstacle.h"
@@ -71,6 +72,7 @@ struct State {
 
   Rng obstacle_rng;
   Rng sensing_rng;
+  Rng jitter_rng;  // navigation's preferred_jitter
 
   // Metrics accumulated over iterations 1..K (MODEL.md §4 step 8).
   Eigen::ArrayXi collisions;      // (n_robots) iterations in contact with an obstacle
@@ -80,6 +82,10 @@ struct State {
   Eigen::ArrayXd min_separation;  // (n_robots) smallest surface gap to an obstacle
   Eigen::ArrayXd path_length;     // (n_robots)
   int last_iteration_above_epsilon = -1;
+  // Navigation: the first k at which each robot was within the goal tolerance (-1: not yet),
+  // and at which all of them were at once.
+  Eigen::ArrayXi arrival_iteration;  // (n_robots)
+  int all_arrived_iteration = -1;
 };
 
 // Buffers reused by every step.
@@ -109,6 +115,11 @@ struct Scratch {
   Eigen::ArrayXd threat_vel_x;                       // same
   Eigen::ArrayXd threat_vel_y;                       // same
   Eigen::ArrayXd threat_radius;                      // same
+  Eigen::ArrayXd threat_share;                       // same
+  // orca: the half-planes of one robot, the fallback's projected lines, the robots by distance.
+  std::vector<kernels::OrcaLine> orca_lines;                // threats and bound edges at most
+  std::vector<kernels::OrcaLine> orca_projected;            // same
+  std::vector<std::pair<double, Eigen::Index>> orca_order;  // (n_robots - 1) at most
   kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
   // The robots' bucket grid for the threat search and the contact check (when
   // model.index_neighbours), and the indices a query returns.

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <numbers>
 
 #include "kernels/density.h"
 #include "kernels/partition.h"
@@ -38,6 +40,20 @@ double FittedSlope(const Eigen::ArrayXXd& history, Eigen::Index obstacle, int ne
     denominator += t * t;
   }
   return numerator / (denominator * dt);
+}
+
+// Navigation: who is within the goal tolerance at k.
+void MeasureArrivals(const Model& model, State& state) {
+  const double tolerance2 = model.goal_tolerance * model.goal_tolerance;
+  bool all = true;
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    const double dx = state.x[i] - state.goal_x[i];
+    const double dy = state.y[i] - state.goal_y[i];
+    const bool there = dx * dx + dy * dy <= tolerance2;
+    if (there && state.arrival_iteration[i] < 0) state.arrival_iteration[i] = state.k;
+    all = all && there;
+  }
+  if (all && state.all_arrived_iteration < 0) state.all_arrived_iteration = state.k;
 }
 
 }  // namespace
@@ -127,6 +143,13 @@ void RememberPartition(State& state) {
 }  // namespace
 
 void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
+  if (model.navigation) {
+    // The goals are fixed; the error is how far the robots are from them on average.
+    state.objective = std::numeric_limits<double>::quiet_NaN();
+    state.position_error = kernels::PositionError(state.x, state.y, state.goal_x, state.goal_y);
+    MeasureArrivals(model, state);  // here, so that k = 0 counts too
+    return;
+  }
   const bool objective = state.objective_each_step || state.k == model.iterations;
   const bool reused = (state.nominal_path && PartitionFromNominalPath(state)) ||
                       (!model.density_varies && RepeatLastPartition(state, objective));
@@ -159,6 +182,26 @@ void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
 }
 
 void PreferredVelocity(const Model& model, State& state, Scratch& scratch) {
+  if (model.navigation) {
+    // The vector to the goal clipped to the preferred speed, as RVO2's examples set it (and to
+    // v_max, which every method's velocity respects).
+    const double speed = std::min(model.preferred_speed, model.speed_max);
+    for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+      double vx = state.goal_x[i] - state.x[i];
+      double vy = state.goal_y[i] - state.y[i];
+      ClipToSpeed(speed, vx, vy);
+      if (model.preferred_jitter > 0.0) {
+        const double angle = 2.0 * std::numbers::pi * state.jitter_rng.Uniform();
+        const double length = model.preferred_jitter * state.jitter_rng.Uniform();
+        vx += length * std::cos(angle);
+        vy += length * std::sin(angle);
+        ClipToSpeed(model.speed_max, vx, vy);
+      }
+      scratch.preferred_x[i] = vx;
+      scratch.preferred_y[i] = vy;
+    }
+    return;
+  }
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     double vx = model.gain * (state.goal_x[i] - state.x[i]) / model.dt;
     double vy = model.gain * (state.goal_y[i] - state.y[i]) / model.dt;

@@ -19,13 +19,15 @@ struct StageProfile {
 
 // 1. Robots observe each obstacle and estimate its velocity.
 void Sense(const Model& model, State& state);
-// 2. Voronoi partition of x(k) and the goals C_i (eqs. 3.2-3.4), with H and the position error.
+// 2. Voronoi partition of x(k) and the goals C_i (eqs. 3.2-3.4), with H and the position error;
+// navigation: the fixed goals, the mean distance to them and who has arrived.
 void PartitionAndGoals(const Model& model, State& state, Scratch& scratch);
-// 3. u* = gain (C_i - x_i) / dt, clipped to v_max.
+// 3. u* = gain (C_i - x_i) / dt, clipped to v_max; navigation: the vector to the goal clipped
+// to the preferred speed.
 void PreferredVelocity(const Model& model, State& state, Scratch& scratch);
-// 4. Robots near their goals circle them while an obstacle is active (modified only).
+// 4. Robots near their goals circle them while an obstacle is active (patrol.enabled).
 void Patrol(const Model& model, State& state, Scratch& scratch);
-// 5. Velocity Obstacle against threats within the safety margin (modified only).
+// 5. The avoidance method (avoidance.method; engine/avoidance.h) turns u* into the velocity.
 void Avoid(const Model& model, State& state, Scratch& scratch);
 // 6. x(k + 1) = x(k) + u dt, projected into the bound.
 void Move(const Model& model, State& state, Scratch& scratch);

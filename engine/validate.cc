@@ -29,6 +29,10 @@ std::string Format(const Vec2& v) {
   return text;
 }
 
+std::string Goals(size_t count) {
+  return std::to_string(count) + (count == 1 ? " goal" : " goals");
+}
+
 std::string Index(const std::string& path, size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
@@ -229,6 +233,7 @@ std::optional<Problem> Validate(const Scenario& s) {
   for (size_t i = 0; i < s.robots.starts.size(); ++i) {
     c.Inside(Index("robots.starts", i), s.robots.starts[i], bound);
   }
+  c.Between("robots.responsibility", s.robots.responsibility, 0.0, 1.0, "a share in [0, 1]");
 
   for (size_t i = 0; i < s.obstacles.size(); ++i) {
     const std::string p = Index("obstacles", i);
@@ -238,6 +243,7 @@ std::optional<Problem> Validate(const Scenario& s) {
     c.FinitePoint(p + ".velocity", o.velocity);
     c.NonNegative(p + ".aggressiveness", o.aggressiveness);
     c.NonNegative(p + ".noise_per_aggressiveness", o.noise_per_aggressiveness);
+    c.Between(p + ".responsibility", o.responsibility, 0.0, 1.0, "a share in [0, 1]");
   }
 
   c.NonNegative("sensing.position_noise", s.sensing.position_noise);
@@ -253,8 +259,34 @@ std::optional<Problem> Validate(const Scenario& s) {
   c.Positive("avoidance.robot_horizon", s.avoidance.robot_horizon);
   c.AtLeast("avoidance.speeds", s.avoidance.speeds, 1);
   c.AtLeast("avoidance.headings", s.avoidance.headings, 1);
+  c.Positive("avoidance.orca.neighbor_dist", s.avoidance.orca.neighbor_dist);
+  c.AtLeast("avoidance.orca.max_neighbors", s.avoidance.orca.max_neighbors, 1);
+  c.Positive("avoidance.orca.time_horizon", s.avoidance.orca.time_horizon);
+  c.Positive("avoidance.orca.time_horizon_obst", s.avoidance.orca.time_horizon_obst);
+  c.Positive("avoidance.apf.influence", s.avoidance.apf.influence);
+  c.NonNegative("avoidance.apf.gain", s.avoidance.apf.gain);
 
   c.Positive("coverage.epsilon", s.coverage.epsilon);
+
+  const TaskDef& task = s.task;
+  if (!c.problem && task.kind == TaskKind::kNavigation &&
+      task.goals.size() != s.robots.starts.size()) {
+    return Problem{"task.goals",
+                   "one goal per robot (" + std::to_string(s.robots.starts.size()) + ")",
+                   Goals(task.goals.size())};
+  }
+  if (!c.problem && task.kind == TaskKind::kCoverage && !task.goals.empty()) {
+    return Problem{"task.goals", "no goals with task.kind \"coverage\" (its goals are centroids)",
+                   Goals(task.goals.size())};
+  }
+  for (size_t i = 0; i < task.goals.size(); ++i) {
+    c.Inside(Index("task.goals", i), task.goals[i], bound);
+  }
+  c.Positive("task.preferred_speed", task.preferred_speed);
+  c.NonNegative("task.goal_tolerance", task.goal_tolerance);
+  c.NonNegative("task.start_noise", task.start_noise);
+  c.NonNegative("task.goal_noise", task.goal_noise);
+  c.NonNegative("task.preferred_jitter", task.preferred_jitter);
   return c.problem;
 }
 

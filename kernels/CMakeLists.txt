@@ -1,5 +1,5 @@
 # Numeric kernels: Eigen only, no scenarios, no JSON, no threads.
-add_library(mrcov_kernels STATIC density.cc partition.cc partition_f32.cc partition_grid.cc
+add_library(mrcov_kernels STATIC density.cc orca.cc partition.cc partition_f32.cc partition_grid.cc
                                  partition_indexed.cc partition_route.cc polygon.cc robot_index.cc samples.cc
                                  velocity_obstacle.cc)
 target_include_directories(mrcov_kernels PUBLIC ${PROJECT_SOURCE_DIR})

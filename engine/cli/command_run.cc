@@ -35,12 +35,26 @@ void PrintSummary(const std::string& source, const engine::Model& model,
   }
   std::printf("total collisions %d, events %d, robots in collision %d\n", s.total_collisions,
               s.total_events, s.robots_in_collision);
-  std::printf("final position error %.6g, objective %.6g\n", s.final_position_error,
-              s.final_objective);
-  if (s.coverage_complete) {
+  if (s.navigation) {
+    std::printf("final mean distance to the goals %.6g\n", s.final_position_error);
+    int arrived = 0;
+    for (int k : s.arrival_iteration) arrived += k >= 0 ? 1 : 0;
+    std::printf("%d of %zu robots reached their goals (tolerance %g)\n", arrived,
+                s.arrival_iteration.size(), model.goal_tolerance);
+    if (s.all_arrived_iteration >= 0) {
+      std::printf("all there at iteration %d (t = %g)\n", s.all_arrived_iteration,
+                  s.all_arrived_iteration * model.dt);
+    } else {
+      std::printf("not all there at once within %d iterations\n", model.iterations);
+    }
+  } else {
+    std::printf("final position error %.6g, objective %.6g\n", s.final_position_error,
+                s.final_objective);
+  }
+  if (!s.navigation && s.coverage_complete) {
     std::printf("coverage complete from iteration %d (epsilon %g)\n", s.completion_iteration,
                 model.epsilon);
-  } else {
+  } else if (!s.navigation) {
     std::printf("coverage incomplete after %d iterations (epsilon %g)\n", model.iterations,
                 model.epsilon);
   }

@@ -23,10 +23,16 @@ nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing
                       {"total_events", s.total_events},
                       {"robots_in_collision", s.robots_in_collision},
                       {"final_position_error", s.final_position_error},
-                      {"final_objective", s.final_objective},
-                      {"coverage_complete", s.coverage_complete},
-                      {"completion_iteration", s.completion_iteration},
                       {"obstacle_exit_iteration", s.obstacle_exit_iteration}};
+  // Each task's own fields only: a navigation run has no coverage to complete.
+  if (s.navigation) {
+    j["arrival_iteration"] = s.arrival_iteration;
+    j["all_arrived_iteration"] = s.all_arrived_iteration;
+  } else {
+    j["final_objective"] = s.final_objective;
+    j["coverage_complete"] = s.coverage_complete;
+    j["completion_iteration"] = s.completion_iteration;
+  }
   if (include_timing) j["compute_seconds"] = s.compute_seconds;
   return j;
 }

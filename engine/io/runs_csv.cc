@@ -1,6 +1,7 @@
 #include "engine/io/runs_csv.h"
 
 #include <algorithm>
+#include <limits>
 #include <type_traits>
 
 #include "engine/io/files.h"
@@ -28,6 +29,9 @@ T ReadField(const std::string& field, const std::string& where, const std::strin
 RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
   for (const engine::StudyPoint& p : study.points) {
     max_robots_ = std::max(max_robots_, p.scenario.robots.starts.size());
+    const bool navigation = p.scenario.task.kind == engine::TaskKind::kNavigation;
+    has_navigation_ = has_navigation_ || navigation;
+    has_coverage_ = has_coverage_ || !navigation;
   }
   header_ = "point";
   for (const std::string& axis : study.axes) header_ += "," + CsvField(axis);
@@ -37,9 +41,14 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
       header_ += std::string(",") + field + "_" + std::to_string(i);
     }
   }
-  header_ +=
-      ",total_collisions,total_events,robots_in_collision,final_position_error,final_objective,"
-      "coverage_complete,completion_iteration,obstacle_exit_iteration";
+  header_ += ",total_collisions,total_events,robots_in_collision,final_position_error";
+  // Each task's own columns only when the study has a point of that task.
+  if (has_coverage_) header_ += ",final_objective,coverage_complete,completion_iteration";
+  header_ += ",obstacle_exit_iteration";
+  if (has_navigation_) {
+    for (size_t i = 1; i <= max_robots_; ++i) header_ += ",arrival_iteration_" + std::to_string(i);
+    header_ += ",all_arrived_iteration";
+  }
   columns_ = SplitCsvLine(header_);
   header_ += "\n";
 }
@@ -69,11 +78,25 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
   per_robot(s.robot_contacts);
   per_robot(s.min_separation);
   per_robot(s.path_length);
-  return row + "," + std::to_string(s.total_collisions) + "," + std::to_string(s.total_events) +
-         "," + std::to_string(s.robots_in_collision) + "," + FormatDouble(s.final_position_error) +
-         "," + FormatDouble(s.final_objective) + "," + (s.coverage_complete ? "1" : "0") + "," +
-         std::to_string(s.completion_iteration) + "," + std::to_string(s.obstacle_exit_iteration) +
-         "\n";
+  const bool navigation = IsNavigation(r.index.point);
+  row += "," + std::to_string(s.total_collisions) + "," + std::to_string(s.total_events) + "," +
+         std::to_string(s.robots_in_collision) + "," + FormatDouble(s.final_position_error);
+  if (has_coverage_ && navigation) row += ",,,";
+  if (has_coverage_ && !navigation) {
+    row += "," + FormatDouble(s.final_objective) + "," + (s.coverage_complete ? "1" : "0") + "," +
+           std::to_string(s.completion_iteration);
+  }
+  row += "," + std::to_string(s.obstacle_exit_iteration);
+  if (has_navigation_) {
+    per_robot(s.arrival_iteration);  // empty for coverage points
+    row += ",";
+    if (navigation) row += std::to_string(s.all_arrived_iteration);
+  }
+  return row + "\n";
+}
+
+bool RunsCsv::IsNavigation(size_t point) const {
+  return study_.points[point].scenario.task.kind == engine::TaskKind::kNavigation;
 }
 
 std::string RunsCsv::TimingHeader() { return "point,algorithm,seed,compute_seconds\n"; }
@@ -157,10 +180,21 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   s.total_events = next(int{});
   s.robots_in_collision = next(int{});
   s.final_position_error = next(double{});
-  s.final_objective = next(double{});
-  s.coverage_complete = next(int{}) != 0;
-  s.completion_iteration = next(int{});
+  const bool navigation = IsNavigation(r.index.point);
+  s.navigation = navigation;
+  if (has_coverage_ && navigation) {
+    s.final_objective = std::numeric_limits<double>::quiet_NaN();
+    at += 3;  // empty: checked by formatting the row again
+  } else if (has_coverage_) {
+    s.final_objective = next(double{});
+    s.coverage_complete = next(int{}) != 0;
+    s.completion_iteration = next(int{});
+  }
   s.obstacle_exit_iteration = next(int{});
+  if (has_navigation_ && navigation) {
+    per_robot(s.arrival_iteration);
+    s.all_arrived_iteration = next(int{});
+  }
   const std::vector<std::string> timing = SplitCsvLine(timing_line);
   if (timing.size() != 4) {
     throw InputError(timing_where, "(row)", "4 fields", std::to_string(timing.size()));

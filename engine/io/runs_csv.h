@@ -29,8 +29,12 @@ class RunsCsv {
                           const std::string& timing_line, const std::string& timing_where) const;
 
  private:
+  bool IsNavigation(size_t point) const;
+
   const engine::Study& study_;
-  size_t max_robots_ = 0;  // columns per per-robot field: the widest point's robot count
+  bool has_coverage_ = false;    // some point covers a density: its columns are there
+  bool has_navigation_ = false;  // some point navigates: its columns are there
+  size_t max_robots_ = 0;        // columns per per-robot field: the widest point's robot count
   std::string header_;
   std::vector<std::string> columns_;
 };

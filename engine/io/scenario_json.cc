@@ -18,7 +18,12 @@ const std::vector<std::string> kSampleKinds = {"grid", "uniform"};
 const std::vector<std::string> kPartitionRoutes = {"auto", "brute_force", "grid_rows",
                                                    "robot_index"};
 const std::vector<std::string> kEstimators = {"finite_difference", "least_squares"};
-const std::vector<std::string> kAvoidanceMethods = {"velocity_obstacle"};
+// In AvoidanceMethod's order.
+const std::vector<std::string> kAvoidanceMethods = {"none", "vo", "rvo", "hrvo", "orca", "apf"};
+// Earlier files name the report's method in full; read as "vo", written as "vo".
+const std::vector<std::string> kAvoidanceMethodsRead = {
+    "none", "vo", "rvo", "hrvo", "orca", "apf", "velocity_obstacle"};
+const std::vector<std::string> kTaskKinds = {"coverage", "navigation"};
 
 engine::DensityComponent ReadComponent(JsonReader r) {
   engine::DensityComponent d;
@@ -39,6 +44,7 @@ engine::ObstacleDef ReadObstacle(JsonReader r) {
   r.Read("aggressiveness", o.aggressiveness);
   r.Read("noise_per_aggressiveness", o.noise_per_aggressiveness);
   r.Read("collides_after_exit", o.collides_after_exit);
+  r.Read("responsibility", o.responsibility);
   r.Finish();
   return o;
 }
@@ -74,6 +80,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     robots.Read("speed_max", s.robots.speed_max);
     robots.Read("gain", s.robots.gain);
     robots.Read("starts", s.robots.starts);
+    robots.Read("responsibility", s.robots.responsibility);
     robots.Finish();
   }
   if (r.Has("obstacles")) {
@@ -91,6 +98,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
   }
   {
     JsonReader patrol = r.Object("patrol");
+    patrol.Read("enabled", s.patrol.enabled);
     patrol.Read("radius", s.patrol.radius);
     patrol.Read("speed", s.patrol.speed);
     patrol.Read("settle_fraction", s.patrol.settle_fraction);
@@ -98,8 +106,9 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
   }
   {
     JsonReader a = r.Object("avoidance");
-    if (const int m = a.ReadChoice("method", kAvoidanceMethods); m >= 0) {
-      s.avoidance.method = static_cast<AvoidanceMethod>(m);
+    if (const int m = a.ReadChoice("method", kAvoidanceMethodsRead); m >= 0) {
+      s.avoidance.method =
+          static_cast<AvoidanceMethod>(m < static_cast<int>(kAvoidanceMethods.size()) ? m : 1);
     }
     a.Read("safety_margin", s.avoidance.safety_margin);
     a.Read("clearance", s.avoidance.clearance);
@@ -108,12 +117,39 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     a.Read("speeds", s.avoidance.speeds);
     a.Read("headings", s.avoidance.headings);
     a.Read("robots_are_threats", s.avoidance.robots_are_threats);
+    {
+      JsonReader orca = a.Object("orca");
+      orca.Read("neighbor_dist", s.avoidance.orca.neighbor_dist);
+      orca.Read("max_neighbors", s.avoidance.orca.max_neighbors);
+      orca.Read("time_horizon", s.avoidance.orca.time_horizon);
+      orca.Read("time_horizon_obst", s.avoidance.orca.time_horizon_obst);
+      orca.Finish();
+    }
+    {
+      JsonReader apf = a.Object("apf");
+      apf.Read("influence", s.avoidance.apf.influence);
+      apf.Read("gain", s.avoidance.apf.gain);
+      apf.Finish();
+    }
     a.Finish();
   }
   {
     JsonReader coverage = r.Object("coverage");
     coverage.Read("epsilon", s.coverage.epsilon);
     coverage.Finish();
+  }
+  {
+    JsonReader task = r.Object("task");
+    if (const int kind = task.ReadChoice("kind", kTaskKinds); kind >= 0) {
+      s.task.kind = static_cast<engine::TaskKind>(kind);
+    }
+    task.Read("goals", s.task.goals);
+    task.Read("preferred_speed", s.task.preferred_speed);
+    task.Read("goal_tolerance", s.task.goal_tolerance);
+    task.Read("start_noise", s.task.start_noise);
+    task.Read("goal_noise", s.task.goal_noise);
+    task.Read("preferred_jitter", s.task.preferred_jitter);
+    task.Finish();
   }
   r.Finish();
   if (std::optional<engine::Problem> problem = engine::Validate(s)) {
@@ -143,7 +179,8 @@ json ScenarioToJson(const engine::Scenario& s) {
   j["robots"] = {{"radius", s.robots.radius},
                  {"speed_max", s.robots.speed_max},
                  {"gain", s.robots.gain},
-                 {"starts", s.robots.starts}};
+                 {"starts", s.robots.starts},
+                 {"responsibility", s.robots.responsibility}};
   j["obstacles"] = json::array();
   for (const engine::ObstacleDef& o : s.obstacles) {
     j["obstacles"].push_back({{"radius", o.radius},
@@ -151,24 +188,40 @@ json ScenarioToJson(const engine::Scenario& s) {
                               {"velocity", o.velocity},
                               {"aggressiveness", o.aggressiveness},
                               {"noise_per_aggressiveness", o.noise_per_aggressiveness},
-                              {"collides_after_exit", o.collides_after_exit}});
+                              {"collides_after_exit", o.collides_after_exit},
+                              {"responsibility", o.responsibility}});
   }
   j["sensing"] = {
       {"position_noise", s.sensing.position_noise},
       {"velocity_estimator", kEstimators[static_cast<size_t>(s.sensing.velocity_estimator)]},
       {"window", s.sensing.window}};
-  j["patrol"] = {{"radius", s.patrol.radius},
+  j["patrol"] = {{"enabled", s.patrol.enabled},
+                 {"radius", s.patrol.radius},
                  {"speed", s.patrol.speed},
                  {"settle_fraction", s.patrol.settle_fraction}};
-  j["avoidance"] = {{"method", kAvoidanceMethods[static_cast<size_t>(s.avoidance.method)]},
-                    {"safety_margin", s.avoidance.safety_margin},
-                    {"clearance", s.avoidance.clearance},
-                    {"horizon", s.avoidance.horizon},
-                    {"robot_horizon", s.avoidance.robot_horizon},
-                    {"speeds", s.avoidance.speeds},
-                    {"headings", s.avoidance.headings},
-                    {"robots_are_threats", s.avoidance.robots_are_threats}};
+  j["avoidance"] = {
+      {"method", kAvoidanceMethods[static_cast<size_t>(s.avoidance.method)]},
+      {"safety_margin", s.avoidance.safety_margin},
+      {"clearance", s.avoidance.clearance},
+      {"horizon", s.avoidance.horizon},
+      {"robot_horizon", s.avoidance.robot_horizon},
+      {"speeds", s.avoidance.speeds},
+      {"headings", s.avoidance.headings},
+      {"robots_are_threats", s.avoidance.robots_are_threats},
+      {"orca",
+       {{"neighbor_dist", s.avoidance.orca.neighbor_dist},
+        {"max_neighbors", s.avoidance.orca.max_neighbors},
+        {"time_horizon", s.avoidance.orca.time_horizon},
+        {"time_horizon_obst", s.avoidance.orca.time_horizon_obst}}},
+      {"apf", {{"influence", s.avoidance.apf.influence}, {"gain", s.avoidance.apf.gain}}}};
   j["coverage"] = {{"epsilon", s.coverage.epsilon}};
+  j["task"] = {{"kind", kTaskKinds[static_cast<size_t>(s.task.kind)]},
+               {"goals", s.task.goals},
+               {"preferred_speed", s.task.preferred_speed},
+               {"goal_tolerance", s.task.goal_tolerance},
+               {"start_noise", s.task.start_noise},
+               {"goal_noise", s.task.goal_noise},
+               {"preferred_jitter", s.task.preferred_jitter}};
   return j;
 }
 

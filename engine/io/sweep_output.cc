@@ -440,8 +440,16 @@ std::string SummaryMarkdown(const SweepReport& r) {
               {"final position error", "final_position_error", 4},
               {"final objective H", "final_objective", 4},
               {"coverage complete (fraction)", "coverage_complete", 3},
-              {"completion iteration (complete runs)", "completion_iteration", 1}};
+              {"completion iteration (complete runs)", "completion_iteration", 1},
+              {"every robot at its goal (fraction)", "success", 3},
+              {"all there from iteration (successful runs)", "all_arrived_iteration", 1}};
   for (const auto& row : rows) {
+    // A metric of the other task is in no cell: no row (absent, not zero).
+    bool any = false;
+    for (size_t p = 0; p < n_points && !any; ++p) {
+      for (size_t a = 0; a < n_algorithms && !any; ++a) any = Cell(r, p, a).Find(row.name);
+    }
+    if (!any) continue;
     out += std::string("| ") + row.label + " |";
     for (size_t p = 0; p < n_points; ++p) {
       for (size_t a = 0; a < n_algorithms; ++a) {

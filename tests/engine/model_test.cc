@@ -50,12 +50,25 @@ TEST(Compile, GridWeightsIntegrateTheDensity) {
 TEST(Compile, AlgorithmsSwitchPatrolAndAvoidance) {
   const Model existing = Compile(Scenario{}, Algorithm::kExisting);
   EXPECT_FALSE(existing.patrol_enabled);
-  EXPECT_FALSE(existing.avoidance_enabled);
+  EXPECT_EQ(existing.avoidance, AvoidanceMethod::kNone);
   const Model modified = Compile(Scenario{}, Algorithm::kModified);
   EXPECT_TRUE(modified.patrol_enabled);
-  EXPECT_TRUE(modified.avoidance_enabled);
+  EXPECT_EQ(modified.avoidance, AvoidanceMethod::kVelocityObstacle);
   EXPECT_EQ(existing.algorithm, Algorithm::kExisting);
   EXPECT_EQ(modified.algorithm, Algorithm::kModified);
+}
+
+// `modified` runs the scenario as written: its method and patrol flag; `existing` overrides both.
+TEST(Compile, ModifiedRunsTheScenariosMethodAndPatrol) {
+  Scenario s;
+  s.avoidance.method = AvoidanceMethod::kOptimalReciprocal;
+  s.patrol.enabled = false;
+  const Model modified = Compile(s, Algorithm::kModified);
+  EXPECT_EQ(modified.avoidance, AvoidanceMethod::kOptimalReciprocal);
+  EXPECT_FALSE(modified.patrol_enabled);
+  const Model existing = Compile(s, Algorithm::kExisting);
+  EXPECT_EQ(existing.avoidance, AvoidanceMethod::kNone);
+  EXPECT_FALSE(existing.patrol_enabled);
 }
 
 // Candidates: [u* (filled per decision), 0, 8 speeds x 32 headings] inside the v_max disc.

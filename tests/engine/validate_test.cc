@@ -175,6 +175,37 @@ const Case kCases[] = {
      "a sum of 0"},
     {"EpsilonZero", [](Scenario& s) { s.coverage.epsilon = 0; }, "coverage.epsilon", "a number > 0",
      "0"},
+    {"ResponsibilityAboveOne", [](Scenario& s) { s.robots.responsibility = 1.5; },
+     "robots.responsibility", "a share in [0, 1]", "1.5"},
+    {"ObstacleResponsibilityNegative", [](Scenario& s) { s.obstacles[0].responsibility = -0.1; },
+     "obstacles[0].responsibility", "a share in [0, 1]", "-0.1"},
+    {"OrcaNoNeighbours", [](Scenario& s) { s.avoidance.orca.max_neighbors = 0; },
+     "avoidance.orca.max_neighbors", "an integer >= 1", "0"},
+    {"OrcaHorizonZero", [](Scenario& s) { s.avoidance.orca.time_horizon = 0; },
+     "avoidance.orca.time_horizon", "a number > 0", "0"},
+    {"ApfInfluenceZero", [](Scenario& s) { s.avoidance.apf.influence = 0; },
+     "avoidance.apf.influence", "a number > 0", "0"},
+    {"NavigationWithoutGoals", [](Scenario& s) { s.task.kind = TaskKind::kNavigation; },
+     "task.goals", "one goal per robot (5)", "0 goals"},
+    {"CoverageWithGoals",
+     [](Scenario& s) {
+       s.task.goals = {{5, 5}};
+     },
+     "task.goals", "no goals with task.kind \"coverage\" (its goals are centroids)", "1 goal"},
+    {"GoalOutsideTheBound",
+     [](Scenario& s) {
+       s.task.kind = TaskKind::kNavigation;
+       s.task.goals.assign(5, {5, 5});
+       s.task.goals[3] = {11, 5};
+     },
+     "task.goals[3]", "a point inside the bound", "[11, 5]"},
+    {"PreferredSpeedZero",
+     [](Scenario& s) {
+       s.task.kind = TaskKind::kNavigation;
+       s.task.goals.assign(5, {5, 5});
+       s.task.preferred_speed = 0;
+     },
+     "task.preferred_speed", "a number > 0", "0"},
 };
 
 class ValidateCase : public testing::TestWithParam<Case> {};

@@ -82,17 +82,23 @@ engine::Scenario EveryFieldChanged() {
                .grid_cells = {50, 60},
                .uniform_count = 777,
                .partition = engine::PartitionRoute::kBruteForce};
-  s.robots = {.radius = 0.4, .speed_max = 2, .gain = 0.3, .starts = {{3, 3}, {4, 5}, {6, 4}}};
+  s.robots = {.radius = 0.4,
+              .speed_max = 2,
+              .gain = 0.3,
+              .starts = {{3, 3}, {4, 5}, {6, 4}},
+              .responsibility = 0.8};
   s.obstacles = {{.radius = 0.7,
                   .start = {5, 9},
                   .velocity = {0.1, -0.03},
                   .aggressiveness = 3,
                   .noise_per_aggressiveness = 0.04,
-                  .collides_after_exit = true}};
+                  .collides_after_exit = true,
+                  .responsibility = 0.3}};
   s.sensing = {.position_noise = 0.02,
                .velocity_estimator = engine::VelocityEstimator::kLeastSquares,
                .window = 4};
-  s.patrol = {.radius = 0.6, .speed = 0.7, .settle_fraction = 0.2};
+  s.patrol = {.enabled = false, .radius = 0.6, .speed = 0.7, .settle_fraction = 0.2};
+  s.avoidance.method = engine::AvoidanceMethod::kHybridReciprocal;
   s.avoidance.safety_margin = 4;
   s.avoidance.clearance = 0.3;
   s.avoidance.horizon = 8;
@@ -100,20 +106,30 @@ engine::Scenario EveryFieldChanged() {
   s.avoidance.speeds = 6;
   s.avoidance.headings = 20;
   s.avoidance.robots_are_threats = false;
+  s.avoidance.orca = {
+      .neighbor_dist = 9, .max_neighbors = 4, .time_horizon = 3, .time_horizon_obst = 2};
+  s.avoidance.apf = {.influence = 1.5, .gain = 0.2};
   s.coverage.epsilon = 0.08;
+  s.task = {.kind = engine::TaskKind::kNavigation,
+            .goals = {{10, 10}, {12, 8}, {5, 12}},
+            .preferred_speed = 0.9,
+            .goal_tolerance = 0.2,
+            .start_noise = 0.1,
+            .goal_noise = 0.05,
+            .preferred_jitter = 1e-3};
   return s;
 }
 
 TEST(ScenarioJson, EveryFieldRoundTrips) {
   const json j = ScenarioToJson(EveryFieldChanged());
-  // Every leaf of the default differs, except the one-choice avoidance method.
+  // Every leaf of the default differs.
   std::set<std::string> same;
   const json flat = Default().flatten();
   const std::set<std::string> differ = Differences(j, Default());
   for (auto it = flat.begin(); it != flat.end(); ++it) {
     if (!differ.count(it.key())) same.insert(it.key());
   }
-  EXPECT_EQ(same, std::set<std::string>{"/avoidance/method"});
+  EXPECT_TRUE(same.empty());
   EXPECT_EQ(ScenarioToJson(ScenarioFromJson(j, "memory")), j);
   EXPECT_EQ(ScenarioToJson(FromText(j.dump())), j);
 }

@@ -1,0 +1,35 @@
+#pragma once
+// Stage 5, avoidance, inside the engine: the threat-gathering stage every method shares and the
+// methods themselves, one file each. Step calls Avoid (engine/step.h), which switches on
+// model.avoidance.
+
+#include <Eigen/Core>
+
+#include "engine/model.h"
+#include "engine/state.h"
+
+namespace mrcov::engine {
+
+// The threats of one robot in the scratch threat arrays (threat_*): obstacles in
+// [0, obstacles), robots in [obstacles, obstacles + robots), each in index order.
+struct ThreatCounts {
+  Eigen::Index obstacles = 0;
+  Eigen::Index robots = 0;
+};
+
+// The threats of robot i whose centres are nearer than `range`: active obstacles as observed
+// (position and estimated velocity), then other robots (positions and last velocities) when
+// model.robots_are_threats. Relative positions p_B - x_i; radius r_i + r_B + clearance; share
+// the part of the avoidance robot i takes (RobotsDef::responsibility). When the model indexes
+// its robots, scratch.robot_index must hold x(k) on cells of at least `range`.
+ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
+                           double range);
+
+// vo, rvo, hrvo: the sampled velocity obstacles.
+void AvoidSampled(const Model& model, State& state, Scratch& scratch);
+// orca.
+void AvoidOrca(const Model& model, State& state, Scratch& scratch);
+// apf.
+void AvoidPotentialField(const Model& model, State& state, Scratch& scratch);
+
+}  // namespace mrcov::engine

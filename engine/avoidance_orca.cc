@@ -1,0 +1,92 @@
+// Stage 5 for orca: Optimal Reciprocal Collision Avoidance with the semantics of RVO2's
+// computeNewVelocity (kernels/orca.h). Each robot builds one half-plane per obstacle within
+// neighbor_dist (horizon time_horizon_obst) and per robot among its max_neighbors nearest within
+// neighbor_dist (horizon time_horizon), nearest first as RVO2 orders them, and takes the
+// velocity of the linear program. The bound's edges come first and are held when the program is
+// infeasible (RVO2's obstacle lines); the obstacles never avoid back, and their lines are
+// ordinary lines, relaxed with the robots' when they cannot all be met.
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+
+#include "engine/avoidance.h"
+#include "kernels/orca.h"
+#include "kernels/polygon.h"
+#include "kernels/robot_index.h"
+
+namespace mrcov::engine {
+namespace {
+
+kernels::OrcaLine LineAgainst(const Model& model, const State& state, const Scratch& scratch,
+                              Eigen::Index i, Eigen::Index t, double time_horizon) {
+  kernels::AgentPair pair;
+  pair.rel_position = {scratch.threat_rel_x[t], scratch.threat_rel_y[t]};
+  pair.velocity_a = {state.velocity_x[i], state.velocity_y[i]};
+  pair.velocity_b = {scratch.threat_vel_x[t], scratch.threat_vel_y[t]};
+  pair.combined_radius = scratch.threat_radius[t];
+  pair.share = scratch.threat_share[t];
+  return kernels::AgentLine(pair, time_horizon, model.dt);
+}
+
+// The bound's edges that robot i could cross within one step, as half-planes that keep its
+// centre inside (n . (x + v dt) >= offset, n the inward normal): RVO2 users model walls as
+// obstacle polygons; without them ORCA would steer through the wall, and the projection back
+// into the bound would slide the robot along it into whatever it was avoiding.
+void AddBoundLines(const Model& model, const State& state, Eigen::Index i, Scratch& scratch) {
+  const kernels::ConvexPolygon& bound = model.bound;
+  const double reach = model.speed_max * model.dt;
+  for (Eigen::Index e = 0; e < bound.normal_x.size(); ++e) {
+    const double nx = bound.normal_x[e];
+    const double ny = bound.normal_y[e];
+    const double distance = nx * state.x[i] + ny * state.y[i] - bound.offset[e];
+    if (distance > reach) continue;  // no velocity within v_max gets there in one step
+    const double limit = std::max(distance, 0.0) / model.dt;
+    scratch.orca_lines.push_back({{-limit * nx, -limit * ny}, {ny, -nx}});
+  }
+}
+
+}  // namespace
+
+void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
+  const OrcaDef& orca = model.orca;
+  if (model.robots_are_threats && model.index_neighbours) {
+    scratch.robot_index.Build(state.x, state.y, orca.neighbor_dist);
+  }
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    const ThreatCounts threats = GatherThreats(model, state, scratch, i, orca.neighbor_dist);
+    scratch.orca_lines.clear();
+    AddBoundLines(model, state, i, scratch);
+    const int bound_lines = static_cast<int>(scratch.orca_lines.size());
+    for (Eigen::Index t = 0; t < threats.obstacles; ++t) {
+      if (scratch.threat_share[t] > 0.0) {
+        scratch.orca_lines.push_back(
+            LineAgainst(model, state, scratch, i, t, orca.time_horizon_obst));
+      }
+    }
+    // The max_neighbors nearest robots, nearest first (ties in index order).
+    scratch.orca_order.clear();
+    for (Eigen::Index t = threats.obstacles; t < threats.obstacles + threats.robots; ++t) {
+      const double d2 = scratch.threat_rel_x[t] * scratch.threat_rel_x[t] +
+                        scratch.threat_rel_y[t] * scratch.threat_rel_y[t];
+      scratch.orca_order.emplace_back(d2, t);
+    }
+    const auto keep = std::min(scratch.orca_order.size(), static_cast<size_t>(orca.max_neighbors));
+    std::partial_sort(scratch.orca_order.begin(), scratch.orca_order.begin() + keep,
+                      scratch.orca_order.end());
+    for (size_t k = 0; k < keep; ++k) {
+      const Eigen::Index t = scratch.orca_order[k].second;
+      if (scratch.threat_share[t] > 0.0) {
+        scratch.orca_lines.push_back(LineAgainst(model, state, scratch, i, t, orca.time_horizon));
+      }
+    }
+    if (scratch.orca_lines.size() == static_cast<size_t>(bound_lines)) continue;
+    const kernels::Vec2d chosen = kernels::SolveOrca(
+        scratch.orca_lines, bound_lines, model.speed_max,
+        {scratch.preferred_x[i], scratch.preferred_y[i]}, scratch.orca_projected);
+    scratch.next_velocity_x[i] = chosen.x;
+    scratch.next_velocity_y[i] = chosen.y;
+  }
+}
+
+}  // namespace mrcov::engine

@@ -1,0 +1,180 @@
+// The avoidance family (avoidance.method) and navigation (task.kind) on whole runs: the shipped
+// navigation scenarios of studies/scenarios/ and the report's coverage scenario.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/io/scenario_json.h"
+#include "engine/run.h"
+#include "kernels/polygon.h"
+
+namespace mrcov::engine {
+namespace {
+
+Scenario Shipped(const std::string& name, AvoidanceMethod method) {
+  Scenario s =
+      io::LoadScenario(std::string(MRCOV_SOURCE_DIR) + "/studies/scenarios/" + name + ".json");
+  s.avoidance.method = method;
+  return s;
+}
+
+// The smallest centre distance between two robots over every row of a trace.
+double MinCentreDistance(const Trace& trace) {
+  const Eigen::Index n = trace.n_robots;
+  double nearest = INFINITY;
+  for (size_t row = 0; row < trace.iteration.size(); ++row) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = i + 1; j < n; ++j) {
+        const size_t a = row * static_cast<size_t>(n) + static_cast<size_t>(i);
+        const size_t b = row * static_cast<size_t>(n) + static_cast<size_t>(j);
+        nearest = std::min(nearest, std::hypot(trace.robot_x[a] - trace.robot_x[b],
+                                               trace.robot_y[a] - trace.robot_y[b]));
+      }
+    }
+  }
+  return nearest;
+}
+
+class HeadOn : public testing::TestWithParam<AvoidanceMethod> {};
+
+// Two agents swap places head-on, a hair off the centre line (RVO2's default agents): they pass
+// without touching, both arrive, and the run keeps the scenario's symmetry under a half turn
+// (agent 2 is agent 1 rotated by 180 degrees at every row, to rounding).
+TEST_P(HeadOn, AgentsPassWithoutContactAndStaySymmetric) {
+  const Scenario s = Shipped("head_on", GetParam());
+  Trace trace;
+  const RunSummary run = engine::Run(Compile(s, Algorithm::kModified), 0, &trace);
+  EXPECT_GE(MinCentreDistance(trace), 2 * s.robots.radius - 1e-3);
+  EXPECT_GE(run.all_arrived_iteration, 0);
+  EXPECT_EQ(run.robot_contacts, (std::vector<int>{0, 0}));
+  double asymmetry = 0.0;
+  for (size_t row = 0; row < trace.iteration.size(); ++row) {
+    asymmetry = std::max({asymmetry, std::abs(trace.robot_x[2 * row] + trace.robot_x[2 * row + 1]),
+                          std::abs(trace.robot_y[2 * row] + trace.robot_y[2 * row + 1])});
+  }
+  EXPECT_LT(asymmetry, 1e-9);
+}
+
+// Without avoidance the two pass through each other: the test above can fail.
+TEST(HeadOnWithoutAvoidance, AgentsOverlap) {
+  Trace trace;
+  engine::Run(Compile(Shipped("head_on", AvoidanceMethod::kNone), Algorithm::kModified), 0, &trace);
+  EXPECT_LT(MinCentreDistance(trace), 0.2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Reciprocal, HeadOn,
+                         testing::Values(AvoidanceMethod::kOptimalReciprocal,
+                                         AvoidanceMethod::kHybridReciprocal,
+                                         AvoidanceMethod::kReciprocal,
+                                         AvoidanceMethod::kVelocityObstacle));
+
+// Twenty agents swap across a circle under ORCA: every one reaches its goal, at five seeds
+// (each moves the starts and goals by 0.05). The overlap is measured, not asserted: in the
+// jam at the centre the linear program is infeasible and ORCA trades a little of it.
+TEST(Circle20, EveryOrcaAgentArrives) {
+  const Model model =
+      Compile(Shipped("circle_20", AvoidanceMethod::kOptimalReciprocal), Algorithm::kModified);
+  double nearest = INFINITY;
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    Trace trace;
+    const RunSummary run = engine::Run(model, seed, &trace);
+    EXPECT_GE(run.all_arrived_iteration, 0) << "seed " << seed;
+    for (int k : run.arrival_iteration) EXPECT_GE(k, 0) << "seed " << seed;
+    nearest = std::min(nearest, MinCentreDistance(trace));
+  }
+  RecordProperty("min_centre_distance", std::to_string(nearest));
+}
+
+// A robot of responsibility 0 takes no part in reciprocal avoidance: under ORCA it keeps u*.
+TEST(Responsibility, ZeroKeepsThePreferredVelocity) {
+  Scenario s = Shipped("head_on", AvoidanceMethod::kOptimalReciprocal);
+  s.robots.responsibility = 0.0;
+  Trace trace;
+  engine::Run(Compile(s, Algorithm::kModified), 0, &trace);
+  EXPECT_LT(MinCentreDistance(trace), 0.2);
+}
+
+// Against the report's obstacle (responsibility 0) a robot takes the whole avoidance, so with
+// other robots not threats rvo is the report's VO, run for run.
+TEST(Responsibility, RvoAgainstTheReportsObstacleIsVo) {
+  Scenario s;
+  s.avoidance.robots_are_threats = false;
+  Scenario rvo = s;
+  rvo.avoidance.method = AvoidanceMethod::kReciprocal;
+  Trace a, b;
+  engine::Run(Compile(s, Algorithm::kModified), 7, &a);
+  engine::Run(Compile(rvo, Algorithm::kModified), 7, &b);
+  EXPECT_EQ(a.robot_x, b.robot_x);
+  EXPECT_EQ(a.robot_y, b.robot_y);
+}
+
+class CoverageMethod : public testing::TestWithParam<AvoidanceMethod> {};
+
+// Every method on the report's scenario at aggressiveness 1, 100 seeds: finite runs (Run throws
+// otherwise), robots inside the bound at every row of a traced run, and coverage complete in at
+// least 95 of 100 runs. apf is excluded: its robot-robot repulsion holds robots apart from their
+// centroids for good (a local minimum), and docs/avoidance.md says so.
+TEST_P(CoverageMethod, CompletesAndStaysInside) {
+  Scenario s;
+  s.avoidance.method = GetParam();
+  const Model model = Compile(s, Algorithm::kModified);
+  int complete = 0;
+  for (uint64_t seed = 0; seed < 100; ++seed)
+    complete += engine::Run(model, seed).coverage_complete;
+  EXPECT_GE(complete, 95);
+  Trace trace;
+  engine::Run(model, 3, &trace);
+  for (size_t e = 0; e < trace.robot_x.size(); ++e) {
+    ASSERT_TRUE(kernels::Contains(model.bound, trace.robot_x[e], trace.robot_y[e]));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, CoverageMethod,
+                         testing::Values(AvoidanceMethod::kVelocityObstacle,
+                                         AvoidanceMethod::kReciprocal,
+                                         AvoidanceMethod::kHybridReciprocal,
+                                         AvoidanceMethod::kOptimalReciprocal));
+
+// apf on the coverage scenario: finite and inside the bound, and measured to stall short of
+// coverage (the local minimum the docs describe) - the day it completes, the docs are wrong.
+TEST(CoveragePotentialField, StallsShortOfCoverage) {
+  Scenario s;
+  s.avoidance.method = AvoidanceMethod::kArtificialPotentialField;
+  const Model model = Compile(s, Algorithm::kModified);
+  int complete = 0;
+  for (uint64_t seed = 0; seed < 20; ++seed) complete += engine::Run(model, seed).coverage_complete;
+  EXPECT_EQ(complete, 0);
+}
+
+// Navigation runs report arrivals, and no coverage.
+TEST(Navigation, ArrivalsAndNoCoverage) {
+  const RunSummary run = engine::Run(
+      Compile(Shipped("ring_to_ring_3", AvoidanceMethod::kOptimalReciprocal), Algorithm::kModified),
+      0);
+  EXPECT_TRUE(run.navigation);
+  ASSERT_EQ(run.arrival_iteration.size(), 3u);
+  for (int k : run.arrival_iteration) {
+    EXPECT_GT(k, 0);
+    EXPECT_LE(k, run.all_arrived_iteration);
+  }
+  EXPECT_FALSE(run.coverage_complete);
+}
+
+// The task's noise comes from a stream of its own: seeds differ, a seed repeats.
+TEST(Navigation, StartNoiseIsPerSeed) {
+  const Model model =
+      Compile(Shipped("ring_to_ring_2", AvoidanceMethod::kNone), Algorithm::kModified);
+  Trace a, b, c;
+  engine::Run(model, 1, &a);
+  engine::Run(model, 1, &b);
+  engine::Run(model, 2, &c);
+  EXPECT_EQ(a.robot_x, b.robot_x);
+  EXPECT_NE(a.robot_x[0], c.robot_x[0]);
+  EXPECT_NEAR(a.robot_x[0], 10.0, 0.6);  // 0.1 per axis: 6 sigma
+}
+
+}  // namespace
+}  // namespace mrcov::engine
