@@ -31,6 +31,7 @@ constexpr MetricDefinition kMetrics[] = {
     {"min_separation", true, false,
      [](const RunSummary& r, int i) { return Finite(r.min_separation[i]); }},
     {"path_length", true, false, [](const RunSummary& r, int i) { return r.path_length[i]; }},
+    {"robot_min_gap", true, false, [](const RunSummary& r, int i) { return r.robot_min_gap[i]; }},
     // The first iteration within the goal tolerance, of the robots that got there.
     {"arrival_iteration", true, false,
      [](const RunSummary& r, int i) {
@@ -45,6 +46,10 @@ constexpr MetricDefinition kMetrics[] = {
     {"min_separation", false, false,
      [](const RunSummary& r, int) { return Finite(SmallestSeparation(r)); }},
     {"path_length", false, false, [](const RunSummary& r, int) { return TotalPathLength(r); }},
+    {"robot_min_gap", false, false,
+     [](const RunSummary& r, int) {
+       return *std::min_element(r.robot_min_gap.begin(), r.robot_min_gap.end());
+     }},
     {"final_position_error", false, false,
      [](const RunSummary& r, int) { return r.final_position_error; }},
     {"final_objective", false, false, [](const RunSummary& r, int) { return r.final_objective; },

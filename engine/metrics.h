@@ -28,8 +28,9 @@ struct MetricDefinition {
 // Whether `metric` describes runs of a scenario of task `task`.
 bool MetricApplies(const MetricDefinition& metric, TaskKind task);
 
-// Per-robot metrics first, then the whole-run metrics. "min_separation" and "path_length" are
-// both: per robot, and over the whole run (the smallest, the sum).
+// Per-robot metrics first, then the whole-run metrics. "min_separation", "path_length" and
+// "robot_min_gap" are both: per robot, and over the whole run (the smallest, the sum, the
+// smallest).
 std::span<const MetricDefinition> Metrics();
 
 // The metric `name`, per robot or whole-run; nullptr when there is none.

@@ -56,6 +56,7 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
   s.robot_contacts.resize(n);
   s.min_separation.resize(n);
   s.path_length.resize(n);
+  s.robot_min_gap.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const auto e = static_cast<Eigen::Index>(i);
     s.collisions[i] = state.collisions[e];
@@ -63,6 +64,7 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
     s.robot_contacts[i] = state.robot_contacts[e];
     s.min_separation[i] = state.min_separation[e];
     s.path_length[i] = state.path_length[e];
+    s.robot_min_gap[i] = state.robot_min_gap[e];
     s.total_collisions += state.collisions[e];
     s.total_events += state.events[e];
     s.robots_in_collision += state.collisions[e] > 0 ? 1 : 0;

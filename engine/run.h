@@ -18,6 +18,9 @@ struct RunSummary {
   std::vector<int> robot_contacts;     // iterations overlapping another robot
   std::vector<double> min_separation;  // smallest surface gap to an obstacle (< 0: overlap)
   std::vector<double> path_length;
+  // Smallest surface gap to another robot (< 0: overlap), capped at one robot diameter: the
+  // contact check looks no further.
+  std::vector<double> robot_min_gap;
   int total_collisions = 0;
   int total_events = 0;
   int robots_in_collision = 0;  // robots with at least one collision

@@ -122,6 +122,7 @@ State MakeState(const Model& model, uint64_t seed) {
   state.in_collision.setConstant(n, false);
   state.min_separation.setConstant(n, std::numeric_limits<double>::infinity());
   state.path_length.setZero(n);
+  state.robot_min_gap.setConstant(n, 2.0 * model.scenario.robots.radius);
   state.arrival_iteration.setConstant(n, -1);
   return state;
 }

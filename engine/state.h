@@ -81,6 +81,7 @@ struct State {
   Eigen::Array<bool, Eigen::Dynamic, 1> in_collision;  // (n_robots) at the current iteration
   Eigen::ArrayXd min_separation;  // (n_robots) smallest surface gap to an obstacle
   Eigen::ArrayXd path_length;     // (n_robots)
+  Eigen::ArrayXd robot_min_gap;   // (n_robots) smallest surface gap to a robot, capped at 2r
   int last_iteration_above_epsilon = -1;
   // Navigation: the first k at which each robot was within the goal tolerance (-1: not yet),
   // and at which all of them were at once.

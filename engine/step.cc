@@ -270,7 +270,7 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
   // Robots are identical discs (robots.radius), so one reach serves every pair.
   const double reach = 2.0 * model.robot_radius[0];
   const bool indexed = model.index_neighbours;
-  if (indexed) scratch.robot_index.Build(state.x, state.y, reach);
+  if (indexed) scratch.robot_index.Build(state.x, state.y, 2.0 * reach);
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     bool in_collision = false;
     for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
@@ -284,16 +284,24 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
     state.collisions[i] += in_collision ? 1 : 0;
     state.events[i] += (in_collision && !state.in_collision[i]) ? 1 : 0;
     state.in_collision[i] = in_collision;
+    // The robots within one diameter of touching: contact (centres nearer than 2r) and the
+    // smallest gap, which is capped there.
     bool touching_robot = false;
+    auto visit = [&](Eigen::Index j) {
+      const double dx = state.x[j] - state.x[i];
+      const double dy = state.y[j] - state.y[i];
+      const double d2 = dx * dx + dy * dy;
+      touching_robot = touching_robot || d2 < reach * reach;
+      state.robot_min_gap[i] = std::min(state.robot_min_gap[i], std::sqrt(d2) - reach);
+    };
     if (indexed) {
-      touching_robot = kernels::Neighbours(scratch.robot_index, state.x[i], state.y[i], reach, i,
-                                           scratch.neighbour) > 0;
-    }
-    for (Eigen::Index j = 0; !indexed && j < model.n_robots && !touching_robot; ++j) {
-      if (j == i) continue;
-      const double dx = state.x[i] - state.x[j];
-      const double dy = state.y[i] - state.y[j];
-      touching_robot = dx * dx + dy * dy < reach * reach;
+      const Eigen::Index near = kernels::Neighbours(scratch.robot_index, state.x[i], state.y[i],
+                                                    2.0 * reach, i, scratch.neighbour);
+      for (Eigen::Index k = 0; k < near; ++k) visit(scratch.neighbour[k]);
+    } else {
+      for (Eigen::Index j = 0; j < model.n_robots; ++j) {
+        if (j != i) visit(j);
+      }
     }
     state.robot_contacts[i] += touching_robot ? 1 : 0;
   }

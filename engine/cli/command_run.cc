@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -27,14 +28,18 @@ void PrintSummary(const std::string& source, const engine::Model& model,
                   const engine::RunSummary& s) {
   std::printf("mrcov run: %s, algorithm %s, seed %llu\n", source.c_str(),
               engine::AlgorithmName(model.algorithm), static_cast<unsigned long long>(s.seed));
-  std::printf("%-6s %11s %7s %15s %12s %15s\n", "robot", "collisions", "events", "min_separation",
-              "path_length", "robot_contacts");
+  std::printf("%-6s %11s %7s %15s %12s %15s %14s\n", "robot", "collisions", "events",
+              "min_separation", "path_length", "robot_contacts", "robot_min_gap");
   for (size_t i = 0; i < s.collisions.size(); ++i) {
-    std::printf("%-6zu %11d %7d %15.4f %12.3f %15d\n", i + 1, s.collisions[i], s.events[i],
-                s.min_separation[i], s.path_length[i], s.robot_contacts[i]);
+    std::printf("%-6zu %11d %7d %15.4f %12.3f %15d %14.4f\n", i + 1, s.collisions[i], s.events[i],
+                s.min_separation[i], s.path_length[i], s.robot_contacts[i], s.robot_min_gap[i]);
   }
   std::printf("total collisions %d, events %d, robots in collision %d\n", s.total_collisions,
               s.total_events, s.robots_in_collision);
+  std::printf("smallest gap between robots %.4f (centre distance %.4f)\n",
+              *std::min_element(s.robot_min_gap.begin(), s.robot_min_gap.end()),
+              *std::min_element(s.robot_min_gap.begin(), s.robot_min_gap.end()) +
+                  2.0 * model.robot_radius[0]);
   if (s.navigation) {
     std::printf("final mean distance to the goals %.6g\n", s.final_position_error);
     int arrived = 0;

@@ -19,6 +19,7 @@ nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing
                       {"robot_contacts", s.robot_contacts},
                       {"min_separation", min_separation},
                       {"path_length", s.path_length},
+                      {"robot_min_gap", s.robot_min_gap},
                       {"total_collisions", s.total_collisions},
                       {"total_events", s.total_events},
                       {"robots_in_collision", s.robots_in_collision},

@@ -10,8 +10,8 @@
 namespace mrcov::io {
 namespace {
 
-constexpr const char* kPerRobotFields[] = {"collisions", "events", "robot_contacts",
-                                           "min_separation", "path_length"};
+constexpr const char* kPerRobotFields[] = {"collisions",     "events",      "robot_contacts",
+                                           "min_separation", "path_length", "robot_min_gap"};
 
 // Reads one field as T, whole.
 template <typename T>
@@ -78,6 +78,7 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
   per_robot(s.robot_contacts);
   per_robot(s.min_separation);
   per_robot(s.path_length);
+  per_robot(s.robot_min_gap);
   const bool navigation = IsNavigation(r.index.point);
   row += "," + std::to_string(s.total_collisions) + "," + std::to_string(s.total_events) + "," +
          std::to_string(s.robots_in_collision) + "," + FormatDouble(s.final_position_error);
@@ -176,6 +177,7 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   per_robot(s.robot_contacts);
   per_robot(s.min_separation);
   per_robot(s.path_length);
+  per_robot(s.robot_min_gap);
   s.total_collisions = next(int{});
   s.total_events = next(int{});
   s.robots_in_collision = next(int{});

@@ -48,6 +48,9 @@ TEST_P(HeadOn, AgentsPassWithoutContactAndStaySymmetric) {
   Trace trace;
   const RunSummary run = engine::Run(Compile(s, Algorithm::kModified), 0, &trace);
   EXPECT_GE(MinCentreDistance(trace), 2 * s.robots.radius - 1e-3);
+  // The summary's smallest gap is the trace's, measured at the same instants.
+  EXPECT_NEAR(run.robot_min_gap[0] + 2 * s.robots.radius, MinCentreDistance(trace), 1e-12);
+  EXPECT_EQ(run.robot_min_gap[0], run.robot_min_gap[1]);
   EXPECT_GE(run.all_arrived_iteration, 0);
   EXPECT_EQ(run.robot_contacts, (std::vector<int>{0, 0}));
   double asymmetry = 0.0;

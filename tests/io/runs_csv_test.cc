@@ -47,6 +47,7 @@ engine::JobResult ResultOf(const engine::Study& study, size_t job) {
     s.min_separation.push_back(i == 0 ? kInf
                                       : (i == 1 ? -0.0 : -1.0 / 3.0 * static_cast<double>(i)));
     s.path_length.push_back(0.1 * static_cast<double>(i + job));
+    s.robot_min_gap.push_back(i == 0 ? -0.25 : 2.0);
   }
   s.total_collisions = 17;
   s.total_events = 4;
@@ -80,6 +81,7 @@ TEST(RunsCsvTest, RowsReadBackAsWritten) {
     EXPECT_TRUE(std::isinf(read.summary.min_separation[0]));
     EXPECT_TRUE(std::signbit(read.summary.min_separation[1]));  // -0 stays -0
     EXPECT_EQ(read.summary.path_length, written.summary.path_length);
+    EXPECT_EQ(read.summary.robot_min_gap, written.summary.robot_min_gap);
     EXPECT_EQ(std::isnan(read.summary.final_position_error),
               std::isnan(written.summary.final_position_error));
     EXPECT_EQ(read.summary.final_objective, written.summary.final_objective);

@@ -55,6 +55,7 @@ std::vector<RunSummary> MakeRuns(uint64_t seed, size_t n_runs, double objective_
       s.min_separation.push_back(measured ? 1.5 * rng.Normal() + 0.5
                                           : std::numeric_limits<double>::infinity());
       s.path_length.push_back(10.0 + 5.0 * rng.Uniform());
+      s.robot_min_gap.push_back(0.5 * static_cast<double>(i) - 0.01 * static_cast<double>(r % 7));
     }
     for (int i = 0; i < kRobots; ++i) {
       s.total_collisions += s.collisions[i];
@@ -86,6 +87,7 @@ std::vector<double> Column(const std::vector<RunSummary>& runs, const std::strin
         values.push_back(s.min_separation[i]);
       }
       if (name == "path_length") values.push_back(s.path_length[i]);
+      if (name == "robot_min_gap") values.push_back(s.robot_min_gap[i]);
       continue;
     }
     if (name == "total_collisions") values.push_back(s.total_collisions);
@@ -100,6 +102,9 @@ std::vector<double> Column(const std::vector<RunSummary>& runs, const std::strin
       for (double v : s.path_length) sum += v;
       values.push_back(sum);
     }
+    if (name == "robot_min_gap") {
+      values.push_back(*std::min_element(s.robot_min_gap.begin(), s.robot_min_gap.end()));
+    }
     if (name == "final_position_error") values.push_back(s.final_position_error);
     if (name == "final_objective") values.push_back(s.final_objective);
     if (name == "coverage_complete") values.push_back(s.coverage_complete ? 1.0 : 0.0);
@@ -113,12 +118,13 @@ std::vector<double> Column(const std::vector<RunSummary>& runs, const std::strin
   return values;
 }
 
-const std::vector<std::string> kPerRobot = {"collisions", "events", "robot_contacts",
-                                            "min_separation", "path_length"};
+// A coverage cell's metrics (the navigation ones are not in it).
+const std::vector<std::string> kPerRobot = {"collisions",     "events",      "robot_contacts",
+                                            "min_separation", "path_length", "robot_min_gap"};
 const std::vector<std::string> kWholeRun = {
-    "total_collisions",     "total_events",           "robots_in_collision", "min_separation",
-    "path_length",          "final_position_error",   "final_objective",     "coverage_complete",
-    "completion_iteration", "obstacle_exit_iteration"};
+    "total_collisions",  "total_events",         "robots_in_collision",    "min_separation",
+    "path_length",       "robot_min_gap",        "final_position_error",   "final_objective",
+    "coverage_complete", "completion_iteration", "obstacle_exit_iteration"};
 const std::vector<std::string> kCounts = {"collisions",     "events",
                                           "robot_contacts", "total_collisions",
                                           "total_events",   "robots_in_collision"};
