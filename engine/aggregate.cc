@@ -25,6 +25,7 @@ void Aggregate::Add(const RunSummary& run) {
     if (m.counts) ++m.histogram[std::llround(value)];
   }
   compute_seconds_.Add(run.compute_seconds);
+  decision_seconds_.Add(run.decision_seconds);
 }
 
 const MetricStats* Aggregate::Find(const std::string& name, int robot) const {

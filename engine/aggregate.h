@@ -36,6 +36,8 @@ class Aggregate {
 
   const std::vector<MetricStats>& metrics() const { return metrics_; }
   const RunningStats& compute_seconds() const { return compute_seconds_; }
+  // The avoidance stage's wall time per robot-step (RunSummary::decision_seconds).
+  const RunningStats& decision_seconds() const { return decision_seconds_; }
   // How many runs had each value of total_collisions, by value.
   const std::map<int64_t, int64_t>& total_collisions_histogram() const {
     return metrics_[total_collisions_].histogram;
@@ -51,6 +53,7 @@ class Aggregate {
   int64_t runs_ = 0;
   std::vector<MetricStats> metrics_;
   RunningStats compute_seconds_;
+  RunningStats decision_seconds_;
   size_t total_collisions_ = 0;  // its index in metrics_
 };
 

@@ -16,6 +16,12 @@ double SmallestSeparation(const RunSummary& run) {
   return smallest;
 }
 
+double Sum(const std::vector<int>& counts) {
+  double sum = 0.0;
+  for (int c : counts) sum += c;
+  return sum;
+}
+
 double TotalPathLength(const RunSummary& run) {
   double total = 0.0;
   for (double length : run.path_length) total += length;
@@ -32,6 +38,15 @@ constexpr MetricDefinition kMetrics[] = {
      [](const RunSummary& r, int i) { return Finite(r.min_separation[i]); }},
     {"path_length", true, false, [](const RunSummary& r, int i) { return r.path_length[i]; }},
     {"robot_min_gap", true, false, [](const RunSummary& r, int i) { return r.robot_min_gap[i]; }},
+    {"swept_collisions", true, true,
+     [](const RunSummary& r, int i) { return 1.0 * r.swept_collisions[i]; }},
+    {"swept_robot_contacts", true, true,
+     [](const RunSummary& r, int i) { return 1.0 * r.swept_robot_contacts[i]; }},
+    {"heading_change", true, false, [](const RunSummary& r, int i) { return r.heading_change[i]; }},
+    {"mean_squared_acceleration", true, false,
+     [](const RunSummary& r, int i) { return r.mean_squared_acceleration[i]; }},
+    {"path_ratio", true, false, [](const RunSummary& r, int i) { return r.path_ratio[i]; },
+     MetricTask::kNavigation},
     // The first iteration within the goal tolerance, of the robots that got there.
     {"arrival_iteration", true, false,
      [](const RunSummary& r, int i) {
@@ -41,6 +56,10 @@ constexpr MetricDefinition kMetrics[] = {
     {"total_collisions", false, true,
      [](const RunSummary& r, int) { return 1.0 * r.total_collisions; }},
     {"total_events", false, true, [](const RunSummary& r, int) { return 1.0 * r.total_events; }},
+    {"total_swept_collisions", false, true,
+     [](const RunSummary& r, int) { return Sum(r.swept_collisions); }},
+    {"total_swept_robot_contacts", false, true,
+     [](const RunSummary& r, int) { return Sum(r.swept_robot_contacts); }},
     {"robots_in_collision", false, true,
      [](const RunSummary& r, int) { return 1.0 * r.robots_in_collision; }},
     {"min_separation", false, false,

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "engine/state.h"
@@ -57,6 +58,10 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
   s.min_separation.resize(n);
   s.path_length.resize(n);
   s.robot_min_gap.resize(n);
+  s.swept_collisions.resize(n);
+  s.swept_robot_contacts.resize(n);
+  s.heading_change.resize(n);
+  s.mean_squared_acceleration.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const auto e = static_cast<Eigen::Index>(i);
     s.collisions[i] = state.collisions[e];
@@ -65,6 +70,12 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
     s.min_separation[i] = state.min_separation[e];
     s.path_length[i] = state.path_length[e];
     s.robot_min_gap[i] = state.robot_min_gap[e];
+    s.swept_collisions[i] = state.swept_collisions[e];
+    s.swept_robot_contacts[i] = state.swept_robot_contacts[e];
+    s.heading_change[i] = state.heading_steps[e] > 0
+                              ? state.heading_change_sum[e] / state.heading_steps[e]
+                              : std::numeric_limits<double>::quiet_NaN();
+    s.mean_squared_acceleration[i] = state.squared_acceleration[e] / model.iterations;
     s.total_collisions += state.collisions[e];
     s.total_events += state.events[e];
     s.robots_in_collision += state.collisions[e] > 0 ? 1 : 0;
@@ -73,6 +84,14 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
   if (model.navigation) {
     s.arrival_iteration.assign(state.arrival_iteration.begin(), state.arrival_iteration.end());
     s.all_arrived_iteration = state.all_arrived_iteration;
+    s.path_ratio.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      const auto e = static_cast<Eigen::Index>(i);
+      const double straight =
+          std::hypot(state.goal_x[e] - state.start_x[e], state.goal_y[e] - state.start_y[e]);
+      s.path_ratio[i] = straight > 0.0 ? state.path_length[e] / straight
+                                       : std::numeric_limits<double>::quiet_NaN();
+    }
   }
   s.final_position_error = state.position_error;
   s.final_objective = state.objective;
@@ -121,6 +140,8 @@ RunSummary Run(const Model& model, uint64_t seed, Trace* trace, StageProfile* pr
   }
   if (!model.navigation) CheckFinite(state, seed, "objective", state.objective);
   RunSummary summary = Summarise(model, state, seed);
+  summary.decision_seconds =
+      state.avoidance_seconds / (static_cast<double>(model.iterations) * model.n_robots);
   summary.compute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

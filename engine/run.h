@@ -21,6 +21,12 @@ struct RunSummary {
   // Smallest surface gap to another robot (< 0: overlap), capped at one robot diameter: the
   // contact check looks no further.
   std::vector<double> robot_min_gap;
+  std::vector<int> swept_collisions;      // steps in contact with an obstacle at some instant
+  std::vector<int> swept_robot_contacts;  // steps overlapping another robot at some instant
+  // Mean |heading change| per step (radians), over the steps with a heading before and after;
+  // NaN when there were none.
+  std::vector<double> heading_change;
+  std::vector<double> mean_squared_acceleration;  // mean over the K steps of |dv / dt|^2
   int total_collisions = 0;
   int total_events = 0;
   int robots_in_collision = 0;  // robots with at least one collision
@@ -34,7 +40,9 @@ struct RunSummary {
   bool navigation = false;
   std::vector<int> arrival_iteration;  // first k within the goal tolerance; -1: never
   int all_arrived_iteration = -1;      // first k with every robot there at once; -1: never
+  std::vector<double> path_ratio;      // path length over the straight start-goal distance
   double compute_seconds = 0.0;        // wall time of the run (not part of its results)
+  double decision_seconds = 0.0;       // its avoidance stage's wall time per robot-step (likewise)
 };
 
 // Per-iteration record, rows k = 0..K, flattened row-major: entry (k, i) of a per-robot field

@@ -73,9 +73,13 @@ State MakeState(const Model& model, uint64_t seed) {
   state.velocity_x.setZero(n);
   state.velocity_y.setZero(n);
   if (model.navigation) PlaceNavigationTask(model, seed, state);
+  state.start_x = state.x;
+  state.start_y = state.y;
 
   state.obstacle_x = model.obstacle_start_x;
   state.obstacle_y = model.obstacle_start_y;
+  state.previous_obstacle_x = model.obstacle_start_x;
+  state.previous_obstacle_y = model.obstacle_start_y;
   state.obstacle_active.setConstant(m, true);
   state.obstacle_exit_iteration.setConstant(m, -1);
   state.history_x.setZero(model.history_length, m);
@@ -124,6 +128,11 @@ State MakeState(const Model& model, uint64_t seed) {
   state.path_length.setZero(n);
   state.robot_min_gap.setConstant(n, 2.0 * model.scenario.robots.radius);
   state.arrival_iteration.setConstant(n, -1);
+  state.swept_collisions.setZero(n);
+  state.swept_robot_contacts.setZero(n);
+  state.heading_change_sum.setZero(n);
+  state.heading_steps.setZero(n);
+  state.squared_acceleration.setZero(n);
   return state;
 }
 

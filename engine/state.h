@@ -21,6 +21,8 @@ namespace mrcov::engine {
 struct State {
   int k = 0;  // iteration; time is k * dt
 
+  Eigen::ArrayXd start_x;       // (n_robots) x_i(0), after the task's start noise
+  Eigen::ArrayXd start_y;       // (n_robots)
   Eigen::ArrayXd x;             // (n_robots) positions x_i(k)
   Eigen::ArrayXd y;             // (n_robots)
   Eigen::ArrayXd previous_x;    // (n_robots) x_i(k - 1): robots estimate each other's velocity
@@ -36,6 +38,8 @@ struct State {
 
   Eigen::ArrayXd obstacle_x;                              // (n_obstacles) true position p(k)
   Eigen::ArrayXd obstacle_y;                              // (n_obstacles)
+  Eigen::ArrayXd previous_obstacle_x;                     // (n_obstacles) p(k - 1)
+  Eigen::ArrayXd previous_obstacle_y;                     // (n_obstacles)
   Eigen::Array<bool, Eigen::Dynamic, 1> obstacle_active;  // (n_obstacles) nominal path in bound
   Eigen::ArrayXi obstacle_exit_iteration;                 // (n_obstacles) -1 while active
   // The last history_length observations per obstacle, newest at row (count - 1) % length.
@@ -82,6 +86,17 @@ struct State {
   Eigen::ArrayXd min_separation;  // (n_robots) smallest surface gap to an obstacle
   Eigen::ArrayXd path_length;     // (n_robots)
   Eigen::ArrayXd robot_min_gap;   // (n_robots) smallest surface gap to a robot, capped at 2r
+  // Contacts at any instant of a step, the discs moving linearly from k to k + 1: steps in
+  // contact with an obstacle, and with another robot.
+  Eigen::ArrayXi swept_collisions;      // (n_robots)
+  Eigen::ArrayXi swept_robot_contacts;  // (n_robots)
+  // Smoothness: the summed |heading change| over steps whose velocity before and after both
+  // have a heading, and how many those were; the summed |v(k + 1) - v(k)|^2 / dt^2.
+  Eigen::ArrayXd heading_change_sum;    // (n_robots)
+  Eigen::ArrayXi heading_steps;         // (n_robots)
+  Eigen::ArrayXd squared_acceleration;  // (n_robots)
+  // Wall time of stage 5 summed over the run (a timing, not a result).
+  double avoidance_seconds = 0.0;
   int last_iteration_above_epsilon = -1;
   // Navigation: the first k at which each robot was within the goal tolerance (-1: not yet),
   // and at which all of them were at once.

@@ -42,6 +42,35 @@ double FittedSlope(const Eigen::ArrayXXd& history, Eigen::Index obstacle, int ne
   return numerator / (denominator * dt);
 }
 
+// The change from robot i's last velocity to (vx, vy): its heading change when both have a
+// heading (a speed above 1e-9 v_max; a robot at rest has none), and its squared acceleration.
+void AccumulateSmoothness(const Model& model, State& state, Eigen::Index i, double vx, double vy) {
+  const double ox = state.velocity_x[i];
+  const double oy = state.velocity_y[i];
+  const double ax = (vx - ox) / model.dt;
+  const double ay = (vy - oy) / model.dt;
+  state.squared_acceleration[i] += ax * ax + ay * ay;
+  const double still = 1e-9 * model.speed_max;
+  if (std::hypot(ox, oy) > still && std::hypot(vx, vy) > still) {
+    // The angle between the two, in [0, pi].
+    state.heading_change_sum[i] += std::abs(std::atan2(ox * vy - oy * vx, ox * vx + oy * vy));
+    ++state.heading_steps[i];
+  }
+}
+
+// Whether two discs whose centres differ by d0 at the start of a step and d1 at its end, both
+// moving linearly, come nearer than `reach` at some instant of it.
+bool SweptContact(double d0x, double d0y, double d1x, double d1y, double reach) {
+  const double mx = d1x - d0x;
+  const double my = d1y - d0y;
+  const double mm = mx * mx + my * my;
+  double t = mm > 0.0 ? -(d0x * mx + d0y * my) / mm : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  const double cx = d0x + t * mx;
+  const double cy = d0y + t * my;
+  return cx * cx + cy * cy < reach * reach;
+}
+
 // Navigation: who is within the goal tolerance at k.
 void MeasureArrivals(const Model& model, State& state) {
   const double tolerance2 = model.goal_tolerance * model.goal_tolerance;
@@ -241,12 +270,17 @@ void Move(const Model& model, State& state, Scratch& scratch) {
     state.path_length[i] += std::hypot(nx - state.x[i], ny - state.y[i]);
     state.x[i] = nx;
     state.y[i] = ny;
-    state.velocity_x[i] = (nx - state.previous_x[i]) / model.dt;
-    state.velocity_y[i] = (ny - state.previous_y[i]) / model.dt;
+    const double vx = (nx - state.previous_x[i]) / model.dt;
+    const double vy = (ny - state.previous_y[i]) / model.dt;
+    AccumulateSmoothness(model, state, i, vx, vy);
+    state.velocity_x[i] = vx;
+    state.velocity_y[i] = vy;
   }
 }
 
 void MoveObstacles(const Model& model, State& state) {
+  state.previous_obstacle_x = state.obstacle_x;
+  state.previous_obstacle_y = state.obstacle_y;
   const double t = (state.k + 1) * model.dt;
   for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
     if (!state.obstacle_active[o]) continue;
@@ -270,11 +304,22 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
   // Robots are identical discs (robots.radius), so one reach serves every pair.
   const double reach = 2.0 * model.robot_radius[0];
   const bool indexed = model.index_neighbours;
-  if (indexed) scratch.robot_index.Build(state.x, state.y, 2.0 * reach);
+  // Every robot moved at most v_max dt in the step, so a pair that touched during it is within
+  // reach + 2 v_max dt now (with room for rounding); nothing beyond changes a metric.
+  const double search =
+      std::max(2.0 * reach, (reach + 2.0 * model.speed_max * model.dt) * (1.0 + 1e-9));
+  if (indexed) scratch.robot_index.Build(state.x, state.y, search);
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     bool in_collision = false;
+    bool swept_collision = false;
     for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
       if (!state.obstacle_active[o] && !model.obstacle_collides_after_exit[o]) continue;
+      swept_collision =
+          swept_collision ||
+          SweptContact(state.previous_obstacle_x[o] - state.previous_x[i],
+                       state.previous_obstacle_y[o] - state.previous_y[i],
+                       state.obstacle_x[o] - state.x[i], state.obstacle_y[o] - state.y[i],
+                       model.robot_radius[i] + model.obstacle_radius[o]);
       const double gap =
           std::hypot(state.x[i] - state.obstacle_x[o], state.y[i] - state.obstacle_y[o]) -
           model.robot_radius[i] - model.obstacle_radius[o];
@@ -284,19 +329,24 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
     state.collisions[i] += in_collision ? 1 : 0;
     state.events[i] += (in_collision && !state.in_collision[i]) ? 1 : 0;
     state.in_collision[i] = in_collision;
-    // The robots within one diameter of touching: contact (centres nearer than 2r) and the
-    // smallest gap, which is capped there.
+    state.swept_collisions[i] += swept_collision ? 1 : 0;
+    // The robots near enough to matter: contact (centres nearer than 2r), the smallest gap
+    // (capped at 2r), and contact at some instant of the step.
     bool touching_robot = false;
+    bool swept_robot = false;
     auto visit = [&](Eigen::Index j) {
       const double dx = state.x[j] - state.x[i];
       const double dy = state.y[j] - state.y[i];
       const double d2 = dx * dx + dy * dy;
       touching_robot = touching_robot || d2 < reach * reach;
       state.robot_min_gap[i] = std::min(state.robot_min_gap[i], std::sqrt(d2) - reach);
+      swept_robot =
+          swept_robot || SweptContact(state.previous_x[j] - state.previous_x[i],
+                                      state.previous_y[j] - state.previous_y[i], dx, dy, reach);
     };
     if (indexed) {
       const Eigen::Index near = kernels::Neighbours(scratch.robot_index, state.x[i], state.y[i],
-                                                    2.0 * reach, i, scratch.neighbour);
+                                                    search, i, scratch.neighbour);
       for (Eigen::Index k = 0; k < near; ++k) visit(scratch.neighbour[k]);
     } else {
       for (Eigen::Index j = 0; j < model.n_robots; ++j) {
@@ -304,6 +354,7 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
       }
     }
     state.robot_contacts[i] += touching_robot ? 1 : 0;
+    state.swept_robot_contacts[i] += swept_robot ? 1 : 0;
   }
 }
 
@@ -322,7 +373,14 @@ void Step(const Model& model, State& state, Scratch& scratch, StageProfile* prof
   lap(Stage::kPreferred);
   Patrol(model, state, scratch);
   lap(Stage::kPatrol);
-  Avoid(model, state, scratch);
+  if (model.avoidance == AvoidanceMethod::kNone) {
+    Avoid(model, state, scratch);
+  } else {
+    // Decision time: every run measures its avoidance stage (a timing, never a result).
+    const Clock::time_point start = Clock::now();
+    Avoid(model, state, scratch);
+    state.avoidance_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+  }
   lap(Stage::kAvoid);
   Move(model, state, scratch);
   lap(Stage::kMove);

@@ -8,6 +8,12 @@ namespace {
 // JSON has no infinity: a separation never measured (no obstacle in range) is null.
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
+nlohmann::json FiniteAll(const std::vector<double>& values) {
+  nlohmann::json list = nlohmann::json::array();
+  for (double v : values) list.push_back(Finite(v));
+  return list;
+}
+
 }  // namespace
 
 nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing) {
@@ -20,6 +26,10 @@ nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing
                       {"min_separation", min_separation},
                       {"path_length", s.path_length},
                       {"robot_min_gap", s.robot_min_gap},
+                      {"swept_collisions", s.swept_collisions},
+                      {"swept_robot_contacts", s.swept_robot_contacts},
+                      {"heading_change", FiniteAll(s.heading_change)},
+                      {"mean_squared_acceleration", s.mean_squared_acceleration},
                       {"total_collisions", s.total_collisions},
                       {"total_events", s.total_events},
                       {"robots_in_collision", s.robots_in_collision},
@@ -29,12 +39,16 @@ nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing
   if (s.navigation) {
     j["arrival_iteration"] = s.arrival_iteration;
     j["all_arrived_iteration"] = s.all_arrived_iteration;
+    j["path_ratio"] = FiniteAll(s.path_ratio);
   } else {
     j["final_objective"] = s.final_objective;
     j["coverage_complete"] = s.coverage_complete;
     j["completion_iteration"] = s.completion_iteration;
   }
-  if (include_timing) j["compute_seconds"] = s.compute_seconds;
+  if (include_timing) {
+    j["compute_seconds"] = s.compute_seconds;
+    j["decision_seconds"] = s.decision_seconds;
+  }
   return j;
 }
 

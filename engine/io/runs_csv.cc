@@ -10,8 +10,11 @@
 namespace mrcov::io {
 namespace {
 
-constexpr const char* kPerRobotFields[] = {"collisions",     "events",      "robot_contacts",
-                                           "min_separation", "path_length", "robot_min_gap"};
+constexpr const char* kPerRobotFields[] = {"collisions",       "events",
+                                           "robot_contacts",   "min_separation",
+                                           "path_length",      "robot_min_gap",
+                                           "swept_collisions", "swept_robot_contacts",
+                                           "heading_change",   "mean_squared_acceleration"};
 
 // Reads one field as T, whole.
 template <typename T>
@@ -48,6 +51,7 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
   if (has_navigation_) {
     for (size_t i = 1; i <= max_robots_; ++i) header_ += ",arrival_iteration_" + std::to_string(i);
     header_ += ",all_arrived_iteration";
+    for (size_t i = 1; i <= max_robots_; ++i) header_ += ",path_ratio_" + std::to_string(i);
   }
   columns_ = SplitCsvLine(header_);
   header_ += "\n";
@@ -79,6 +83,10 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
   per_robot(s.min_separation);
   per_robot(s.path_length);
   per_robot(s.robot_min_gap);
+  per_robot(s.swept_collisions);
+  per_robot(s.swept_robot_contacts);
+  per_robot(s.heading_change);
+  per_robot(s.mean_squared_acceleration);
   const bool navigation = IsNavigation(r.index.point);
   row += "," + std::to_string(s.total_collisions) + "," + std::to_string(s.total_events) + "," +
          std::to_string(s.robots_in_collision) + "," + FormatDouble(s.final_position_error);
@@ -92,6 +100,7 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
     per_robot(s.arrival_iteration);  // empty for coverage points
     row += ",";
     if (navigation) row += std::to_string(s.all_arrived_iteration);
+    per_robot(s.path_ratio);  // empty for coverage points
   }
   return row + "\n";
 }
@@ -100,12 +109,15 @@ bool RunsCsv::IsNavigation(size_t point) const {
   return study_.points[point].scenario.task.kind == engine::TaskKind::kNavigation;
 }
 
-std::string RunsCsv::TimingHeader() { return "point,algorithm,seed,compute_seconds\n"; }
+std::string RunsCsv::TimingHeader() {
+  return "point,algorithm,seed,compute_seconds,decision_seconds\n";
+}
 
 std::string RunsCsv::TimingRow(const engine::JobResult& r) const {
   return std::to_string(r.index.point) + "," +
          engine::AlgorithmName(study_.algorithms[r.index.algorithm]) + "," +
-         std::to_string(r.index.seed_index) + "," + FormatDouble(r.summary.compute_seconds) + "\n";
+         std::to_string(r.index.seed_index) + "," + FormatDouble(r.summary.compute_seconds) + "," +
+         FormatDouble(r.summary.decision_seconds) + "\n";
 }
 
 std::string CsvField(const std::string& text) {
@@ -178,6 +190,10 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   per_robot(s.min_separation);
   per_robot(s.path_length);
   per_robot(s.robot_min_gap);
+  per_robot(s.swept_collisions);
+  per_robot(s.swept_robot_contacts);
+  per_robot(s.heading_change);
+  per_robot(s.mean_squared_acceleration);
   s.total_collisions = next(int{});
   s.total_events = next(int{});
   s.robots_in_collision = next(int{});
@@ -196,12 +212,14 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   if (has_navigation_ && navigation) {
     per_robot(s.arrival_iteration);
     s.all_arrived_iteration = next(int{});
+    per_robot(s.path_ratio);
   }
   const std::vector<std::string> timing = SplitCsvLine(timing_line);
-  if (timing.size() != 4) {
-    throw InputError(timing_where, "(row)", "4 fields", std::to_string(timing.size()));
+  if (timing.size() != 5) {
+    throw InputError(timing_where, "(row)", "5 fields", std::to_string(timing.size()));
   }
   s.compute_seconds = ReadField<double>(timing[3], timing_where, "compute_seconds");
+  s.decision_seconds = ReadField<double>(timing[4], timing_where, "decision_seconds");
   // Everything else in the row, including which job it is, is checked by formatting it again.
   auto job_name = [&] {
     return "job " + std::to_string(job) + " (point " + std::to_string(r.index.point) + ", " +

@@ -221,6 +221,19 @@ nlohmann::json SummaryHead(const SweepReport& r) {
   for (const engine::Aggregate& cell : r.cells) {
     compute_total += cell.compute_seconds().mean() * static_cast<double>(cell.runs());
   }
+  // Decision time per cell: the avoidance stage's wall time per robot-step, mean over runs.
+  nlohmann::json decision = nlohmann::json::array();
+  for (size_t p = 0; p < study.points.size(); ++p) {
+    for (size_t a = 0; a < study.algorithms.size(); ++a) {
+      const engine::RunningStats& s = Cell(r, p, a).decision_seconds();
+      const engine::Interval ci = engine::MeanInterval(s, kConfidence);
+      decision.push_back({{"point", p},
+                          {"algorithm", engine::AlgorithmName(study.algorithms[a])},
+                          {"mean", s.count() > 0 ? nlohmann::json(s.mean()) : nlohmann::json()},
+                          {"ci_half_width", s.count() > 1 ? nlohmann::json(0.5 * (ci.high - ci.low))
+                                                          : nlohmann::json()}});
+    }
+  }
   j["run_info"] = {
       {"threads", r.info.threads},
       {"wall_seconds", r.info.wall_seconds},
@@ -229,6 +242,7 @@ nlohmann::json SummaryHead(const SweepReport& r) {
       {"peak_resident_bytes", r.info.peak_resident_bytes},
       {"shards", r.info.shards},
       {"compute_seconds_total", compute_total},
+      {"decision_seconds_per_robot_step", decision},
       {"host", HostName()},
       {"cpu", CpuModel()}};
   return j;
@@ -433,16 +447,20 @@ std::string SummaryMarkdown(const SweepReport& r) {
     const char* label;
     const char* name;
     int decimals;
-  } rows[] = {{"collision events (total)", "total_events", 2},
-              {"robots in collision", "robots_in_collision", 2},
-              {"min separation to an obstacle (surface gap)", "min_separation", 3},
-              {"path length (all robots)", "path_length", 1},
-              {"final position error", "final_position_error", 4},
-              {"final objective H", "final_objective", 4},
-              {"coverage complete (fraction)", "coverage_complete", 3},
-              {"completion iteration (complete runs)", "completion_iteration", 1},
-              {"every robot at its goal (fraction)", "success", 3},
-              {"all there from iteration (successful runs)", "all_arrived_iteration", 1}};
+  } rows[] = {
+      {"collision events (total)", "total_events", 2},
+      {"robots in collision", "robots_in_collision", 2},
+      {"min separation to an obstacle (surface gap)", "min_separation", 3},
+      {"obstacle contact within a step (swept, steps, total)", "total_swept_collisions", 2},
+      {"smallest gap between robots (capped at 2r)", "robot_min_gap", 3},
+      {"robot contact within a step (swept, steps, total)", "total_swept_robot_contacts", 2},
+      {"path length (all robots)", "path_length", 1},
+      {"final position error", "final_position_error", 4},
+      {"final objective H", "final_objective", 4},
+      {"coverage complete (fraction)", "coverage_complete", 3},
+      {"completion iteration (complete runs)", "completion_iteration", 1},
+      {"every robot at its goal (fraction)", "success", 3},
+      {"all there from iteration (successful runs)", "all_arrived_iteration", 1}};
   for (const auto& row : rows) {
     // A metric of the other task is in no cell: no row (absent, not zero).
     bool any = false;

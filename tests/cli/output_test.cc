@@ -157,16 +157,21 @@ TEST_F(OutputTest, ARerunThatFailsWritingRunsLeavesThePreviousSet) {
 
 TEST_F(OutputTest, ARerunThatFailsWritingThePageLeavesThePreviousSet) {
   ASSERT_EQ(Sweep({}).exit_code, 0);
-  // The runs and summaries of 20 runs fit; the page, with its replays, does not.
-  const size_t largest_summary = fs::file_size(out_ / "det" / "summary.json");
+  // The runs and summaries of 20 runs fit; the page, with its replays, does not: the limit lies
+  // halfway between the largest other file and the page.
+  size_t largest_other = 0;
+  for (const char* file : {"summary.json", "summary.csv", "summary.md", "runs.csv", "timing.csv"}) {
+    largest_other =
+        std::max(largest_other, static_cast<size_t>(fs::file_size(out_ / "det" / file)));
+  }
   const size_t page = fs::file_size(out_ / "det" / "index.html");
-  ASSERT_LT(2 * largest_summary, page) << "the page is not the largest file";
+  ASSERT_LT(largest_other * 11 / 10, page) << "the page is not the largest file by a margin";
   ExpectFailedRerunLeavesThePreviousSet(
       out_,
       [&](const std::string& shell) {
         return Sweep({"--seeds", "10"}, shell);
       },
-      static_cast<int>((largest_summary * 3 / 2) / 512), "index.html");
+      static_cast<int>((largest_other + page) / 2 / 512), "index.html");
 }
 
 TEST_F(OutputTest, WhatAKilledSwapLeftIsTidiedAndNothingButResultsIsLost) {

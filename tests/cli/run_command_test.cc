@@ -133,6 +133,8 @@ TEST(RunCommand, InlineOptionValues) {
   json jb = json::parse(ReadText(b));
   ja.erase("compute_seconds");
   jb.erase("compute_seconds");
+  ja.erase("decision_seconds");
+  jb.erase("decision_seconds");
   EXPECT_EQ(ja, jb);
 }
 

@@ -181,3 +181,43 @@ TEST(Navigation, StartNoiseIsPerSeed) {
 
 }  // namespace
 }  // namespace mrcov::engine
+
+namespace mrcov::engine {
+namespace {
+
+// Two robots swap places in one step: at the sampled instants they are 2 apart (radii 0.5), so
+// the report's count sees nothing, while their discs cross in the middle of the step.
+TEST(SweptContacts, SeeRobotsPassingThroughEachOtherWithinAStep) {
+  Scenario s;
+  s.bound = {{-5, -5}, {-5, 5}, {5, 5}, {5, -5}};
+  s.iterations = 1;
+  s.obstacles.clear();
+  s.robots.radius = 0.5;
+  s.robots.speed_max = 3;
+  s.robots.starts = {{-1, 0}, {1, 0}};
+  s.task = {.kind = TaskKind::kNavigation, .goals = {{1, 0}, {-1, 0}}, .preferred_speed = 3};
+  s.avoidance.method = AvoidanceMethod::kNone;
+  const RunSummary run = engine::Run(Compile(s, Algorithm::kModified), 0);
+  EXPECT_EQ(run.robot_contacts, (std::vector<int>{0, 0}));
+  EXPECT_EQ(run.swept_robot_contacts, (std::vector<int>{1, 1}));
+  EXPECT_EQ(run.robot_min_gap[0], 1.0);  // the capped gap: no sampled instant came nearer
+}
+
+// A straight run at constant speed turns by nothing; its squared acceleration is the start's.
+TEST(Smoothness, StraightLineHasNoHeadingChange) {
+  Scenario s;
+  s.bound = {{-50, -50}, {-50, 50}, {50, 50}, {50, -50}};
+  s.iterations = 10;
+  s.obstacles.clear();
+  s.robots.starts = {{0, 0}};
+  s.task = {.kind = TaskKind::kNavigation, .goals = {{40, 0}}, .preferred_speed = 1};
+  s.avoidance.method = AvoidanceMethod::kNone;
+  const RunSummary run = engine::Run(Compile(s, Algorithm::kModified), 0);
+  EXPECT_EQ(run.heading_change[0], 0.0);
+  // From rest to 1 in the first step, then constant: (1 / dt)^2 over 10 steps.
+  EXPECT_DOUBLE_EQ(run.mean_squared_acceleration[0], 0.1);
+  EXPECT_DOUBLE_EQ(run.path_ratio[0], 10.0 / 40.0);
+}
+
+}  // namespace
+}  // namespace mrcov::engine

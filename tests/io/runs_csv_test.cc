@@ -48,6 +48,10 @@ engine::JobResult ResultOf(const engine::Study& study, size_t job) {
                                       : (i == 1 ? -0.0 : -1.0 / 3.0 * static_cast<double>(i)));
     s.path_length.push_back(0.1 * static_cast<double>(i + job));
     s.robot_min_gap.push_back(i == 0 ? -0.25 : 2.0);
+    s.swept_collisions.push_back(static_cast<int>(i * job + 1));
+    s.swept_robot_contacts.push_back(static_cast<int>(job % 2));
+    s.heading_change.push_back(i == 1 ? std::nan("") : 0.125 * static_cast<double>(i));
+    s.mean_squared_acceleration.push_back(1e-3 * static_cast<double>(job));
   }
   s.total_collisions = 17;
   s.total_events = 4;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,11 @@ std::vector<RunSummary> MakeRuns(uint64_t seed, size_t n_runs, double objective_
                                           : std::numeric_limits<double>::infinity());
       s.path_length.push_back(10.0 + 5.0 * rng.Uniform());
       s.robot_min_gap.push_back(0.5 * static_cast<double>(i) - 0.01 * static_cast<double>(r % 7));
+      s.swept_collisions.push_back(s.collisions.back() + static_cast<int>(r % 2));
+      s.swept_robot_contacts.push_back(static_cast<int>((r + i) % 3));
+      // A robot that never moved has no heading.
+      s.heading_change.push_back(r % 13 == 0 ? std::nan("") : 0.01 * static_cast<double>(r % 5));
+      s.mean_squared_acceleration.push_back(0.1 + 0.001 * static_cast<double>(r % 11));
     }
     for (int i = 0; i < kRobots; ++i) {
       s.total_collisions += s.collisions[i];
@@ -88,11 +94,20 @@ std::vector<double> Column(const std::vector<RunSummary>& runs, const std::strin
       }
       if (name == "path_length") values.push_back(s.path_length[i]);
       if (name == "robot_min_gap") values.push_back(s.robot_min_gap[i]);
+      if (name == "swept_collisions") values.push_back(s.swept_collisions[i]);
+      if (name == "swept_robot_contacts") values.push_back(s.swept_robot_contacts[i]);
+      if (name == "heading_change" && !std::isnan(s.heading_change[i])) {
+        values.push_back(s.heading_change[i]);
+      }
+      if (name == "mean_squared_acceleration") values.push_back(s.mean_squared_acceleration[i]);
       continue;
     }
     if (name == "total_collisions") values.push_back(s.total_collisions);
     if (name == "total_events") values.push_back(s.total_events);
     if (name == "robots_in_collision") values.push_back(s.robots_in_collision);
+    auto sum = [](const std::vector<int>& v) { return std::accumulate(v.begin(), v.end(), 0); };
+    if (name == "total_swept_collisions") values.push_back(sum(s.swept_collisions));
+    if (name == "total_swept_robot_contacts") values.push_back(sum(s.swept_robot_contacts));
     if (name == "min_separation") {
       const double m = *std::min_element(s.min_separation.begin(), s.min_separation.end());
       if (std::isfinite(m)) values.push_back(m);
@@ -119,15 +134,34 @@ std::vector<double> Column(const std::vector<RunSummary>& runs, const std::strin
 }
 
 // A coverage cell's metrics (the navigation ones are not in it).
-const std::vector<std::string> kPerRobot = {"collisions",     "events",      "robot_contacts",
-                                            "min_separation", "path_length", "robot_min_gap"};
-const std::vector<std::string> kWholeRun = {
-    "total_collisions",  "total_events",         "robots_in_collision",    "min_separation",
-    "path_length",       "robot_min_gap",        "final_position_error",   "final_objective",
-    "coverage_complete", "completion_iteration", "obstacle_exit_iteration"};
-const std::vector<std::string> kCounts = {"collisions",     "events",
-                                          "robot_contacts", "total_collisions",
-                                          "total_events",   "robots_in_collision"};
+const std::vector<std::string> kPerRobot = {"collisions",       "events",
+                                            "robot_contacts",   "min_separation",
+                                            "path_length",      "robot_min_gap",
+                                            "swept_collisions", "swept_robot_contacts",
+                                            "heading_change",   "mean_squared_acceleration"};
+const std::vector<std::string> kWholeRun = {"total_collisions",
+                                            "total_events",
+                                            "total_swept_collisions",
+                                            "total_swept_robot_contacts",
+                                            "robots_in_collision",
+                                            "min_separation",
+                                            "path_length",
+                                            "robot_min_gap",
+                                            "final_position_error",
+                                            "final_objective",
+                                            "coverage_complete",
+                                            "completion_iteration",
+                                            "obstacle_exit_iteration"};
+const std::vector<std::string> kCounts = {"collisions",
+                                          "events",
+                                          "robot_contacts",
+                                          "swept_collisions",
+                                          "swept_robot_contacts",
+                                          "total_collisions",
+                                          "total_events",
+                                          "total_swept_collisions",
+                                          "total_swept_robot_contacts",
+                                          "robots_in_collision"};
 
 void ExpectAggregateMatches(const std::vector<RunSummary>& runs) {
   Aggregate aggregate(kRobots);

@@ -38,7 +38,12 @@ std::string JobColumns(const path& timing) {
   for (size_t at = 0; at < text.size();) {
     const size_t end = text.find('\n', at);
     const std::string line = text.substr(at, end - at);
-    jobs += line.substr(0, line.rfind(',')) + "\n";
+    // point, algorithm, seed: the timings after them differ from run to run.
+    size_t cut = 0;
+    for (int field = 0; field < 3 && cut != std::string::npos; ++field) {
+      cut = line.find(',', cut == 0 ? 0 : cut + 1);
+    }
+    jobs += line.substr(0, cut) + "\n";
     at = end + 1;
   }
   return jobs;
