@@ -19,7 +19,7 @@ target_include_directories(mrcov_io PRIVATE ${MRCOV_GENERATED_DIR})
 target_compile_definitions(mrcov_io PRIVATE MRCOV_VERSION="${PROJECT_VERSION}")
 
 add_executable(mrcov cli/main.cc cli/arguments.cc cli/command_check.cc cli/command_plot.cc
-                     cli/command_report.cc
+                     cli/command_report.cc cli/report_avoidance.cc
                      cli/command_run.cc cli/command_sweep.cc cli/interrupt.cc cli/progress.cc
                      cli/study_arguments.cc cli/study_page.cc)
 target_link_libraries(mrcov PRIVATE mrcov_io mrcov_plot)

@@ -3,6 +3,7 @@
 
 #include "engine/avoidance.h"
 
+#include "engine/rng.h"
 #include "engine/step.h"
 #include "kernels/robot_index.h"
 
@@ -39,8 +40,24 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
   }
   ThreatCounts counts;
   counts.obstacles = count;
+  const bool noisy = model.robot_position_noise > 0.0 || model.robot_velocity_noise > 0.0;
   auto add_robot = [&](Eigen::Index j) {
-    add(state.x[j] - state.x[i], state.y[j] - state.y[i], state.velocity_x[j], state.velocity_y[j],
+    double px = state.x[j];
+    double py = state.y[j];
+    double vx = state.velocity_x[j];
+    double vy = state.velocity_y[j];
+    if (noisy) {
+      // Robot i's own observation of robot j at this iteration.
+      auto normal = [&](uint64_t component) {
+        return CounterNormal(state.seed, Stream::kRobotObservation, static_cast<uint64_t>(state.k),
+                             static_cast<uint64_t>(i), static_cast<uint64_t>(j), component);
+      };
+      px += model.robot_position_noise * normal(0);
+      py += model.robot_position_noise * normal(1);
+      vx += model.robot_velocity_noise * normal(2);
+      vy += model.robot_velocity_noise * normal(3);
+    }
+    add(px - state.x[i], py - state.y[i], vx, vy,
         model.robot_radius[i] + model.robot_radius[j] + model.clearance,
         Share(own, model.robot_responsibility[j]));
   };

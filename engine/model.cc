@@ -197,6 +197,8 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   }
 
   m.observation_noise = s.sensing.position_noise;
+  m.robot_position_noise = s.sensing.robot_position_noise;
+  m.robot_velocity_noise = s.sensing.robot_velocity_noise;
   m.velocity_estimator = s.sensing.velocity_estimator;
   m.history_length =
       s.sensing.velocity_estimator == VelocityEstimator::kLeastSquares ? s.sensing.window : 2;

@@ -80,6 +80,8 @@ struct Model {
   double observation_noise = 0.0;
   VelocityEstimator velocity_estimator = VelocityEstimator::kFiniteDifference;
   int history_length = 2;  // observations kept per obstacle
+  double robot_position_noise = 0.0;
+  double robot_velocity_noise = 0.0;
 
   bool patrol_enabled = false;  // patrol.enabled, off in the `existing` preset
   double patrol_radius = 0.0;

@@ -26,8 +26,9 @@ enum class Stream : uint64_t {
   kSensing = 2,
   kSamples = 3,
   kBootstrap = 4,
-  kTask = 5,             // navigation: the noise on starts and goals
-  kPreferredJitter = 6,  // navigation: the jitter of the preferred velocities
+  kTask = 5,              // navigation: the noise on starts and goals
+  kPreferredJitter = 6,   // navigation: the jitter of the preferred velocities
+  kRobotObservation = 7,  // one robot's observation of another (CounterNormal)
 };
 
 // SplitMix64 (Steele, Lea and Flood): a bijective mixer, good for seeding.
@@ -57,6 +58,17 @@ inline uint64_t DeriveCommonRunSeed(uint64_t study_seed, uint64_t seed_index) {
 inline uint64_t DeriveRunSeed(uint64_t study_seed, uint64_t point, uint64_t algorithm,
                               uint64_t seed_index) {
   return HashWords({study_seed, point, algorithm, seed_index});
+}
+
+// A standard normal that is a pure function of its words (a counter-based stream): for noise
+// indexed by (seed, stream, iteration, observer, observed, component), the same whatever
+// order the draws are made in. Box-Muller on two uniforms hashed from the words.
+inline double CounterNormal(uint64_t seed, Stream stream, uint64_t a, uint64_t b, uint64_t c,
+                            uint64_t component) {
+  uint64_t state = HashWords({seed, static_cast<uint64_t>(stream), a, b, c, component});
+  const double u1 = static_cast<double>((SplitMix64(state) >> 11) + 1) * 0x1.0p-53;  // (0, 1]
+  const double u2 = static_cast<double>(SplitMix64(state) >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 class Rng {

@@ -82,6 +82,11 @@ struct SensingDef {
   double position_noise = 0.0;
   VelocityEstimator velocity_estimator = VelocityEstimator::kFiniteDifference;
   int window = 5;  // least squares: number of most recent observations fitted
+  // Standard deviations of the Gaussian noise on each robot's observation of another robot's
+  // position and velocity (0: exact). Independent per observer, observed robot and iteration,
+  // drawn from counter-based streams, so the noise does not depend on the robots' order.
+  double robot_position_noise = 0.0;
+  double robot_velocity_noise = 0.0;
 
   bool operator==(const SensingDef&) const = default;
 };

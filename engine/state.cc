@@ -64,6 +64,7 @@ State MakeState(const Model& model, uint64_t seed) {
   const Eigen::Index n = model.n_robots;
   const Eigen::Index m = model.n_obstacles;
   State state;
+  state.seed = seed;
   state.x = model.start_x;
   state.y = model.start_y;
   state.previous_x = model.start_x;

@@ -19,7 +19,8 @@
 namespace mrcov::engine {
 
 struct State {
-  int k = 0;  // iteration; time is k * dt
+  int k = 0;          // iteration; time is k * dt
+  uint64_t seed = 0;  // the run seed: counter-based noise is a function of it
 
   Eigen::ArrayXd start_x;       // (n_robots) x_i(0), after the task's start noise
   Eigen::ArrayXd start_y;       // (n_robots)

@@ -59,7 +59,9 @@ void AccumulateSmoothness(const Model& model, State& state, Eigen::Index i, doub
 }
 
 // Whether two discs whose centres differ by d0 at the start of a step and d1 at its end, both
-// moving linearly, come nearer than `reach` at some instant of it.
+// moving linearly, overlap at some instant of it: come nearer than `reach` by more than 1e-9 of
+// it. ORCA moves agents exactly onto the boundary of their velocity obstacles, to touch at the
+// horizon, and the rounding of that closest approach (1 - 1e-16 of the reach) is not contact.
 bool SweptContact(double d0x, double d0y, double d1x, double d1y, double reach) {
   const double mx = d1x - d0x;
   const double my = d1y - d0y;
@@ -68,7 +70,8 @@ bool SweptContact(double d0x, double d0y, double d1x, double d1y, double reach) 
   t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
   const double cx = d0x + t * mx;
   const double cy = d0y + t * my;
-  return cx * cx + cy * cy < reach * reach;
+  const double overlap = reach * (1.0 - 1e-9);
+  return cx * cx + cy * cy < overlap * overlap;
 }
 
 // Navigation: who is within the goal tolerance at k.

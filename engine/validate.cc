@@ -248,6 +248,8 @@ std::optional<Problem> Validate(const Scenario& s) {
 
   c.NonNegative("sensing.position_noise", s.sensing.position_noise);
   c.AtLeast("sensing.window", s.sensing.window, 2);
+  c.NonNegative("sensing.robot_position_noise", s.sensing.robot_position_noise);
+  c.NonNegative("sensing.robot_velocity_noise", s.sensing.robot_velocity_noise);
 
   c.Positive("patrol.radius", s.patrol.radius);
   c.Positive("patrol.speed", s.patrol.speed);

@@ -10,6 +10,7 @@
 #include "engine/bootstrap.h"
 #include "engine/cli/arguments.h"
 #include "engine/cli/commands.h"
+#include "engine/cli/report_avoidance.h"
 #include "engine/io/files.h"
 #include "engine/io/findings.h"
 #include "engine/io/input_error.h"
@@ -220,6 +221,7 @@ int ReportCommand(const std::vector<std::string>& args) {
   }
   md += FollowUpSection(studies);
   md += SharedRunsSection(studies);
+  md += AvoidanceSection(folder);
 
   for (const ReportTable& t : kTables) {
     const io::Reference& ref = studies.at(t.study);

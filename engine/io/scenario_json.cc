@@ -94,6 +94,8 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
       s.sensing.velocity_estimator = static_cast<VelocityEstimator>(e);
     }
     sensing.Read("window", s.sensing.window);
+    sensing.Read("robot_position_noise", s.sensing.robot_position_noise);
+    sensing.Read("robot_velocity_noise", s.sensing.robot_velocity_noise);
     sensing.Finish();
   }
   {
@@ -194,7 +196,9 @@ json ScenarioToJson(const engine::Scenario& s) {
   j["sensing"] = {
       {"position_noise", s.sensing.position_noise},
       {"velocity_estimator", kEstimators[static_cast<size_t>(s.sensing.velocity_estimator)]},
-      {"window", s.sensing.window}};
+      {"window", s.sensing.window},
+      {"robot_position_noise", s.sensing.robot_position_noise},
+      {"robot_velocity_noise", s.sensing.robot_velocity_noise}};
   j["patrol"] = {{"enabled", s.patrol.enabled},
                  {"radius", s.patrol.radius},
                  {"speed", s.patrol.speed},

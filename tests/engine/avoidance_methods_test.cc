@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/io/scenario_json.h"
+#include "engine/rng.h"
 #include "engine/run.h"
 #include "kernels/polygon.h"
 
@@ -217,6 +218,45 @@ TEST(Smoothness, StraightLineHasNoHeadingChange) {
   // From rest to 1 in the first step, then constant: (1 / dt)^2 over 10 steps.
   EXPECT_DOUBLE_EQ(run.mean_squared_acceleration[0], 0.1);
   EXPECT_DOUBLE_EQ(run.path_ratio[0], 10.0 / 40.0);
+}
+
+}  // namespace
+}  // namespace mrcov::engine
+
+namespace mrcov::engine {
+namespace {
+
+// Noise on one robot's view of another is a function of (seed, iteration, observer, observed):
+// a run repeats, and the noise changes what the robots do.
+TEST(RobotObservationNoise, RepeatsAndChangesTheRun) {
+  Scenario s = Shipped("ring_to_ring_3", AvoidanceMethod::kOptimalReciprocal);
+  const Model exact = Compile(s, Algorithm::kModified);
+  s.sensing.robot_position_noise = 0.2;
+  s.sensing.robot_velocity_noise = 0.2;
+  const Model noisy = Compile(s, Algorithm::kModified);
+  Trace a, b, c;
+  engine::Run(noisy, 4, &a);
+  engine::Run(noisy, 4, &b);
+  engine::Run(exact, 4, &c);
+  EXPECT_EQ(a.robot_x, b.robot_x);
+  EXPECT_NE(a.robot_x, c.robot_x);
+}
+
+// CounterNormal is a standard normal: over 200 000 draws of distinct counters the mean is
+// within 5 standard errors (5 / sqrt(n) = 0.011) of 0 and the variance within 5 of its
+// standard errors (5 sqrt(2 / n) = 0.016) of 1.
+TEST(RobotObservationNoise, CounterNormalIsStandardNormal) {
+  constexpr int kDraws = 200000;
+  double sum = 0.0, sum2 = 0.0;
+  for (int d = 0; d < kDraws; ++d) {
+    const double z = CounterNormal(99, Stream::kRobotObservation, static_cast<uint64_t>(d / 100),
+                                   static_cast<uint64_t>(d % 100), 3, 1);
+    sum += z;
+    sum2 += z * z;
+  }
+  const double mean = sum / kDraws;
+  EXPECT_NEAR(mean, 0.0, 5.0 / std::sqrt(kDraws));
+  EXPECT_NEAR(sum2 / kDraws - mean * mean, 1.0, 5.0 * std::sqrt(2.0 / kDraws));
 }
 
 }  // namespace

@@ -183,6 +183,8 @@ const Case kCases[] = {
      "avoidance.orca.max_neighbors", "an integer >= 1", "0"},
     {"OrcaHorizonZero", [](Scenario& s) { s.avoidance.orca.time_horizon = 0; },
      "avoidance.orca.time_horizon", "a number > 0", "0"},
+    {"RobotNoiseNegative", [](Scenario& s) { s.sensing.robot_velocity_noise = -1; },
+     "sensing.robot_velocity_noise", "a number >= 0", "-1"},
     {"ApfInfluenceZero", [](Scenario& s) { s.avoidance.apf.influence = 0; },
      "avoidance.apf.influence", "a number > 0", "0"},
     {"NavigationWithoutGoals", [](Scenario& s) { s.task.kind = TaskKind::kNavigation; },

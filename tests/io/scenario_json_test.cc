@@ -96,7 +96,9 @@ engine::Scenario EveryFieldChanged() {
                   .responsibility = 0.3}};
   s.sensing = {.position_noise = 0.02,
                .velocity_estimator = engine::VelocityEstimator::kLeastSquares,
-               .window = 4};
+               .window = 4,
+               .robot_position_noise = 0.1,
+               .robot_velocity_noise = 0.2};
   s.patrol = {.enabled = false, .radius = 0.6, .speed = 0.7, .settle_fraction = 0.2};
   s.avoidance.method = engine::AvoidanceMethod::kHybridReciprocal;
   s.avoidance.safety_margin = 4;
