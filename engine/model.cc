@@ -217,6 +217,9 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   m.robot_horizon = s.avoidance.robot_horizon;
   m.robots_are_threats = s.avoidance.robots_are_threats;
   m.robot_responsibility.setConstant(m.n_robots, s.robots.responsibility);
+  for (size_t i = 0; i < s.robots.responsibilities.size(); ++i) {
+    m.robot_responsibility[static_cast<Eigen::Index>(i)] = s.robots.responsibilities[i];
+  }
   m.obstacle_responsibility.resize(m.n_obstacles);
   for (Eigen::Index o = 0; o < m.n_obstacles; ++o) {
     m.obstacle_responsibility[o] = s.obstacles[static_cast<size_t>(o)].responsibility;

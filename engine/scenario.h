@@ -53,6 +53,9 @@ struct RobotsDef {
   // r_A / (r_A + r_B) (rvo, hrvo, orca). Two robots of 0.5 share it evenly, as RVO and ORCA
   // do; against the report's obstacle (0) a robot takes all of it; a robot of 0 never avoids.
   double responsibility = 0.5;
+  // One responsibility per robot, in the order of `starts`, replacing `responsibility`; empty:
+  // every robot has `responsibility`.
+  std::vector<double> responsibilities;
 
   bool operator==(const RobotsDef&) const = default;
 };

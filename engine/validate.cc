@@ -234,6 +234,15 @@ std::optional<Problem> Validate(const Scenario& s) {
     c.Inside(Index("robots.starts", i), s.robots.starts[i], bound);
   }
   c.Between("robots.responsibility", s.robots.responsibility, 0.0, 1.0, "a share in [0, 1]");
+  const std::vector<double>& shares = s.robots.responsibilities;
+  if (!c.problem && !shares.empty() && shares.size() != s.robots.starts.size()) {
+    return Problem{"robots.responsibilities",
+                   "none, or one per robot (" + std::to_string(s.robots.starts.size()) + ")",
+                   std::to_string(shares.size())};
+  }
+  for (size_t i = 0; i < shares.size(); ++i) {
+    c.Between(Index("robots.responsibilities", i), shares[i], 0.0, 1.0, "a share in [0, 1]");
+  }
 
   for (size_t i = 0; i < s.obstacles.size(); ++i) {
     const std::string p = Index("obstacles", i);

@@ -349,6 +349,21 @@ void JsonReader::Read(const char* key, std::vector<std::array<double, 2>>& out) 
   out = std::move(points);
 }
 
+void JsonReader::Read(const char* key, std::vector<double>& out) {
+  const nlohmann::json* v = Find(key);
+  if (!v) return;
+  if (!v->is_array()) Fail(key, "an array of numbers", *v);
+  std::vector<double> numbers;
+  for (size_t n = 0; n < v->size(); ++n) {
+    const nlohmann::json& number = (*v)[n];
+    if (!IsFiniteNumber(number)) {
+      Fail(std::string(key) + "[" + std::to_string(n) + "]", "a finite number", number);
+    }
+    numbers.push_back(number.get<double>());
+  }
+  out = std::move(numbers);
+}
+
 int JsonReader::ReadChoice(const char* key, const std::vector<std::string>& choices) {
   const nlohmann::json* v = Find(key);
   if (!v) return -1;

@@ -25,6 +25,7 @@ class JsonReader {
   void Read(const char* key, std::array<double, 2>& out);
   void Read(const char* key, std::array<int, 2>& out);
   void Read(const char* key, std::vector<std::array<double, 2>>& out);
+  void Read(const char* key, std::vector<double>& out);
   // A string that must be one of `choices`; returns its index, or -1 when absent.
   int ReadChoice(const char* key, const std::vector<std::string>& choices);
 

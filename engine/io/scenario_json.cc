@@ -81,6 +81,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     robots.Read("gain", s.robots.gain);
     robots.Read("starts", s.robots.starts);
     robots.Read("responsibility", s.robots.responsibility);
+    robots.Read("responsibilities", s.robots.responsibilities);
     robots.Finish();
   }
   if (r.Has("obstacles")) {
@@ -182,7 +183,8 @@ json ScenarioToJson(const engine::Scenario& s) {
                  {"speed_max", s.robots.speed_max},
                  {"gain", s.robots.gain},
                  {"starts", s.robots.starts},
-                 {"responsibility", s.robots.responsibility}};
+                 {"responsibility", s.robots.responsibility},
+                 {"responsibilities", s.robots.responsibilities}};
   j["obstacles"] = json::array();
   for (const engine::ObstacleDef& o : s.obstacles) {
     j["obstacles"].push_back({{"radius", o.radius},

@@ -101,6 +101,21 @@ TEST(Responsibility, ZeroKeepsThePreferredVelocity) {
   EXPECT_LT(MinCentreDistance(trace), 0.2);
 }
 
+// Head-on under ORCA with responsibilities 0 and 1: agent 1 keeps its straight line (it takes no
+// part), agent 2 takes the whole avoidance, and they still pass without contact.
+TEST(Responsibility, OneRobotTakesItAll) {
+  Scenario s = Shipped("head_on", AvoidanceMethod::kOptimalReciprocal);
+  s.robots.responsibilities = {0.0, 1.0};
+  Trace trace;
+  const RunSummary run = engine::Run(Compile(s, Algorithm::kModified), 0, &trace);
+  EXPECT_GE(MinCentreDistance(trace), 2 * s.robots.radius - 1e-3);
+  EXPECT_GE(run.all_arrived_iteration, 0);
+  for (size_t row = 0; row < trace.iteration.size(); ++row) {
+    ASSERT_EQ(trace.robot_y[2 * row], 0.05) << "row " << row;  // straight along y = 0.05
+  }
+  EXPECT_GT(run.path_length[1], run.path_length[0]);
+}
+
 // Against the report's obstacle (responsibility 0) a robot takes the whole avoidance, so with
 // other robots not threats rvo is the report's VO, run for run.
 TEST(Responsibility, RvoAgainstTheReportsObstacleIsVo) {

@@ -177,6 +177,17 @@ const Case kCases[] = {
      "0"},
     {"ResponsibilityAboveOne", [](Scenario& s) { s.robots.responsibility = 1.5; },
      "robots.responsibility", "a share in [0, 1]", "1.5"},
+    {"ResponsibilitiesOnePerRobot",
+     [](Scenario& s) {
+       s.robots.responsibilities = {0.5, 0.5};
+     },
+     "robots.responsibilities", "none, or one per robot (5)", "2"},
+    {"ResponsibilitiesInRange",
+     [](Scenario& s) {
+       s.robots.responsibilities.assign(5, 0.5);
+       s.robots.responsibilities[2] = 2;
+     },
+     "robots.responsibilities[2]", "a share in [0, 1]", "2"},
     {"ObstacleResponsibilityNegative", [](Scenario& s) { s.obstacles[0].responsibility = -0.1; },
      "obstacles[0].responsibility", "a share in [0, 1]", "-0.1"},
     {"OrcaNoNeighbours", [](Scenario& s) { s.avoidance.orca.max_neighbors = 0; },

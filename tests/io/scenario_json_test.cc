@@ -86,7 +86,8 @@ engine::Scenario EveryFieldChanged() {
               .speed_max = 2,
               .gain = 0.3,
               .starts = {{3, 3}, {4, 5}, {6, 4}},
-              .responsibility = 0.8};
+              .responsibility = 0.8,
+              .responsibilities = {0.1, 0.5, 1.0}};
   s.obstacles = {{.radius = 0.7,
                   .start = {5, 9},
                   .velocity = {0.1, -0.03},
