@@ -83,21 +83,7 @@ uint64_t ParseMemoryLimit(const std::string& text) {
 std::vector<engine::Study> LoadStudies(const StudyArguments& a) {
   std::vector<engine::Study> studies = io::LoadSuite(a.file, a.changes);
   for (const engine::Study& study : studies) {
-    if (!a.runs) continue;
-    const std::string& file = study.file;
-    const int threads = engine::EffectiveThreadCount(a.threads);
-    if (const auto found = engine::CheckStudyResources(study, threads, a.limits)) {
-      std::string label;
-      for (size_t x = 0; x < study.axes.size(); ++x) {
-        label += (label.empty() ? "" : ", ") + study.axes[x] + "=" +
-                 study.points[found->point].axis_values[x];
-      }
-      throw io::InputError(file,
-                           "grid point " + std::to_string(found->point) +
-                               (label.empty() ? "" : " (" + label + ")") + ", scenario field " +
-                               found->problem.path,
-                           found->problem.expected, found->problem.found);
-    }
+    if (a.runs) io::RequireStudyFits(study, engine::EffectiveThreadCount(a.threads), a.limits);
   }
   return studies;
 }

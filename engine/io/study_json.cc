@@ -10,6 +10,7 @@
 #include "engine/io/json_reader.h"
 #include "engine/io/scenario_json.h"
 #include "engine/io/sha256.h"
+#include "engine/resources.h"
 
 namespace mrcov::io {
 namespace {
@@ -156,7 +157,11 @@ bool ValidName(const std::string& name) {
 }  // namespace
 
 engine::Study LoadStudy(const std::string& file, const StudyChanges& changes) {
-  const std::string text = ReadFile(file);
+  return StudyFromText(ReadFile(file), file, changes);
+}
+
+engine::Study StudyFromText(const std::string& text, const std::string& file,
+                            const StudyChanges& changes) {
   const json root = ParseJson(text, file);
   JsonReader r(root, file, "");
   if (r.Has("studies")) {
@@ -347,6 +352,22 @@ std::vector<engine::Study> LoadSuite(const std::string& file, const StudyChanges
     studies.push_back(std::move(study));
   }
   return studies;
+}
+
+void RequireStudyFits(const engine::Study& study, int threads,
+                      const engine::ResourceLimits& limits) {
+  const auto found = engine::CheckStudyResources(study, threads, limits);
+  if (!found) return;
+  std::string label;
+  for (size_t x = 0; x < study.axes.size(); ++x) {
+    label += (label.empty() ? "" : ", ") + study.axes[x] + "=" +
+             study.points[found->point].axis_values[x];
+  }
+  throw InputError(study.file,
+                   "grid point " + std::to_string(found->point) +
+                       (label.empty() ? "" : " (" + label + ")") + ", scenario field " +
+                       found->problem.path,
+                   found->problem.expected, found->problem.found);
 }
 
 }  // namespace mrcov::io

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/resources.h"
 #include "engine/study.h"
 
 namespace mrcov::io {
@@ -39,6 +40,11 @@ struct StudyChanges {
 
 engine::Study LoadStudy(const std::string& file, const StudyChanges& changes = {});
 
+// A study from its JSON text; `file` names it in errors and is the folder a scenario given by
+// file name is found beside (a bare name: the working folder).
+engine::Study StudyFromText(const std::string& text, const std::string& file,
+                            const StudyChanges& changes = {});
+
 // The study files a suite lists (paths resolved against the suite's folder), or just `file`
 // when it is a plain study.
 std::vector<std::string> StudyFilesOf(const std::string& file);
@@ -47,5 +53,10 @@ std::vector<std::string> StudyFilesOf(const std::string& file);
 // its name, so two of one name (the same file listed twice, or two files) are an InputError
 // naming the suite, both study files and the name.
 std::vector<engine::Study> LoadSuite(const std::string& file, const StudyChanges& changes = {});
+
+// Throws InputError naming the study file, the grid point and the scenario field when a point's
+// runs, `threads` at a time, would exceed `limits`.
+void RequireStudyFits(const engine::Study& study, int threads,
+                      const engine::ResourceLimits& limits);
 
 }  // namespace mrcov::io
