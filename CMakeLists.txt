@@ -12,6 +12,7 @@ option(MRCOV_NATIVE "Compile for the build machine's instruction set (-march=nat
 option(MRCOV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MRCOV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MRCOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MRCOV_BUILD_PYTHON "Build the Python package mrcov (pybind11)" ON)
 
 # Results must not depend on the compiler fusing multiply-adds differently in the scalar
 # reference and the vectorised kernels: contraction off, never -ffast-math.
@@ -38,6 +39,20 @@ if(MRCOV_FUZZ)
     message(FATAL_ERROR "MRCOV_FUZZ needs clang (the sanitize preset uses it)")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
+# The libraries go into the Python module too, a shared object: position-independent code, without
+# the semantic interposition that would keep GCC from inlining our own functions into each other.
+if(MRCOV_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+  # Debian's Python, where python3-numpy is installed, rather than whichever python3 comes
+  # first on PATH (a pyenv or virtualenv one may lack numpy or differ in ABI).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -28,3 +28,8 @@ target_link_libraries(mrcov PRIVATE mrcov_io mrcov_plot)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)
 endif()
+
+# The Python package (pybind11), off in the sanitizer build, whose runtime Python cannot load.
+if(MRCOV_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
