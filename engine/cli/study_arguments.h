@@ -17,8 +17,8 @@ namespace mrcov::cli {
 struct StudyArguments {
   std::string file;
   io::StudyChanges changes;
-  int threads = 0;  // 0: all cores
-  std::string out = "results";
+  int threads = 0;                           // 0: all cores
+  std::string out = "results/sweeps";        // git ignores it: the committed results/ is references
   std::map<std::string, std::string> extra;  // the command's own options, by name
   // --memory-limit, checked by LoadStudies for the commands that run the studies (not merge).
   engine::ResourceLimits limits;

@@ -1,10 +1,10 @@
 #pragma once
-// The study page: results/<study>/index.html (description, provenance, the summary tables,
+// The study page: results/sweeps/<study>/index.html (description, provenance, the summary tables,
 // every sweep figure and an animated replay of one representative run per (point,
-// algorithm)) and results/<study>/figures/*.svg, drawn from summary.json and the
+// algorithm)) and results/sweeps/<study>/figures/*.svg, drawn from summary.json and the
 // representative traces in replays/. `mrcov sweep` writes them at the end of a complete sweep;
-// `mrcov plot results/<study>/` draws them again from the files, to the same bytes. Both read
-// summary.json element by element and write the page as it is drawn, one figure and one replay
+// `mrcov plot results/sweeps/<study>/` draws them again from the files, to the same bytes. Both
+// read summary.json element by element and write the page as it is drawn, one figure and one replay
 // at a time: a study of thousands of points holds its statistics, not its JSON, traces and
 // pages.
 

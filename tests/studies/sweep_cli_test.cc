@@ -496,5 +496,16 @@ TEST(SweepCliTest, CommandLineOverridesReachTheRuns) {
   EXPECT_EQ(csv.rows[2][csv.Column("avoidance.safety_margin")], "8");
 }
 
+TEST(SweepCliTest, WithoutOutTheResultsGoToTheFolderGitIgnores) {
+  const fs::path dir = TestDir();
+  WriteText(dir / "det.json", kSmallStudy);
+  const Outcome o = Mrcov("sweep det.json --seeds 2", dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(fs::exists(dir / "results" / "sweeps" / "det" / "runs.csv"));
+  // The same folder .gitignore names, so that sweeps leave the checkout clean.
+  EXPECT_NE(ReadText(fs::path(MRCOV_SOURCE_DIR) / ".gitignore").find("\n/results/sweeps/\n"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace mrcov
