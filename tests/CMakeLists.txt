@@ -22,7 +22,7 @@ function(mrcov_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${label})
 endfunction()
 
-foreach(layer kernels engine io cli plot studies stats findings bench)
+foreach(layer kernels engine io cli plot studies stats findings bench docs)
   # The kernel-versus-scalar-reference tests link the benchmarks' scalar references.
   if(layer STREQUAL "bench" AND NOT MRCOV_BUILD_BENCH)
     continue()
