@@ -3,7 +3,8 @@
 # scripts/setup puts that folder on the system Python's path. Python and pybind11 are found by
 # the top-level CMakeLists.txt.
 set(MRCOV_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/mrcov)
-pybind11_add_module(mrcov_python MODULE core.cc in_process_sweep.cc)
+# NO_EXTRAS: no link-time optimisation of the whole engine again (the module is a thin layer).
+pybind11_add_module(mrcov_python MODULE NO_EXTRAS core.cc in_process_sweep.cc)
 target_link_libraries(mrcov_python PRIVATE mrcov_io)
 set_target_properties(mrcov_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
                                                                 ${MRCOV_PYTHON_DIR})
