@@ -1,7 +1,9 @@
 #pragma once
 // A study's runs, in parallel, delivered in job order. Every (grid point, algorithm, seed
-// index) is an independent job whose run seed is DeriveRunSeed(study seed, point, algorithm,
-// seed index): results do not depend on thread count, scheduling or which jobs run.
+// index) is an independent job whose run seed is RunSeedOf: DeriveCommonRunSeed(study seed,
+// seed index) with common streams (the default), DeriveRunSeed(study seed, point, algorithm,
+// seed index) with independent ones. Results do not depend on thread count, scheduling or
+// which jobs run.
 
 #include <atomic>
 #include <cstdint>

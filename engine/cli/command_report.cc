@@ -60,7 +60,7 @@ const char* WhyNot(const std::string& id) {
            "longer paths suggest its VO did not prefer u*.";
   }
   return "The test did not reach its level: either the seed count is too small for the effect, "
-         "or the model (MODEL.md, calibrated in CALIBRATION.md) does not show it; see the "
+         "or the model (docs/model.md, calibrated in CALIBRATION.md) does not show it; see the "
          "evidence column.";
 }
 
