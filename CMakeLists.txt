@@ -55,6 +55,16 @@ if(MRCOV_BUILD_PYTHON)
   find_package(pybind11 2.10 REQUIRED CONFIG)
 endif()
 
+# Nearly every translation unit parses Eigen, and the I/O layer nlohmann/json too: about two
+# seconds each at -O3, most of a build's time. A precompiled header per target parses them once;
+# the code generated is the same.
+option(MRCOV_PRECOMPILED_HEADERS "Precompile the Eigen and nlohmann/json headers per target" ON)
+function(mrcov_precompile target)
+  if(MRCOV_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

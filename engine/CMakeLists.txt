@@ -4,10 +4,12 @@ add_library(mrcov_engine STATIC aggregate.cc avoidance.cc avoidance_apf.cc avoid
                                 step.cc validate.cc)
 target_include_directories(mrcov_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrcov_engine PUBLIC mrcov_kernels)
+mrcov_precompile(mrcov_engine <Eigen/Core>)
 
 # The batch runner: the one user of oneTBB.
 add_library(mrcov_sweep STATIC batch.cc comparison.cc sweep.cc)
 target_link_libraries(mrcov_sweep PUBLIC mrcov_engine PRIVATE TBB::tbb)
+mrcov_precompile(mrcov_sweep <Eigen/Core>)
 
 # I/O layer: the only user of nlohmann_json.
 add_library(mrcov_io STATIC io/comparison_json.cc io/files.cc io/findings.cc io/json_path.cc io/json_reader.cc io/output_folder.cc io/provenance.cc io/reference_json.cc
@@ -17,12 +19,14 @@ target_link_libraries(mrcov_io PUBLIC mrcov_sweep nlohmann_json::nlohmann_json)
 add_dependencies(mrcov_io mrcov_git_commit)
 target_include_directories(mrcov_io PRIVATE ${MRCOV_GENERATED_DIR})
 target_compile_definitions(mrcov_io PRIVATE MRCOV_VERSION="${PROJECT_VERSION}")
+mrcov_precompile(mrcov_io <Eigen/Core> <nlohmann/json.hpp>)
 
 add_executable(mrcov cli/main.cc cli/arguments.cc cli/command_check.cc cli/command_plot.cc
                      cli/command_report.cc cli/report_avoidance.cc
                      cli/command_run.cc cli/command_sweep.cc cli/interrupt.cc cli/progress.cc
                      cli/study_arguments.cc cli/study_page.cc)
 target_link_libraries(mrcov PRIVATE mrcov_io mrcov_plot)
+mrcov_precompile(mrcov <Eigen/Core> <nlohmann/json.hpp>)
 
 # Figures (SVG), drawn from runs and sweeps; engine core only, no JSON.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)

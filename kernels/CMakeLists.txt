@@ -4,3 +4,4 @@ add_library(mrcov_kernels STATIC density.cc orca.cc partition.cc partition_f32.c
                                  velocity_obstacle.cc)
 target_include_directories(mrcov_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrcov_kernels PUBLIC Eigen3::Eigen)
+mrcov_precompile(mrcov_kernels <Eigen/Core>)

@@ -3,3 +3,4 @@
 add_library(mrcov_plot STATIC chart.cc figures.cc geometry.cc palette.cc replay.cc scale.cc
                               svg.cc sweep_figures.cc)
 target_link_libraries(mrcov_plot PUBLIC mrcov_engine)
+mrcov_precompile(mrcov_plot <Eigen/Core>)

@@ -6,6 +6,7 @@ set(MRCOV_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/mrcov)
 # NO_EXTRAS: no link-time optimisation of the whole engine again (the module is a thin layer).
 pybind11_add_module(mrcov_python MODULE NO_EXTRAS core.cc in_process_sweep.cc)
 target_link_libraries(mrcov_python PRIVATE mrcov_io)
+mrcov_precompile(mrcov_python <Eigen/Core> <nlohmann/json.hpp> <pybind11/pybind11.h>)
 set_target_properties(mrcov_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
                                                                 ${MRCOV_PYTHON_DIR})
 # The package's Python files, copied beside the module whenever they change.
