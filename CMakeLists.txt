@@ -12,6 +12,7 @@ option(MRCOV_NATIVE "Compile for the build machine's instruction set (-march=nat
 option(MRCOV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MRCOV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MRCOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MRCOV_WITH_MPI "Build mrcov with MPI: mpirun spreads a sweep over processes" OFF)
 
 # Results must not depend on the compiler fusing multiply-adds differently in the scalar
 # reference and the vectorised kernels: contraction off, never -ffast-math.
@@ -43,6 +44,10 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+if(MRCOV_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)  # the MPI tests are a script
+endif()
 
 # The git commit is provenance for every summary the engine writes; regenerated on each build.
 set(MRCOV_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)

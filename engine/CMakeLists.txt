@@ -21,8 +21,18 @@ target_compile_definitions(mrcov_io PRIVATE MRCOV_VERSION="${PROJECT_VERSION}")
 add_executable(mrcov cli/main.cc cli/arguments.cc cli/command_check.cc cli/command_plot.cc
                      cli/command_report.cc cli/report_avoidance.cc
                      cli/command_run.cc cli/command_sweep.cc cli/interrupt.cc cli/progress.cc
-                     cli/study_arguments.cc cli/study_page.cc)
+                     cli/study_arguments.cc cli/study_page.cc cli/launcher.cc)
 target_link_libraries(mrcov PRIVATE mrcov_io mrcov_plot)
+# Under mpirun a sweep spreads its runs over the ranks (cli/cluster.h); MPI stays out of the
+# engine's libraries.
+if(MRCOV_WITH_MPI)
+  target_sources(mrcov PRIVATE cli/cluster_mpi.cc)
+  target_link_libraries(mrcov PRIVATE MPI::MPI_CXX)
+  # The C API only: the deprecated C++ bindings' headers do not compile warning-free.
+  target_compile_definitions(mrcov PRIVATE MRCOV_WITH_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+else()
+  target_sources(mrcov PRIVATE cli/cluster_alone.cc)
+endif()
 
 # Figures (SVG), drawn from runs and sweeps; engine core only, no JSON.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)

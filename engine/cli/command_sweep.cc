@@ -1,5 +1,5 @@
 // `mrcov sweep`, `mrcov merge` and `mrcov validate`: a study's runs in parallel (or one shard
-// of them), aggregated into summaries.
+// of them; or over the ranks of an MPI job, cluster.h), aggregated into summaries.
 
 #include <algorithm>
 #include <atomic>
@@ -8,12 +8,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/batch.h"
 #include "engine/cli/arguments.h"
+#include "engine/cli/cluster.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/interrupt.h"
 #include "engine/cli/progress.h"
@@ -95,6 +100,11 @@ struct Schedule {
   const std::atomic<bool>* stop = nullptr;
   const std::atomic<bool>* abort = nullptr;
   std::optional<io::Shard> shard;
+  // Runs a study's jobs: in this process, or over the ranks of an MPI job (their count).
+  std::function<engine::SweepOutcome(const engine::Study&, const std::vector<engine::Model>&,
+                                     const engine::SweepOptions&)>
+      run = engine::RunSweep;
+  int ranks = 1;
 };
 
 // Which (point, algorithm) cells of studies[s] a later study has again, same scenario and
@@ -175,7 +185,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   engine::SweepOutcome outcome;
   {
     const AbortScope abortable;
-    outcome = engine::RunSweep(study, models, options);
+    outcome = schedule.run(study, models, options);
     if (!outcome.missing.empty()) {
       keep_partial(outcome);
       return false;
@@ -187,8 +197,10 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   }
   writer.Finish();
   const double wall = progress.Elapsed();
-  std::fprintf(stderr, "%s: %zu runs in %.1f s (%.0f runs/s, %d threads)\n", study.name.c_str(),
-               outcome.finished, wall, outcome.finished / wall, options.threads);
+  std::fprintf(stderr, "%s: %zu runs in %.1f s (%.0f runs/s, %s%d threads)\n", study.name.c_str(),
+               outcome.finished, wall, outcome.finished / wall,
+               schedule.ranks > 1 ? (std::to_string(schedule.ranks) + " ranks x ").c_str() : "",
+               options.threads);
   if (schedule.shard) {
     io::ShardManifest manifest = io::ManifestOf(study, *schedule.shard);
     manifest.runs_sha256 = writer.RunsSha256();
@@ -295,26 +307,12 @@ std::vector<std::unique_ptr<io::FolderLock>> LockOutput(const StudyArguments& a,
   return locks;
 }
 
-}  // namespace
-
-int SweepCommand(const std::vector<std::string>& args) {
-  const StudyArguments a = ParseStudyArguments(args, "sweep", {"--shard"});
-  Schedule schedule;
-  if (a.extra.count("--shard")) schedule.shard = ParseShard(a.extra.at("--shard"));
-  // Every study is read and checked before the first run starts.
-  const std::vector<engine::Study> studies = LoadStudies(a);
-  schedule.threads = engine::EffectiveThreadCount(a.threads);
-  if (a.threads > schedule.threads) {
-    std::fprintf(stderr, "--threads %d: this machine runs at most %d\n", a.threads,
-                 schedule.threads);
-  }
-  // One writer per folder, before anything is written or removed.
-  const auto locks = LockOutput(a, studies, schedule.shard, CommandLine("sweep", args));
-  schedule.stop = StopOnInterrupt();
-  schedule.abort = AbortOnSecondInterrupt();
+// Every study in turn; the exit code.
+int SweepAll(const std::vector<engine::Study>& studies, const StudyArguments& a,
+             const Schedule& schedule) {
   engine::RunMemo memo;
   for (size_t s = 0; s < studies.size(); ++s) {
-    if (schedule.stop->load()) {  // interrupted while the last study wrote its results
+    if (schedule.stop && schedule.stop->load()) {  // interrupted while the last study wrote
       std::fprintf(stderr, "interrupted: %s and the studies after it not started\n",
                    studies[s].name.c_str());
       return InterruptExitCode();
@@ -324,6 +322,122 @@ int SweepCommand(const std::vector<std::string>& args) {
     }
   }
   return 0;
+}
+
+// A rank other than 0 of an MPI job: runs the chunks rank 0 hands out, study by study, keeping
+// the runs a later study has again, as rank 0 does.
+void WorkOnAll(const Cluster& cluster, const std::vector<engine::Study>& studies,
+               const Schedule& schedule) {
+  engine::RunMemo memo;
+  for (size_t s = 0; s < studies.size(); ++s) {
+    const engine::Study& study = studies[s];
+    const std::vector<engine::Model> models = engine::CompileStudy(study);
+    const std::vector<bool> record = SeenAgain(studies, s);
+    std::vector<engine::JobResult> made;
+    engine::SweepOptions options;
+    options.threads = schedule.threads;
+    options.earlier = &memo;
+    options.on_result = [&](const engine::JobResult& r) {
+      const size_t m = r.index.point * study.algorithms.size() + r.index.algorithm;
+      if (record[m] && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
+    };
+    cluster.Work(study, models, options);
+    for (const engine::JobResult& r : made) {
+      memo.Add(models[r.index.point * study.algorithms.size() + r.index.algorithm], r.run_seed,
+               r.summary);
+    }
+  }
+}
+
+// An exception as main reports it, with its exit code: 2 for bad input, 1 otherwise.
+std::pair<int, std::string> Failure(std::exception_ptr error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const io::InputError& e) {
+    return {2, e.what()};
+  } catch (const engine::RunError& e) {
+    return {2, e.what()};
+  } catch (const std::exception& e) {
+    return {1, std::string("error: ") + io::Visible(e.what())};
+  }
+}
+
+void SayOnRank(const Cluster& cluster, const std::string& message) {
+  std::fprintf(stderr, "mrcov: %s%s\n",
+               cluster.Rank() ? ("rank " + std::to_string(cluster.Rank()) + ": ").c_str() : "",
+               message.c_str());
+}
+
+// `mrcov sweep` over the ranks of an MPI job (cluster.h). Every rank reads and checks the same
+// files, and no run starts unless every rank found them sound: bad input anywhere ends every
+// rank with exit code 2, the message said once. After that an error on any rank ends the whole
+// job. Rank 0 writes everything; the others only run. Signals are left to the launcher, which
+// ends every rank (the previous results stay as they were).
+int ClusterSweep(const Cluster& cluster, const std::vector<std::string>& args) {
+  std::optional<StudyArguments> a;
+  std::vector<engine::Study> studies;
+  Schedule schedule;
+  std::vector<std::unique_ptr<io::FolderLock>> locks;
+  std::pair<int, std::string> failure{0, ""};
+  try {
+    a = ParseStudyArguments(args, "sweep", {"--shard"});
+    if (a->extra.count("--shard")) schedule.shard = ParseShard(a->extra.at("--shard"));
+    studies = LoadStudies(*a);
+    schedule.threads = engine::EffectiveThreadCount(a->threads);
+    if (cluster.Rank() == 0) {
+      locks = LockOutput(*a, studies, schedule.shard, CommandLine("sweep", args));
+    }
+  } catch (...) {
+    failure = Failure(std::current_exception());
+  }
+  const std::vector<int> codes = cluster.Gather(failure.first);
+  const auto failed = std::find_if(codes.begin(), codes.end(), [](int c) { return c != 0; });
+  if (failed != codes.end()) {
+    if (failed - codes.begin() == cluster.Rank()) SayOnRank(cluster, failure.second);
+    return *std::max_element(codes.begin(), codes.end());
+  }
+  const std::string binding = BindingWarning(a->threads);
+  if (!binding.empty()) SayOnRank(cluster, binding);
+  schedule.ranks = cluster.Size();
+  schedule.run = [&](const engine::Study& study, const std::vector<engine::Model>& models,
+                     const engine::SweepOptions& options) {
+    return cluster.Coordinate(study, models, options);
+  };
+  try {
+    if (cluster.Rank() == 0) return SweepAll(studies, *a, schedule);
+    WorkOnAll(cluster, studies, schedule);
+    return 0;
+  } catch (...) {
+    failure = Failure(std::current_exception());
+    SayOnRank(cluster, failure.second);
+    cluster.Abort(failure.first);
+  }
+}
+
+}  // namespace
+
+int SweepCommand(const std::vector<std::string>& args) {
+  const Cluster cluster;
+  if (cluster.Size() > 1) return ClusterSweep(cluster, args);
+  RefuseSeparateCopies(cluster.Size());
+  const StudyArguments a = ParseStudyArguments(args, "sweep", {"--shard"});
+  Schedule schedule;
+  if (a.extra.count("--shard")) schedule.shard = ParseShard(a.extra.at("--shard"));
+  // Every study is read and checked before the first run starts.
+  const std::vector<engine::Study> studies = LoadStudies(a);
+  schedule.threads = engine::EffectiveThreadCount(a.threads);
+  const std::string binding = UnderLauncher() ? BindingWarning(a.threads) : "";
+  if (!binding.empty()) {
+    std::fprintf(stderr, "mrcov: %s\n", binding.c_str());
+  } else if (a.threads > schedule.threads) {
+    std::fprintf(stderr, "--threads %d: this machine runs at most %d\n", a.threads,
+                 schedule.threads);
+  }
+  // One writer per folder, before anything is written or removed.
+  const auto locks = LockOutput(a, studies, schedule.shard, CommandLine("sweep", args));
+  schedule.stop = StopOnInterrupt();
+  schedule.abort = AbortOnSecondInterrupt();
+  return SweepAll(studies, a, schedule);
 }
 
 int MergeCommand(const std::vector<std::string>& args) {

@@ -26,6 +26,8 @@ constexpr const char* kUsage =
     "      run a study (or a suite of studies) in parallel; results in DIR/<study>/\n"
     "      (DIR: results). PATH=VALUE overrides a base-scenario field, PATH=V1,V2 adds an axis.\n"
     "      --shard I/K runs only the I-th of K parts, into DIR/<study>/shard-I-of-K/\n"
+    "      mpirun -np R mrcov sweep ... (mrcov built with -DMRCOV_WITH_MPI=ON) spreads the runs\n"
+    "      over R processes, with the same outputs\n"
     "  merge STUDY.json [--seeds N] [--out DIR] [PATH=VALUE ...]\n"
     "      merge the K finished shards of a sweep (same study arguments and --out, same\n"
     "      build) into what the unsharded sweep writes, byte for byte\n"
