@@ -452,6 +452,23 @@ TEST(SweepCliTest, BadStudiesExitTwoNamingFileAndPathAndWriteNothing) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// A launcher that started several copies of a binary alone in its world (built without MPI, or
+// with another MPI than the launcher's) would have each copy run the whole sweep into the same
+// folder: refused as bad input, nothing written.
+TEST(SweepCliTest, CopiesALauncherStartedAloneAreRefused) {
+  const fs::path dir = TestDir();
+  WriteText(dir / "det.json", kSmallStudy);
+  for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    SCOPED_TRACE(variable);
+    ::setenv(variable, "3", 1);
+    const Outcome o = Mrcov("sweep det.json --out out", dir);
+    ::unsetenv(variable);
+    EXPECT_EQ(o.code, 2);
+    EXPECT_NE(o.err.find("the launcher started 3 processes"), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
+}
+
 TEST(SweepCliTest, AnAxisInsideAFieldAnEarlierAxisReplacesIsNoCrash) {
   // The first group replaces the whole avoidance object (or obstacle list) with one lacking
   // the field the second group sets. Applying it on top or refusing it are both fine; a
