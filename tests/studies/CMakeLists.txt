@@ -6,3 +6,18 @@ set(MRCOV_TEST_TIER cluster)
 mrcov_test(shard_cli_test shard_cli_test.cc)
 set(MRCOV_TEST_TIER unit)
 mrcov_test(golden_runs_test golden_runs_test.cc)
+
+# With MPI: `mpirun -np R mrcov sweep` against the single-process sweep (mpi_sweep_test.py).
+# Open MPI refuses to run as root without the two variables; CI runs as root.
+if(MRCOV_WITH_MPI)
+  foreach(case outputs bad-input world-size)
+    add_test(NAME MpiSweep.${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_test.py ${case}
+                     --mrcov $<TARGET_FILE:mrcov> --mpirun ${MPIEXEC_EXECUTABLE}
+                     --source ${PROJECT_SOURCE_DIR} --tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_sweep)
+    set_tests_properties(
+      MpiSweep.${case}
+      PROPERTIES LABELS cluster TIMEOUT 300 RESOURCE_LOCK mpi
+                 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endif()
