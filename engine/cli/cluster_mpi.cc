@@ -168,10 +168,12 @@ class LocalWorker {
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
     return std::exchange(returned_, std::nullopt);
   }
-  // Sleeps until it returns results or asks, or for `most`.
-  void Wait(std::chrono::microseconds most) {
+  // Sleeps until it returns results (or, unless its ask is already waiting, asks), or for
+  // `most`.
+  void Wait(std::chrono::microseconds most, bool ask_waiting) {
     std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait_for(lock, most, [&] { return returned_ || error_ || (asking_ && !assigned_); });
+    changed_.wait_for(
+        lock, most, [&] { return returned_ || error_ || (!ask_waiting && asking_ && !assigned_); });
   }
   // Stops it starting runs (an interruption): it returns what it finished.
   void Interrupt() { stop_.store(true); }
@@ -432,9 +434,13 @@ engine::SweepOutcome Cluster::Coordinate(const engine::Study& study,
       book.Returned(returned->first, std::move(returned->second));
       busy = true;
     }
-    if (!local_ended && local.Asking() &&
-        std::none_of(waiting.begin(), waiting.end(), [](const auto& w) { return w.first == 0; })) {
+    auto local_waiting = [&] {
+      return std::any_of(waiting.begin(), waiting.end(),
+                         [](const auto& w) { return w.first == 0; });
+    };
+    if (!local_ended && local.Asking() && !local_waiting()) {
       waiting.emplace_back(0, own_threads);
+      busy = true;
     }
     int arrived = 0;
     MPI_Status status;
@@ -456,7 +462,7 @@ engine::SweepOutcome Cluster::Coordinate(const engine::Study& study,
       waiting.pop_front();
       busy = true;
     }
-    if (!busy) local.Wait(kPoll);
+    if (!busy) local.Wait(kPoll, local_waiting());
   }
   return book.Outcome();
 }
