@@ -32,7 +32,9 @@ class Cluster {
   std::vector<int> Gather(int code) const;
   // Rank 0: runs options.jobs over every rank, this one included, and delivers like
   // engine::RunSweep (options.on_result in job order, on the calling thread). With options.stop
-  // set no chunk is handed out any more; the jobs not run are the outcome's missing ones.
+  // set no chunk is handed out any more; the jobs not run are the outcome's missing ones. The
+  // jobs options.earlier has (an earlier study of a suite ran them) it takes from there rather
+  // than handing them out: the other ranks do not have them.
   engine::SweepOutcome Coordinate(const engine::Study& study,
                                   const std::vector<engine::Model>& models,
                                   const engine::SweepOptions& options) const;

@@ -222,7 +222,8 @@ class LocalWorker {
 // Rank 0's book of a study's jobs: which chunk goes next, and the results not yet delivered.
 class Coordinator {
  public:
-  Coordinator(const engine::Study& study, const engine::SweepOptions& options, int ranks)
+  Coordinator(const engine::Study& study, const std::vector<engine::Model>& models,
+              const engine::SweepOptions& options, int ranks)
       : study_(study),
         options_(options),
         csv_(study),
@@ -232,12 +233,25 @@ class Coordinator {
         next_(first_),
         base_(first_) {
     outcome_.total = last_ - first_;
+    for (size_t m = 0; m < models.size() && options.earlier; ++m) {
+      earlier_.push_back(options.earlier->RunsOf(models[m]));
+    }
   }
 
   // The next chunk for a rank running `threads` threads; an empty one when there is none left;
   // nothing when the rank must wait for the results ahead of it to be delivered.
   std::optional<engine::JobRange> NextChunk(size_t threads) {
     if (next_ == last_ || (options_.stop && options_.stop->load())) return engine::JobRange{};
+    const size_t window_end = base_ + kWindowChunksPerRank * ranks_ * kChunkCap;
+    // The jobs an earlier study of the suite ran are rank 0's already: taken, not handed out
+    // (the other ranks do not have them).
+    while (next_ < last_ && next_ < window_end) {
+      std::optional<engine::JobResult> made = Earlier(next_);
+      if (!made) break;
+      window_.push_back({State::kDone, std::move(*made)});
+      ++next_;
+    }
+    if (next_ == last_) return engine::JobRange{};
     // Guided: large chunks first, smaller ones towards the end so that the ranks end together,
     // each at least a few jobs per thread (a chunk's last runs leave threads idle).
     const size_t left = last_ - next_;
@@ -248,8 +262,11 @@ class Coordinator {
     // the model's nominal path again.
     const auto seeds = static_cast<size_t>(study_.seed_count);
     if (end < last_ && end / seeds * seeds > next_) end = end / seeds * seeds;
-    end = std::min(end, base_ + kWindowChunksPerRank * ranks_ * kChunkCap);
+    end = std::min(end, window_end);
     if (end <= next_) return std::nullopt;
+    for (size_t job = next_ + 1; job < end; ++job) {
+      if (Earlier(job)) end = job;
+    }
     const engine::JobRange chunk{next_, end};
     window_.resize(end - base_);
     next_ = end;
@@ -334,6 +351,21 @@ class Coordinator {
     engine::JobResult result;
   };
   Entry& Slot(size_t job) { return window_.at(job - base_); }
+  // Job `job` as an earlier study of the suite ran it, if one did.
+  std::optional<engine::JobResult> Earlier(size_t job) const {
+    if (earlier_.empty()) return std::nullopt;
+    engine::JobResult r;
+    r.job = job;
+    r.index = engine::JobAt(study_, job);
+    const engine::RunMemo::Runs* runs =
+        earlier_[r.index.point * study_.algorithms.size() + r.index.algorithm];
+    if (!runs) return std::nullopt;
+    r.run_seed = engine::RunSeedOf(study_, r.index);
+    const auto found = runs->find(r.run_seed);
+    if (found == runs->end()) return std::nullopt;
+    r.summary = found->second;
+    return r;
+  }
   void NoteMissing(size_t from, size_t to) {
     if (from >= to) return;
     if (!outcome_.missing.empty() && outcome_.missing.back().end == from) {
@@ -346,6 +378,7 @@ class Coordinator {
   const engine::Study& study_;
   const engine::SweepOptions& options_;
   const io::RunsCsv csv_;
+  std::vector<const engine::RunMemo::Runs*> earlier_;  // by model: the runs made before
   const size_t ranks_;
   const size_t first_, last_;
   size_t next_;  // the first job not handed out
@@ -396,7 +429,7 @@ engine::SweepOutcome Cluster::Coordinate(const engine::Study& study,
   const size_t index = studies_++;
   const int ask_tag = kAskTag + static_cast<int>(index % 2);
   const int chunk_tag = kChunkTag + static_cast<int>(index % 2);
-  Coordinator book(study, options, size_);
+  Coordinator book(study, models, options, size_);
   LocalWorker local(study, models, options);
   const auto own_threads = static_cast<size_t>(std::max(options.threads, 1));
   std::deque<std::pair<int, size_t>> waiting;  // ranks asking beyond the window, their threads

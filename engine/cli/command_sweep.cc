@@ -324,28 +324,14 @@ int SweepAll(const std::vector<engine::Study>& studies, const StudyArguments& a,
   return 0;
 }
 
-// A rank other than 0 of an MPI job: runs the chunks rank 0 hands out, study by study, keeping
-// the runs a later study has again, as rank 0 does.
+// A rank other than 0 of an MPI job: runs the chunks rank 0 hands out, study by study (the
+// runs an earlier study of the suite made, rank 0 takes from its own memo).
 void WorkOnAll(const Cluster& cluster, const std::vector<engine::Study>& studies,
                const Schedule& schedule) {
-  engine::RunMemo memo;
-  for (size_t s = 0; s < studies.size(); ++s) {
-    const engine::Study& study = studies[s];
-    const std::vector<engine::Model> models = engine::CompileStudy(study);
-    const std::vector<bool> record = SeenAgain(studies, s);
-    std::vector<engine::JobResult> made;
+  for (const engine::Study& study : studies) {
     engine::SweepOptions options;
     options.threads = schedule.threads;
-    options.earlier = &memo;
-    options.on_result = [&](const engine::JobResult& r) {
-      const size_t m = r.index.point * study.algorithms.size() + r.index.algorithm;
-      if (record[m] && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
-    };
-    cluster.Work(study, models, options);
-    for (const engine::JobResult& r : made) {
-      memo.Add(models[r.index.point * study.algorithms.size() + r.index.algorithm], r.run_seed,
-               r.summary);
-    }
+    cluster.Work(study, engine::CompileStudy(study), options);
   }
 }
 
