@@ -4,7 +4,8 @@ include(GoogleTest)
 # mrcov_test(name sources...): a test program linked against the whole engine, told where the
 # mrcov binary and the source tree are, registered test by test with CTest under the tier
 # MRCOV_TEST_TIER names (a CTest label: unit by default; statistical for the regression tests on
-# the statistics, cluster for sharded sweeps and their merge), so that `ctest -L TIER` runs one.
+# the statistics, cluster for sharded sweeps and their merge, tests/cluster/ on a real Slurm
+# cluster too), so that `ctest -L TIER` runs one.
 set(MRCOV_TEST_TIER unit)
 function(mrcov_test name)
   add_executable(${name} ${ARGN})
@@ -22,7 +23,7 @@ function(mrcov_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${label})
 endfunction()
 
-foreach(layer kernels engine io cli plot studies stats findings bench docs)
+foreach(layer kernels engine io cli plot studies stats findings bench docs cluster)
   # The kernel-versus-scalar-reference tests link the benchmarks' scalar references.
   if(layer STREQUAL "bench" AND NOT MRCOV_BUILD_BENCH)
     continue()
