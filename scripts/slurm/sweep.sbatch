@@ -74,9 +74,10 @@ if [ -z "$shards" ]; then
       "expected --array=1-K, or --shards K for some shards of a K-way split"
   fi
 fi
-[[ "$shards" =~ ^[1-9][0-9]*$ ]] || fail "--shards $shards: expected a positive integer"
-[ "$task" -ge 1 ] && [ "$task" -le "$shards" ] ||
+[[ "$shards" =~ ^[1-9][0-9]{0,4}$ ]] || fail "--shards $shards: expected a shard count from 1 to 10000"
+if [ "$task" -lt 1 ] || [ "$task" -gt "$shards" ]; then
   fail "array task $task: expected 1 to $shards (shard I of K is task I)"
+fi
 threads=${SLURM_CPUS_PER_TASK:-1}
 echo "sweep.sbatch: job ${SLURM_JOB_ID:-?} on $(hostname): shard $task/$shards," \
   "$threads threads: mrcov sweep $*" >&2
