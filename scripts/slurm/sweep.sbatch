@@ -10,8 +10,9 @@
 # Array task I runs `mrcov sweep ... --shard I/K` (shards are numbered from 1, like the tasks of
 # --array=1-K) with --threads set to the CPUs Slurm gave the task (--cpus-per-task, 1 by
 # default); the merge job runs `mrcov merge` with the same study arguments (but
-# --memory-limit), which it needs to check that the shards are of that study. K is the array's task count; --shards K reruns some
-# shards of a K-way split alone (sbatch --array=3,5 ... --shards 8).
+# --memory-limit), which it needs to check that the shards are of that study. K is the array's
+# task count; --shards K reruns some shards of a K-way split alone (sbatch --array=3,5 ...
+# --shards 8).
 #
 # mrcov is BIN, else $MRCOV, else build/release/mrcov under the folder sbatch was run from.
 # Relative paths are taken from that folder too (where the jobs start), so the study, the
