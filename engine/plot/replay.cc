@@ -247,7 +247,14 @@ std::string Escape(const std::string& text) { return EscapeXml(text); }
 }  // namespace
 
 std::string ReplayAssets() {
-  return std::string("<style>") + kReplayStyle + "</style>\n<script>" + kScript + "</script>\n";
+  // Appended in place: GCC 12 misreads the temporaries of a chain of + on long literals as
+  // out-of-bounds copies (-Warray-bounds, -Wstringop-overflow; GCC bug 105329).
+  std::string assets = "<style>";
+  assets += kReplayStyle;
+  assets += "</style>\n<script>";
+  assets += kScript;
+  assets += "</script>\n";
+  return assets;
 }
 
 std::string ReplayFragment(const engine::Model& model, const engine::Trace& trace,
