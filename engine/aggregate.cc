@@ -4,13 +4,13 @@
 
 namespace mrcov::engine {
 
-Aggregate::Aggregate(int n_robots, TaskKind task) : n_robots_(n_robots) {
+Aggregate::Aggregate(int n_robots, const Scenario& scenario) : n_robots_(n_robots) {
   for (const MetricDefinition& m : Metrics()) {
-    if (!m.per_robot || !MetricApplies(m, task)) continue;
+    if (!m.per_robot || !MetricApplies(m, scenario)) continue;
     for (int i = 0; i < n_robots; ++i) metrics_.push_back({m.name, i, m.counts, &m, {}, {}});
   }
   for (const MetricDefinition& m : Metrics()) {
-    if (!m.per_robot && MetricApplies(m, task))
+    if (!m.per_robot && MetricApplies(m, scenario))
       metrics_.push_back({m.name, -1, m.counts, &m, {}, {}});
   }
   total_collisions_ = static_cast<size_t>(Find("total_collisions") - metrics_.data());

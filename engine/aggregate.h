@@ -28,8 +28,9 @@ Histogram HistogramOf(const std::map<int64_t, int64_t>& counts);
 
 class Aggregate {
  public:
-  // The metrics that apply to runs of `task` (MetricApplies).
-  explicit Aggregate(int n_robots, TaskKind task = TaskKind::kCoverage);
+  // The metrics that apply to runs of `scenario` (MetricApplies); by default the reference
+  // scenario's.
+  explicit Aggregate(int n_robots, const Scenario& scenario = Scenario{});
 
   // Runs must be added in job order for results that do not depend on scheduling.
   void Add(const RunSummary& run);

@@ -22,6 +22,9 @@ double Sum(const std::vector<int>& counts) {
   return sum;
 }
 
+bool IsCoverage(const Scenario& s) { return s.task.kind == TaskKind::kCoverage; }
+bool IsNavigation(const Scenario& s) { return s.task.kind == TaskKind::kNavigation; }
+
 double TotalPathLength(const RunSummary& run) {
   double total = 0.0;
   for (double length : run.path_length) total += length;
@@ -46,13 +49,13 @@ constexpr MetricDefinition kMetrics[] = {
     {"mean_squared_acceleration", true, false,
      [](const RunSummary& r, int i) { return r.mean_squared_acceleration[i]; }},
     {"path_ratio", true, false, [](const RunSummary& r, int i) { return r.path_ratio[i]; },
-     MetricTask::kNavigation},
+     IsNavigation},
     // The first iteration within the goal tolerance, of the robots that got there.
     {"arrival_iteration", true, false,
      [](const RunSummary& r, int i) {
        return r.arrival_iteration[i] >= 0 ? 1.0 * r.arrival_iteration[i] : kNone;
      },
-     MetricTask::kNavigation},
+     IsNavigation},
     {"total_collisions", false, true,
      [](const RunSummary& r, int) { return 1.0 * r.total_collisions; }},
     {"total_events", false, true, [](const RunSummary& r, int) { return 1.0 * r.total_events; }},
@@ -72,25 +75,24 @@ constexpr MetricDefinition kMetrics[] = {
     {"final_position_error", false, false,
      [](const RunSummary& r, int) { return r.final_position_error; }},
     {"final_objective", false, false, [](const RunSummary& r, int) { return r.final_objective; },
-     MetricTask::kCoverage},
+     IsCoverage},
     {"coverage_complete", false, false,
-     [](const RunSummary& r, int) { return r.coverage_complete ? 1.0 : 0.0; },
-     MetricTask::kCoverage},
+     [](const RunSummary& r, int) { return r.coverage_complete ? 1.0 : 0.0; }, IsCoverage},
     // The completion iteration of the runs that completed; the fraction is coverage_complete.
     {"completion_iteration", false, false,
      [](const RunSummary& r, int) {
        return r.coverage_complete ? 1.0 * r.completion_iteration : kNone;
      },
-     MetricTask::kCoverage},
+     IsCoverage},
     // Every robot within its goal tolerance at once before K; then the first such iteration.
     {"success", false, false,
      [](const RunSummary& r, int) { return r.all_arrived_iteration >= 0 ? 1.0 : 0.0; },
-     MetricTask::kNavigation},
+     IsNavigation},
     {"all_arrived_iteration", false, false,
      [](const RunSummary& r, int) {
        return r.all_arrived_iteration >= 0 ? 1.0 * r.all_arrived_iteration : kNone;
      },
-     MetricTask::kNavigation},
+     IsNavigation},
     {"obstacle_exit_iteration", false, false,
      [](const RunSummary& r, int) {
        return r.obstacle_exit_iteration >= 0 ? 1.0 * r.obstacle_exit_iteration : kNone;
@@ -101,16 +103,8 @@ constexpr MetricDefinition kMetrics[] = {
 
 std::span<const MetricDefinition> Metrics() { return kMetrics; }
 
-bool MetricApplies(const MetricDefinition& metric, TaskKind task) {
-  switch (metric.task) {
-    case MetricTask::kAny:
-      return true;
-    case MetricTask::kCoverage:
-      return task == TaskKind::kCoverage;
-    case MetricTask::kNavigation:
-      return task == TaskKind::kNavigation;
-  }
-  return true;
+bool MetricApplies(const MetricDefinition& metric, const Scenario& scenario) {
+  return metric.applies == nullptr || metric.applies(scenario);
 }
 
 const MetricDefinition* FindMetric(const std::string& name, bool per_robot) {

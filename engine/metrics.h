@@ -11,9 +11,6 @@
 
 namespace mrcov::engine {
 
-// Which task's runs a metric describes; the others' outputs leave it out (absent, not zero).
-enum class MetricTask { kAny, kCoverage, kNavigation };
-
 struct MetricDefinition {
   const char* name;
   bool per_robot;  // one value per robot (else one per run)
@@ -22,11 +19,12 @@ struct MetricDefinition {
   // The value of `robot` (per-robot metrics) in `run`; NaN when the run has none (a separation
   // never measured, a completion that never came, an obstacle that never left).
   double (*value)(const RunSummary& run, int robot);
-  MetricTask task = MetricTask::kAny;
+  // Whether the metric describes runs of `scenario` (a task's own metrics, a feature's): the
+  // outputs of other scenarios leave it out, absent rather than zero. nullptr: every scenario.
+  bool (*applies)(const Scenario& scenario) = nullptr;
 };
 
-// Whether `metric` describes runs of a scenario of task `task`.
-bool MetricApplies(const MetricDefinition& metric, TaskKind task);
+bool MetricApplies(const MetricDefinition& metric, const Scenario& scenario);
 
 // Per-robot metrics first, then the whole-run metrics. "min_separation", "path_length" and
 // "robot_min_gap" are both: per robot, and over the whole run (the smallest, the sum, the

@@ -70,8 +70,7 @@ std::vector<Aggregate> EmptyCells(const Study& study) {
   std::vector<Aggregate> cells;
   for (const StudyPoint& point : study.points) {
     for (size_t a = 0; a < study.algorithms.size(); ++a) {
-      cells.emplace_back(static_cast<int>(point.scenario.robots.starts.size()),
-                         point.scenario.task.kind);
+      cells.emplace_back(static_cast<int>(point.scenario.robots.starts.size()), point.scenario);
     }
   }
   return cells;
