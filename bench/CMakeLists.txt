@@ -5,7 +5,8 @@
 add_library(mrcov_scalar_reference STATIC scalar_reference.cc datasets.cc)
 target_link_libraries(mrcov_scalar_reference PUBLIC mrcov_engine)
 
-foreach(program bench_avoidance bench_density bench_partition bench_velocity_obstacle bench_step bench_run)
+foreach(program bench_avoidance bench_density bench_partition bench_velocity_obstacle bench_step bench_run
+        bench_scale)
   add_executable(${program} ${program}.cc)
   target_link_libraries(${program} PRIVATE mrcov_scalar_reference benchmark::benchmark_main)
 endforeach()

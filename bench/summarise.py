@@ -115,6 +115,7 @@ def main():
         ("bench_velocity_obstacle.json", "decisions/s", None),
         ("bench_step.json", "steps/s", None),
         ("bench_run.json", "runs/s", None),
+        ("bench_scale.json", "steps/s", None),
         ("bench_sweep.json", "runs/s", None),
     ]
     lines = []

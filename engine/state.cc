@@ -174,6 +174,7 @@ Scratch MakeScratch(const Model& model) {
     scratch.indexed.Reserve(n, kernels::MaxTileSlots(model.tile_size));
   }
   scratch.neighbour.setZero(n);
+  scratch.obstacle_step.setZero(model.n_obstacles);
   return scratch;
 }
 

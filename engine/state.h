@@ -143,6 +143,7 @@ struct Scratch {
   kernels::RobotIndex robot_index;
   kernels::IndexedScratch indexed;  // the indexed partition's buffers (model.partition_route)
   Eigen::ArrayXi neighbour;         // (n_robots)
+  Eigen::ArrayXd obstacle_step;     // (n_obstacles) how far each obstacle moved in the step
 };
 
 // The samples a run integrates over: the model's, or the run's own.

@@ -74,6 +74,23 @@ bool SweptContact(double d0x, double d0y, double d1x, double d1y, double reach) 
   return cx * cx + cy * cy < overlap * overlap;
 }
 
+// Whether robot i and obstacle o are so far apart at k + 1 that measuring them changes nothing:
+// not in contact, no contact during the step (the centres' distance shrank by at most the two
+// moves), and a surface gap above the robot's smallest so far. Decided on the squared distance
+// with a margin of 1e-9 (relative, at least absolute) far above the rounding of the exact test,
+// so that the metrics are bit for bit those of measuring every pair.
+bool FarFromObstacle(const Model& model, const State& state, const Scratch& scratch, Eigen::Index i,
+                     Eigen::Index o, double robot_step) {
+  const double reach = model.robot_radius[i] + model.obstacle_radius[o];
+  const double dx = state.x[i] - state.obstacle_x[o];
+  const double dy = state.y[i] - state.obstacle_y[o];
+  const double smallest = state.min_separation[i];  // +inf until the first measurement
+  const double needed =
+      std::max(smallest + reach, reach + robot_step + scratch.obstacle_step[o]) * (1.0 + 1e-9) +
+      1e-9;
+  return dx * dx + dy * dy > needed * needed;
+}
+
 // Navigation: who is within the goal tolerance at k.
 void MeasureArrivals(const Model& model, State& state) {
   const double tolerance2 = model.goal_tolerance * model.goal_tolerance;
@@ -312,11 +329,20 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
   const double search =
       std::max(2.0 * reach, (reach + 2.0 * model.speed_max * model.dt) * (1.0 + 1e-9));
   if (indexed) scratch.robot_index.Build(state.x, state.y, search);
+  // How far each obstacle moved in the step: with the robot's own move, it bounds how near a
+  // pair came during it, so that pairs too far apart to change any metric are skipped.
+  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+    scratch.obstacle_step[o] = std::hypot(state.obstacle_x[o] - state.previous_obstacle_x[o],
+                                          state.obstacle_y[o] - state.previous_obstacle_y[o]);
+  }
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     bool in_collision = false;
     bool swept_collision = false;
+    const double robot_step =
+        std::hypot(state.x[i] - state.previous_x[i], state.y[i] - state.previous_y[i]);
     for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
       if (!state.obstacle_active[o] && !model.obstacle_collides_after_exit[o]) continue;
+      if (FarFromObstacle(model, state, scratch, i, o, robot_step)) continue;
       swept_collision =
           swept_collision ||
           SweptContact(state.previous_obstacle_x[o] - state.previous_x[i],
