@@ -13,7 +13,7 @@ mrcov_precompile(mrcov_sweep <Eigen/Core>)
 
 # I/O layer: the only user of nlohmann_json.
 add_library(mrcov_io STATIC io/comparison_json.cc io/files.cc io/findings.cc io/json_path.cc io/json_reader.cc io/output_folder.cc io/provenance.cc io/reference_json.cc
-                            io/run_json.cc io/runs_csv.cc io/scenario_json.cc io/sha256.cc io/shards.cc io/study_json.cc
+                            io/run_journal.cc io/run_json.cc io/runs_csv.cc io/scenario_json.cc io/sha256.cc io/shards.cc io/study_json.cc
                             io/sweep_output.cc io/trace_csv.cc)
 target_link_libraries(mrcov_io PUBLIC mrcov_sweep nlohmann_json::nlohmann_json)
 add_dependencies(mrcov_io mrcov_git_commit)

@@ -140,30 +140,70 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   const std::string study_folder = a.out + "/" + study.name;
   const std::string target =
       schedule.shard ? io::ShardFolder(study_folder, *schedule.shard) : study_folder;
+  const engine::JobRange jobs = schedule.shard
+                                    ? io::ShardJobs(engine::JobCount(study), *schedule.shard)
+                                    : engine::JobRange{0, engine::JobCount(study)};
   // Everything goes into a new folder, put in place of the target once complete.
   io::FolderUpdate update(target);
   io::RunsWriter writer(update.folder(), study);
   std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
   engine::ComparisonAccumulator comparisons(study);
-  Progress progress(study.name);
-  engine::SweepOptions options;
-  if (schedule.shard) options.jobs = io::ShardJobs(engine::JobCount(study), *schedule.shard);
-  options.threads = schedule.threads;
-  options.stop = schedule.stop;
-  options.abort = schedule.abort;
   std::vector<engine::JobResult> made;  // for the memo, added once the sweep is over
-  options.on_result = [&](const engine::JobResult& r) {
+  auto take = [&](const engine::JobResult& r) {
     writer.Write(r);
     const size_t m = r.index.point * study.algorithms.size() + r.index.algorithm;
     cells[m].Add(r.summary);
     comparisons.Add(r);
     if (record[m] && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
   };
+  // Every run is journaled as it is taken; --resume first takes the runs a journal holds (a
+  // prefix of the jobs) and runs the rest.
+  const std::string journal_file = io::JournalFile(a.out, study.name, schedule.shard);
+  const std::string identity = io::JournalIdentity(study, jobs, writer.csv().Header());
+  size_t resumed = 0;
+  bool complete = false;
+  io::RunJournal journal =
+      a.switches.count("--resume")
+          ? io::RunJournal::Resume(
+                journal_file, identity,
+                [&](const io::RunJournal::Record& journaled) {
+                  const std::string where =
+                      journal_file + ": record " + std::to_string(resumed + 1);
+                  take(writer.csv().Parse(jobs.begin + resumed, journaled.runs_row, where,
+                                          journaled.timing_row, where));
+                  ++resumed;
+                },
+                complete)
+          : io::RunJournal::Start(journal_file, identity);
+  if (complete && std::filesystem::is_directory(target)) {
+    std::fprintf(stderr, "%s: complete in %s/ (its journal says so): nothing to resume\n",
+                 study.name.c_str(), target.c_str());
+    return true;
+  }
+  if (complete) journal = io::RunJournal::Start(journal_file, identity);
+  if (resumed > 0) {
+    std::fprintf(stderr, "%s: %zu runs taken from %s; running the other %zu\n", study.name.c_str(),
+                 resumed, journal_file.c_str(), jobs.end - jobs.begin - resumed);
+  }
+  writer.AttachJournal(&journal);
+  Progress progress(study.name);
+  engine::SweepOptions options;
+  options.jobs = {jobs.begin + resumed, jobs.end};
+  options.threads = schedule.threads;
+  options.stop = schedule.stop;
+  options.abort = schedule.abort;
+  options.on_result = take;
   options.on_progress = [&](size_t done, size_t total) { progress.Update(done, total); };
-  // An interruption keeps the finished runs in <target>.partial and leaves the target as it was.
+  // An interruption keeps the finished runs in <target>.partial and leaves the target as it
+  // was; the journal keeps them for --resume.
   auto keep_partial = [&](const engine::SweepOutcome& outcome) {
+    journal.Sync();
     writer.Finish();
     ReportMissing(study, outcome, update.KeepAsPartial(), target);
+    std::fprintf(stderr,
+                 "%s: `mrcov sweep` with the same arguments and --resume goes on from "
+                 "here\n",
+                 study.name.c_str());
   };
   // A second signal: the finished runs are kept and the process ends, the runs in progress
   // with it.
@@ -195,8 +235,10 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
     memo.Add(models[r.index.point * study.algorithms.size() + r.index.algorithm], r.run_seed,
              r.summary);
   }
+  journal.Sync();
   writer.Finish();
   const double wall = progress.Elapsed();
+  const size_t runs = resumed + outcome.finished;
   std::fprintf(stderr, "%s: %zu runs in %.1f s (%.0f runs/s, %s%d threads)\n", study.name.c_str(),
                outcome.finished, wall, outcome.finished / wall,
                schedule.ranks > 1 ? (std::to_string(schedule.ranks) + " ranks x ").c_str() : "",
@@ -210,6 +252,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
     manifest.peak_resident_bytes = io::PeakResidentBytes();
     io::WriteShardManifest(update.folder(), manifest);
     update.Commit();
+    journal.MarkComplete();
     std::fprintf(stderr,
                  "%s: results in %s/; shard %zu of %zu done; once all are, `mrcov merge` with "
                  "the same study arguments and --out writes the summaries\n",
@@ -217,8 +260,9 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
     return true;
   }
   WriteResults(update, study, std::move(cells), comparisons,
-               {options.threads, wall, outcome.finished, io::PeakResidentBytes()}, models);
+               {options.threads, wall, runs, io::PeakResidentBytes()}, models);
   update.Commit();
+  journal.MarkComplete();
   std::fprintf(stderr, "%s: results in %s/\n", study.name.c_str(), target.c_str());
   std::fprintf(stderr, "%s: page %s/index.html\n", study.name.c_str(), target.c_str());
   return true;
@@ -366,7 +410,7 @@ int ClusterSweep(const Cluster& cluster, const std::vector<std::string>& args) {
   std::vector<std::unique_ptr<io::FolderLock>> locks;
   std::pair<int, std::string> failure{0, ""};
   try {
-    a = ParseStudyArguments(args, "sweep", {"--shard"});
+    a = ParseStudyArguments(args, "sweep", {"--shard"}, {"--resume"});
     if (a->extra.count("--shard")) schedule.shard = ParseShard(a->extra.at("--shard"));
     studies = LoadStudies(*a);
     schedule.threads = engine::EffectiveThreadCount(a->threads);
@@ -406,7 +450,7 @@ int SweepCommand(const std::vector<std::string>& args) {
   const Cluster cluster;
   if (cluster.Size() > 1) return ClusterSweep(cluster, args);
   RefuseSeparateCopies(cluster.Size());
-  const StudyArguments a = ParseStudyArguments(args, "sweep", {"--shard"});
+  const StudyArguments a = ParseStudyArguments(args, "sweep", {"--shard"}, {"--resume"});
   Schedule schedule;
   if (a.extra.count("--shard")) schedule.shard = ParseShard(a.extra.at("--shard"));
   // Every study is read and checked before the first run starts.

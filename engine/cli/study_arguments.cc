@@ -7,12 +7,13 @@
 namespace mrcov::cli {
 
 StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const char* command,
-                                   const std::set<std::string>& extra_options) {
+                                   const std::set<std::string>& extra_options,
+                                   const std::set<std::string>& extra_switches) {
   std::set<std::string> valued = {"--seeds", "--threads", "--out"};
   const bool runs = std::string(command) != "merge";
   if (runs) valued.insert("--memory-limit");
   valued.insert(extra_options.begin(), extra_options.end());
-  const Arguments a(args, valued, {});
+  const Arguments a(args, valued, extra_switches);
   StudyArguments parsed;
   const std::string where = std::string("command line: ") + command;
   for (const std::string& p : a.positional()) {
@@ -46,6 +47,9 @@ StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const c
   parsed.runs = runs;
   if (const auto limit = runs ? a.Value("--memory-limit") : std::nullopt) {
     parsed.limits.memory_bytes = ParseMemoryLimit(*limit);
+  }
+  for (const std::string& option : extra_switches) {
+    if (a.Has(option)) parsed.switches.insert(option);
   }
   for (const std::string& option : extra_options) {
     if (const auto value = a.Value(option)) parsed.extra[option] = *value;

@@ -20,6 +20,7 @@ struct StudyArguments {
   int threads = 0;                           // 0: all cores
   std::string out = "results/sweeps";        // git ignores it: the committed results/ is references
   std::map<std::string, std::string> extra;  // the command's own options, by name
+  std::set<std::string> switches;            // the command's own switches given
   // --memory-limit, checked by LoadStudies for the commands that run the studies (not merge).
   engine::ResourceLimits limits;
   bool runs = true;
@@ -30,7 +31,8 @@ struct StudyArguments {
 uint64_t ParseMemoryLimit(const std::string& text);
 
 StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const char* command,
-                                   const std::set<std::string>& extra_options = {});
+                                   const std::set<std::string>& extra_options = {},
+                                   const std::set<std::string>& extra_switches = {});
 
 // The studies of the file (several for a suite), each read and checked; for the commands that
 // run them, also against the resource limits on the threads the sweep would use.

@@ -67,8 +67,11 @@ RunsWriter::RunsWriter(const std::string& folder, const engine::Study& study)
 }
 
 void RunsWriter::Write(const engine::JobResult& r) {
-  Put(runs_, runs_hash_, csv_.Row(r));
-  Put(timing_, timing_hash_, csv_.TimingRow(r));
+  const std::string runs_row = csv_.Row(r);
+  const std::string timing_row = csv_.TimingRow(r);
+  Put(runs_, runs_hash_, runs_row);
+  Put(timing_, timing_hash_, timing_row);
+  if (journal_) journal_->Append(runs_row, timing_row);
 }
 
 void RunsWriter::Fail(const std::string& what) {

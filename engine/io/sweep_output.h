@@ -17,6 +17,7 @@
 
 #include "engine/aggregate.h"
 #include "engine/comparison.h"
+#include "engine/io/run_journal.h"
 #include "engine/io/runs_csv.h"
 #include "engine/io/sha256.h"
 #include "engine/study.h"
@@ -28,6 +29,9 @@ class RunsWriter {
  public:
   RunsWriter(const std::string& folder, const engine::Study& study);
   void Write(const engine::JobResult& result);
+  // Every row written from now on is also appended to `journal` (null: none).
+  void AttachJournal(RunJournal* journal) { journal_ = journal; }
+  const RunsCsv& csv() const { return csv_; }
   // Closes the files and renames them into place. Write() and Finish() discard the files and
   // throw std::runtime_error naming the file and the reason as soon as a write fails.
   void Finish();
@@ -44,6 +48,7 @@ class RunsWriter {
   std::ofstream timing_;
   Sha256 runs_hash_;
   Sha256 timing_hash_;
+  RunJournal* journal_ = nullptr;
 
   void Put(std::ofstream& out, Sha256& hash, const std::string& text);
   // Discards the files and throws std::runtime_error: `what` and the reason (errno).

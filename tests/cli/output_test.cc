@@ -39,6 +39,11 @@ size_t Rows(const std::string& csv) {
   return lines > 0 ? lines - 1 : 0;
 }
 
+std::vector<std::string> Sorted(std::vector<std::string> names) {
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 class OutputTest : public testing::Test {
  protected:
   void SetUp() override {
@@ -141,18 +146,18 @@ void ExpectFailedRerunLeavesThePreviousSet(const fs::path& out,
   EXPECT_NE(p.err.find("/" + failing_file), std::string::npos) << p.err;
   EXPECT_NE(p.err.find("write failed: File too large"), std::string::npos) << p.err;
   EXPECT_EQ(Snapshot(out / "det"), before) << "the previous complete set changed";
-  EXPECT_EQ(Listing(out), (std::vector<std::string>{".mrcov.lock", "det"}));
+  EXPECT_EQ(Listing(out), (std::vector<std::string>{".det.journal", ".mrcov.lock", "det"}));
 }
 
 TEST_F(OutputTest, ARerunThatFailsWritingRunsLeavesThePreviousSet) {
   ASSERT_EQ(Sweep({}).exit_code, 0);
-  // 16 runs fit in 16 kB, 1600 do not.
+  // 16 runs and their journal fit in 16 kB, 1600 do not.
   ExpectFailedRerunLeavesThePreviousSet(
       out_,
       [&](const std::string& shell) {
         return Sweep({"--seeds", "800"}, shell);
       },
-      32, "runs.csv.partial");
+      32, ".det.journal");
 }
 
 TEST_F(OutputTest, ARerunThatFailsWritingThePageLeavesThePreviousSet) {
@@ -184,7 +189,7 @@ TEST_F(OutputTest, WhatAKilledSwapLeftIsTidiedAndNothingButResultsIsLost) {
   WriteText(left / "runs.csv", "old results\n");
   const Process p = Sweep({"--seeds", "3"});
   EXPECT_EQ(p.exit_code, 0) << p.err;
-  EXPECT_EQ(Listing(out_), (std::vector<std::string>{".mrcov.lock", "det"}));
+  EXPECT_EQ(Listing(out_), (std::vector<std::string>{".det.journal", ".mrcov.lock", "det"}));
   EXPECT_EQ(ReadText(out_ / "det" / "shard-1-of-2" / "runs.csv"), "kept\n");
   EXPECT_EQ(Rows(ReadText(out_ / "det" / "runs.csv")), 6u);
 }
@@ -237,13 +242,14 @@ int InterruptRerun(const fs::path& dir, const fs::path& out, const std::string& 
             std::string::npos)
       << err;
   EXPECT_NE(err.find("keeps the previous complete results unchanged"), std::string::npos) << err;
-  EXPECT_EQ(Listing(out), (std::vector<std::string>{".mrcov.lock", name, name + ".partial"}));
+  EXPECT_EQ(Listing(out),
+            Sorted({"." + name + ".journal", ".mrcov.lock", name, name + ".partial"}));
 
   // A complete sweep then supersedes the partial one.
   const Process again =
       RunMrcov({"sweep", study, "--seeds", "3", "--threads", "2", "--out", out.string()}, dir);
   EXPECT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(Listing(out), (std::vector<std::string>{".mrcov.lock", name}));
+  EXPECT_EQ(Listing(out), Sorted({"." + name + ".journal", ".mrcov.lock", name}));
   return code;
 }
 
