@@ -11,6 +11,7 @@
 #include "engine/cli/arguments.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/report_avoidance.h"
+#include "engine/cli/text_format.h"
 #include "engine/io/files.h"
 #include "engine/io/findings.h"
 #include "engine/io/input_error.h"
@@ -62,12 +63,6 @@ const char* WhyNot(const std::string& id) {
   return "The test did not reach its level: either the seed count is too small for the effect, "
          "or the model (docs/model.md, calibrated in CALIBRATION.md) does not show it; see the "
          "evidence column.";
-}
-
-std::string Fixed(double v, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
 }
 
 std::string Level(double level) {

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <vector>
 
+#include "engine/cli/text_format.h"
 #include "engine/io/files.h"
 #include "engine/io/findings.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
 #include "engine/io/reference_json.h"
+#include "engine/statistics.h"
 
 namespace mrcov::cli {
 namespace {
@@ -32,16 +34,14 @@ constexpr int kAgents[] = {2, 3, 4, 5};
 // Condition B's noise on the observed positions and velocities of the other agents.
 constexpr double kConditionBNoise = 0.2;
 
-std::string Number(double v, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, v);
-  return text;
-}
-
+// The mean and the half-width of its 95% Student t interval, as every table of the report gives
+// its intervals.
 std::string WithInterval(const engine::SampleSummary& s, int decimals) {
   if (s.n == 0) return "-";
-  const double half = s.n > 1 ? 1.959963984540054 * s.sd / std::sqrt(static_cast<double>(s.n)) : 0;
-  return Number(s.mean, decimals) + " ± " + Number(half, decimals);
+  const double half =
+      s.n > 1 ? engine::StudentTQuantile(0.95, s.n - 1) * s.sd / std::sqrt(static_cast<double>(s.n))
+              : 0;
+  return Fixed(s.mean, decimals) + " ± " + Fixed(half, decimals);
 }
 
 struct Cell {
@@ -142,8 +142,9 @@ std::string AvoidanceSection(const std::string& folder) {
       "contact counts for both); its separation is the smallest surface gap between agents "
       "(negative: overlap); its decision time is the avoidance stage's wall time per "
       "agent-step on this machine. The published figures are the paper's, from its own "
-      "scenarios, units and machine: only their orderings are comparable. Means ± 95% normal "
-      "half-widths.\n";
+      "scenarios, units and machine: only their orderings are comparable. Means ± the half-widths "
+      "of "
+      "their 95% Student t intervals.\n";
   const char* names[2] = {"A", "B"};
   for (int condition = 0; condition < 2; ++condition) {
     const Published* published = condition == 0 ? kConditionA : kConditionB;
@@ -155,13 +156,13 @@ std::string AvoidanceSection(const std::string& folder) {
     for (size_t k = 0; k < std::size(kAgents); ++k) md += "---:|---:|---:|";
     md += "\n";
     for (size_t m = 0; m < 4; ++m) {
-      md += std::string("| ") + published[m].method + " | " + Number(published[m].collisions, 3) +
-            " | " + Number(published[m].separation, 3) + " | " +
-            Number(published[m].milliseconds, 3) + " |";
+      md += std::string("| ") + published[m].method + " | " + Fixed(published[m].collisions, 3) +
+            " | " + Fixed(published[m].separation, 3) + " | " +
+            Fixed(published[m].milliseconds, 3) + " |";
       for (const RingStudy& ring : rings) {
         const Cell& c = ring.cells[m][condition];
         md += " " + WithInterval(c.contacts, 2) + " | " + WithInterval(c.gap, 3) + " | " +
-              Number(c.decision_seconds * 1e6, 2) + " |";
+              Fixed(c.decision_seconds * 1e6, 2) + " |";
       }
       md += "\n";
     }
