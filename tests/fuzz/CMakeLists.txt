@@ -1,11 +1,11 @@
 # libFuzzer targets for the readers of everything a user can hand mrcov: scenario files, study
-# files with command-line changes, runs.csv / timing.csv rows of a shard, trace files. Built
-# only with clang and MRCOV_FUZZ=ON (the "sanitize" preset), linked with AddressSanitizer and
-# UndefinedBehaviorSanitizer. Each is a CTest test of the fuzz tier that runs for a bounded
-# time from its committed corpus (tests/fuzz/corpus/<target>/, seeded with the shipped files)
-# and fails on any crash, leak, hang, uncaught exception or sanitizer report.
+# files with command-line changes, runs.csv / timing.csv rows of a shard, trace files, a sweep's
+# journal. Built only with clang and MRCOV_FUZZ=ON (the "sanitize" preset), linked with
+# AddressSanitizer and UndefinedBehaviorSanitizer. Each is a CTest test of the fuzz tier that
+# runs for a bounded time from its committed corpus (tests/fuzz/corpus/<target>/, seeded with the
+# shipped files) and fails on any crash, leak, hang, uncaught exception or sanitizer report.
 set(MRCOV_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz test runs")
-foreach(target scenario study runs_csv trace)
+foreach(target scenario study runs_csv trace journal)
   add_executable(${target}_fuzz ${target}_fuzz.cc)
   target_link_libraries(${target}_fuzz PRIVATE mrcov_io)
   target_compile_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)

@@ -1,0 +1,63 @@
+// Fuzz target: a sweep's journal as `mrcov sweep --resume` reopens it (engine/io/run_journal.h),
+// each record read back as a runs.csv and a timing.csv row of a small study of two algorithms
+// and a grid of two points. The input is the journal after its header line (the header of this
+// identity is written first, so that the records themselves are fuzzed). Every input must be
+// taken, cut off as torn, or refused with an InputError; the journal is reopened in a scratch
+// file of this process.
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+#include "engine/io/input_error.h"
+#include "engine/io/run_journal.h"
+#include "engine/io/runs_csv.h"
+
+namespace {
+
+const mrcov::engine::Study& SmallStudy() {
+  static const mrcov::engine::Study study = [] {
+    mrcov::engine::Study s;
+    s.name = "fuzz";
+    s.algorithms = {mrcov::engine::Algorithm::kExisting, mrcov::engine::Algorithm::kModified};
+    s.seed_count = 3;
+    s.axes = {"iterations"};
+    for (int k : {20, 30}) {
+      mrcov::engine::StudyPoint point;
+      point.axis_values = {std::to_string(k)};
+      point.scenario.iterations = k;
+      s.points.push_back(point);
+    }
+    return s;
+  }();
+  return study;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const mrcov::io::RunsCsv csv(SmallStudy());
+  static const std::string identity =
+      mrcov::io::JournalIdentity(SmallStudy(), {0, 12}, csv.Header());
+  static const std::string file = "journal-fuzz-" + std::to_string(::getpid());
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << "mrcov-journal-1 " << identity << "\n";
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  size_t job = 0;
+  bool complete = false;
+  try {
+    mrcov::io::RunJournal::Resume(
+        file, identity,
+        [&](const mrcov::io::RunJournal::Record& record) {
+          if (job < 12) csv.Parse(job++, record.runs_row, file, record.timing_row, file);
+        },
+        complete);
+  } catch (const mrcov::io::InputError&) {
+  }
+  return 0;
+}
