@@ -195,6 +195,7 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
     m.obstacle_noise[o] = d.aggressiveness * d.noise_per_aggressiveness;
     m.obstacle_collides_after_exit[o] = d.collides_after_exit;
   }
+  m.obstacle_motion = CompileObstacleMotion(s);
 
   m.observation_noise = s.sensing.position_noise;
   m.robot_position_noise = s.sensing.robot_position_noise;

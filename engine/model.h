@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/nominal_path.h"
+#include "engine/obstacle_motion.h"
 #include "engine/scenario.h"
 #include "kernels/density.h"
 #include "kernels/partition_route.h"
@@ -76,6 +77,8 @@ struct Model {
   Eigen::ArrayXd obstacle_velocity_y;                                  // (n_obstacles)
   Eigen::ArrayXd obstacle_noise;                                       // (n_obstacles) a * sigma_a
   Eigen::Array<bool, Eigen::Dynamic, 1> obstacle_collides_after_exit;  // (n_obstacles)
+  // Each obstacle's motion model and what it does at the bound (engine/obstacle_motion.h).
+  ObstacleMotionModel obstacle_motion;
 
   double observation_noise = 0.0;
   VelocityEstimator velocity_estimator = VelocityEstimator::kFiniteDifference;

@@ -2,7 +2,11 @@
 // The nominal path of a model: the robots' positions and partitions, k = 0..K, of the run in
 // which avoidance never changes u*. Nothing else about a run moves the robots: u* and patrol
 // depend on the robots alone and on whether the obstacles' nominal paths are in the bound,
-// never on the obstacles' noise or the sensing. So every run of the model, whatever its seed,
+// never on the obstacles' noise or the sensing. (An obstacle whose motion model can leave the
+// bound at a time its noise or the robots decide, as a random walk or a pursuer that stops at
+// the bound, makes patrol depend on that too. Results stay right: a run takes a partition from
+// the path only while its x(k) is bit for bit the path's, and the partition is a pure function
+// of x(k).) So every run of the model, whatever its seed,
 // follows this path until the first step at which avoidance overrides some u*; the `existing`
 // algorithm, without avoidance, follows it all the way. A run on grid samples (the model's own)
 // takes the partition of x(k) from here while its x(k) is bit for bit the path's, which gives

@@ -116,4 +116,14 @@ class Rng {
   bool has_spare_ = false;
 };
 
+// Obstacle o's own motion stream. Obstacle 0 draws from the run's obstacle stream, as the one
+// obstacle of the report always has; every other obstacle from a stream keyed by its index, so
+// adding an obstacle, or one leaving the bound, leaves the others' noise as it was.
+inline Rng ObstacleRng(uint64_t run_seed, uint64_t obstacle) {
+  if (obstacle == 0) return Rng(run_seed, Stream::kObstacleMotion);
+  const uint64_t key =
+      HashWords({run_seed, static_cast<uint64_t>(Stream::kObstacleMotion), obstacle});
+  return Rng(key, Stream::kObstacleMotion);
+}
+
 }  // namespace mrcov::engine

@@ -60,6 +60,41 @@ struct RobotsDef {
   bool operator==(const RobotsDef&) const = default;
 };
 
+// How an obstacle moves (docs/model.md, section 9). One switch in engine/obstacle_motion.cc;
+// the line with jitter, the report's, first so that it stays the default.
+enum class ObstacleMotion {
+  kLineJitter,  // "line_jitter": the nominal line p0 + v t plus fresh jitter (eqs. 3.22-3.24)
+  kRandomWalk,  // "random_walk": the velocity takes a Gaussian step each iteration, capped
+  kUnicycle,    // "unicycle": constant speed |v|, heading turned by a bounded random rate
+  kBounce,      // "bounce": a straight line at v, reflected by the bound's edges
+  kPursuer,     // "pursuer": at speed |v| towards the nearest robot of x(k)
+  kWaypoints,   // "waypoints": at speed |v| round a closed polygonal path
+};
+
+// What an obstacle does when its next (noise-free) position would leave the bound.
+enum class ObstacleAtBound {
+  kStop,    // "stop": it stays where it is and is inactive from then on (the report's)
+  kBounce,  // "bounce": reflected by the edge it crosses, its velocity too
+  kWrap,    // "wrap": re-enters at the opposite edge (axis-aligned rectangular bounds only)
+  kLeave,   // "leave": it takes the step out of the bound and is inactive from then on
+};
+
+// random_walk: v(k+1) = v(k) + N(0, step_std^2 I), clipped to speed_max; v(0) = velocity.
+struct RandomWalkDef {
+  double step_std = 0.01;  // velocity units, per iteration
+  double speed_max = 0.1;  // per time unit
+
+  bool operator==(const RandomWalkDef&) const = default;
+};
+
+// unicycle (eqs. 3.16-3.18 with a random turn rate): psi(k+1) = psi(k) + r dt with r uniform
+// in [-turn_rate_max, turn_rate_max]; psi(0) is the heading of velocity, the speed is |velocity|.
+struct UnicycleDef {
+  double turn_rate_max = 0.2;  // radians per time unit
+
+  bool operator==(const UnicycleDef&) const = default;
+};
+
 struct ObstacleDef {
   double radius = 0.5;
   Vec2 start = {1.0, 4.0};
@@ -73,6 +108,13 @@ struct ObstacleDef {
   // path and never avoid, so a robot assumes this share of the work is done by the obstacle:
   // 0, the report's obstacle, leaves all of it to the robot.
   double responsibility = 0.0;
+  // How it moves and what it does at the bound; each model reads only its own parameters.
+  ObstacleMotion motion = ObstacleMotion::kLineJitter;
+  ObstacleAtBound at_bound = ObstacleAtBound::kStop;
+  RandomWalkDef random_walk;
+  UnicycleDef unicycle;
+  // waypoints: the corners of the closed path, visited in order from the start (at least 2).
+  std::vector<Vec2> waypoints;
 
   bool operator==(const ObstacleDef&) const = default;
 };

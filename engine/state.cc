@@ -92,7 +92,7 @@ State MakeState(const Model& model, uint64_t seed) {
 
   if (model.nominal_path) state.nominal_path = model.nominal_path->Get(model);
 
-  state.obstacle_rng = Rng(seed, Stream::kObstacleMotion);
+  state.obstacle_motion = MakeObstacleMotionState(model, seed);
   state.sensing_rng = Rng(seed, Stream::kSensing);
   state.jitter_rng = Rng(seed, Stream::kPreferredJitter);
 

@@ -75,7 +75,8 @@ struct State {
   // PartitionAndGoals takes the partition of x(k) from there.
   std::shared_ptr<const NominalPath> nominal_path;
 
-  Rng obstacle_rng;
+  // The obstacles' motion: each obstacle's own stream, its model's state and its decided step.
+  ObstacleMotionState obstacle_motion;
   Rng sensing_rng;
   Rng jitter_rng;  // navigation's preferred_jitter
 

@@ -281,28 +281,6 @@ void Move(const Model& model, State& state, Scratch& scratch) {
   }
 }
 
-void MoveObstacles(const Model& model, State& state) {
-  state.previous_obstacle_x = state.obstacle_x;
-  state.previous_obstacle_y = state.obstacle_y;
-  const double t = (state.k + 1) * model.dt;
-  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
-    if (!state.obstacle_active[o]) continue;
-    const double nominal_x = model.obstacle_start_x[o] + model.obstacle_velocity_x[o] * t;
-    const double nominal_y = model.obstacle_start_y[o] + model.obstacle_velocity_y[o] * t;
-    if (!kernels::Contains(model.bound, nominal_x, nominal_y)) {
-      // The nominal path has left the bound: the obstacle stops where it is.
-      state.obstacle_active[o] = false;
-      state.obstacle_exit_iteration[o] = state.k + 1;
-      continue;
-    }
-    const double noise = model.obstacle_noise[o];
-    const double nx = noise > 0.0 ? noise * state.obstacle_rng.Normal() : 0.0;
-    const double ny = noise > 0.0 ? noise * state.obstacle_rng.Normal() : 0.0;
-    state.obstacle_x[o] = nominal_x + nx;
-    state.obstacle_y[o] = nominal_y + ny;
-  }
-}
-
 void Measure(const Model& model, State& state, Scratch& scratch) {
   // Robots are identical discs (robots.radius), so one reach serves every pair.
   const double reach = 2.0 * model.robot_radius[0];
@@ -385,6 +363,8 @@ void Step(const Model& model, State& state, Scratch& scratch, StageProfile* prof
     state.avoidance_seconds += std::chrono::duration<double>(Clock::now() - start).count();
   }
   lap(Stage::kAvoid);
+  DecideObstacles(model, state);
+  lap(Stage::kObstacle);
   Move(model, state, scratch);
   lap(Stage::kMove);
   MoveObstacles(model, state);

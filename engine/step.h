@@ -31,7 +31,10 @@ void Patrol(const Model& model, State& state, Scratch& scratch);
 void Avoid(const Model& model, State& state, Scratch& scratch);
 // 6. x(k + 1) = x(k) + u dt, projected into the bound.
 void Move(const Model& model, State& state, Scratch& scratch);
-// 7. Obstacles follow their noisy nominal path until it leaves the bound (eqs. 3.22-3.24).
+// 7. Obstacles move by their motion models (engine/obstacle_motion.cc): each one's step is
+// decided from the state at k, the robots' x(k) among it, before the robots move ...
+void DecideObstacles(const Model& model, State& state);
+// ... and committed after them, with the exits it decided.
 void MoveObstacles(const Model& model, State& state);
 // 8. Collisions, separations and path lengths at k + 1.
 void Measure(const Model& model, State& state, Scratch& scratch);

@@ -104,6 +104,62 @@ double DensityAt(const std::vector<DensityComponent>& density, double x, double 
   return sum;
 }
 
+// Whether the bound is a rectangle with sides along the axes: wrap's torus is one.
+bool IsAxisAlignedRectangle(const std::vector<Vec2>& bound) {
+  if (bound.size() != 4) return false;
+  for (size_t v = 0; v < 4; ++v) {
+    const Vec2& a = bound[v];
+    const Vec2& b = bound[(v + 1) % 4];
+    if (a[0] != b[0] && a[1] != b[1]) return false;
+  }
+  return true;
+}
+
+const char* kAtBoundNames[] = {"stop", "bounce", "wrap", "leave"};
+
+// An obstacle's motion model and its parameters (docs/model.md, section 9).
+void CheckObstacleMotion(Checker& c, const std::string& p, const ObstacleDef& o, const Scenario& s,
+                         const kernels::ConvexPolygon& bound) {
+  c.NonNegative(p + ".random_walk.step_std", o.random_walk.step_std);
+  c.Positive(p + ".random_walk.speed_max", o.random_walk.speed_max);
+  c.NonNegative(p + ".unicycle.turn_rate_max", o.unicycle.turn_rate_max);
+  if (c.problem) return;
+  const char* at_bound = kAtBoundNames[static_cast<size_t>(o.at_bound)];
+  if (o.motion == ObstacleMotion::kBounce && o.at_bound != ObstacleAtBound::kStop &&
+      o.at_bound != ObstacleAtBound::kBounce) {
+    c.problem = Problem{p + ".at_bound",
+                        "\"stop\" or \"bounce\" with motion \"bounce\" (it always reflects)",
+                        std::string("\"") + at_bound + "\""};
+    return;
+  }
+  if (o.at_bound == ObstacleAtBound::kWrap && !IsAxisAlignedRectangle(s.bound)) {
+    c.problem = Problem{
+        p + ".at_bound", "\"wrap\" only in a bound that is a rectangle with sides along the axes",
+        "a bound of " + std::to_string(s.bound.size()) + " vertices that is not one"};
+    return;
+  }
+  const std::vector<Vec2>& w = o.waypoints;
+  if (o.motion != ObstacleMotion::kWaypoints) {
+    if (!w.empty()) {
+      c.problem = Problem{p + ".waypoints", "no waypoints unless motion is \"waypoints\"",
+                          std::to_string(w.size()) + " waypoints"};
+    }
+    return;
+  }
+  if (w.size() < 2) {
+    c.problem = Problem{p + ".waypoints", "at least 2 waypoints with motion \"waypoints\"",
+                        std::to_string(w.size()) + " waypoints"};
+    return;
+  }
+  for (size_t i = 0; i < w.size(); ++i) {
+    c.Inside(Index(p + ".waypoints", i), w[i], bound);
+    if (!c.problem && w[i] == w[(i + 1) % w.size()]) {
+      c.problem = Problem{Index(p + ".waypoints", i),
+                          "a point other than the next one of the closed path", Format(w[i])};
+    }
+  }
+}
+
 }  // namespace
 
 double DensityWeight(const Scenario& scenario) {
@@ -253,6 +309,7 @@ std::optional<Problem> Validate(const Scenario& s) {
     c.NonNegative(p + ".aggressiveness", o.aggressiveness);
     c.NonNegative(p + ".noise_per_aggressiveness", o.noise_per_aggressiveness);
     c.Between(p + ".responsibility", o.responsibility, 0.0, 1.0, "a share in [0, 1]");
+    CheckObstacleMotion(c, p, o, s, bound);
   }
 
   c.NonNegative("sensing.position_noise", s.sensing.position_noise);

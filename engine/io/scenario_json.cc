@@ -24,6 +24,10 @@ const std::vector<std::string> kAvoidanceMethods = {"none", "vo", "rvo", "hrvo",
 const std::vector<std::string> kAvoidanceMethodsRead = {
     "none", "vo", "rvo", "hrvo", "orca", "apf", "velocity_obstacle"};
 const std::vector<std::string> kTaskKinds = {"coverage", "navigation"};
+// In ObstacleMotion's and ObstacleAtBound's orders.
+const std::vector<std::string> kObstacleMotions = {"line_jitter", "random_walk", "unicycle",
+                                                   "bounce",      "pursuer",     "waypoints"};
+const std::vector<std::string> kObstacleAtBounds = {"stop", "bounce", "wrap", "leave"};
 
 engine::DensityComponent ReadComponent(JsonReader r) {
   engine::DensityComponent d;
@@ -36,6 +40,37 @@ engine::DensityComponent ReadComponent(JsonReader r) {
   return d;
 }
 
+// The motion model's fields of one obstacle (ReadObstacle finishes the object).
+void ReadObstacleMotion(JsonReader& r, engine::ObstacleDef& o) {
+  if (const int m = r.ReadChoice("motion", kObstacleMotions); m >= 0) {
+    o.motion = static_cast<engine::ObstacleMotion>(m);
+  }
+  if (const int b = r.ReadChoice("at_bound", kObstacleAtBounds); b >= 0) {
+    o.at_bound = static_cast<engine::ObstacleAtBound>(b);
+  }
+  {
+    JsonReader walk = r.Object("random_walk");
+    walk.Read("step_std", o.random_walk.step_std);
+    walk.Read("speed_max", o.random_walk.speed_max);
+    walk.Finish();
+  }
+  {
+    JsonReader unicycle = r.Object("unicycle");
+    unicycle.Read("turn_rate_max", o.unicycle.turn_rate_max);
+    unicycle.Finish();
+  }
+  r.Read("waypoints", o.waypoints);
+}
+
+json ObstacleMotionToJson(const engine::ObstacleDef& o) {
+  return {{"motion", kObstacleMotions[static_cast<size_t>(o.motion)]},
+          {"at_bound", kObstacleAtBounds[static_cast<size_t>(o.at_bound)]},
+          {"random_walk",
+           {{"step_std", o.random_walk.step_std}, {"speed_max", o.random_walk.speed_max}}},
+          {"unicycle", {{"turn_rate_max", o.unicycle.turn_rate_max}}},
+          {"waypoints", o.waypoints}};
+}
+
 engine::ObstacleDef ReadObstacle(JsonReader r) {
   engine::ObstacleDef o;
   r.Read("radius", o.radius);
@@ -45,6 +80,7 @@ engine::ObstacleDef ReadObstacle(JsonReader r) {
   r.Read("noise_per_aggressiveness", o.noise_per_aggressiveness);
   r.Read("collides_after_exit", o.collides_after_exit);
   r.Read("responsibility", o.responsibility);
+  ReadObstacleMotion(r, o);
   r.Finish();
   return o;
 }
@@ -194,6 +230,7 @@ json ScenarioToJson(const engine::Scenario& s) {
                               {"noise_per_aggressiveness", o.noise_per_aggressiveness},
                               {"collides_after_exit", o.collides_after_exit},
                               {"responsibility", o.responsibility}});
+    j["obstacles"].back().update(ObstacleMotionToJson(o));
   }
   j["sensing"] = {
       {"position_noise", s.sensing.position_noise},

@@ -190,6 +190,52 @@ const Case kCases[] = {
      "robots.responsibilities[2]", "a share in [0, 1]", "2"},
     {"ObstacleResponsibilityNegative", [](Scenario& s) { s.obstacles[0].responsibility = -0.1; },
      "obstacles[0].responsibility", "a share in [0, 1]", "-0.1"},
+    {"RandomWalkStepNegative", [](Scenario& s) { s.obstacles[0].random_walk.step_std = -1; },
+     "obstacles[0].random_walk.step_std", "a number >= 0", "-1"},
+    {"RandomWalkSpeedZero", [](Scenario& s) { s.obstacles[0].random_walk.speed_max = 0; },
+     "obstacles[0].random_walk.speed_max", "a number > 0", "0"},
+    {"UnicycleTurnRateNaN", [](Scenario& s) { s.obstacles[0].unicycle.turn_rate_max = kNaN; },
+     "obstacles[0].unicycle.turn_rate_max", "a finite number", "nan"},
+    {"BounceMotionLeaving",
+     [](Scenario& s) {
+       s.obstacles[0].motion = ObstacleMotion::kBounce;
+       s.obstacles[0].at_bound = ObstacleAtBound::kLeave;
+     },
+     "obstacles[0].at_bound", "\"stop\" or \"bounce\" with motion \"bounce\" (it always reflects)",
+     "\"leave\""},
+    {"WrapInATriangle",
+     [](Scenario& s) {
+       s.bound = {{0, 0}, {10, 0}, {0, 10}};
+       s.robots.starts = {{1, 1}};
+       s.obstacles[0].start = {1, 4};
+       s.obstacles[0].at_bound = ObstacleAtBound::kWrap;
+     },
+     "obstacles[0].at_bound",
+     "\"wrap\" only in a bound that is a rectangle with sides along the axes",
+     "a bound of 3 vertices that is not one"},
+    {"WaypointsWithoutTheMotion",
+     [](Scenario& s) {
+       s.obstacles[0].waypoints = {{1, 1}, {2, 2}};
+     },
+     "obstacles[0].waypoints", "no waypoints unless motion is \"waypoints\"", "2 waypoints"},
+    {"WaypointsTooFew",
+     [](Scenario& s) {
+       s.obstacles[0].motion = ObstacleMotion::kWaypoints;
+       s.obstacles[0].waypoints = {{1, 1}};
+     },
+     "obstacles[0].waypoints", "at least 2 waypoints with motion \"waypoints\"", "1 waypoints"},
+    {"WaypointOutside",
+     [](Scenario& s) {
+       s.obstacles[0].motion = ObstacleMotion::kWaypoints;
+       s.obstacles[0].waypoints = {{1, 1}, {12, 2}};
+     },
+     "obstacles[0].waypoints[1]", "a point inside the bound", "[12, 2]"},
+    {"WaypointRepeated",
+     [](Scenario& s) {
+       s.obstacles[0].motion = ObstacleMotion::kWaypoints;
+       s.obstacles[0].waypoints = {{1, 1}, {3, 2}, {3, 2}};
+     },
+     "obstacles[0].waypoints[1]", "a point other than the next one of the closed path", "[3, 2]"},
     {"OrcaNoNeighbours", [](Scenario& s) { s.avoidance.orca.max_neighbors = 0; },
      "avoidance.orca.max_neighbors", "an integer >= 1", "0"},
     {"OrcaHorizonZero", [](Scenario& s) { s.avoidance.orca.time_horizon = 0; },
@@ -237,6 +283,26 @@ INSTANTIATE_TEST_SUITE_P(Validate, ValidateCase, testing::ValuesIn(kCases),
                          [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
 
 TEST(Validate, ReferenceScenarioIsValid) { EXPECT_FALSE(Validate(Scenario{}).has_value()); }
+
+// Every motion model with every rule at the bound it allows, wrap in the default square bound.
+TEST(Validate, ObstacleMotionsAndBoundRulesAreValid) {
+  for (ObstacleMotion motion :
+       {ObstacleMotion::kLineJitter, ObstacleMotion::kRandomWalk, ObstacleMotion::kUnicycle,
+        ObstacleMotion::kPursuer, ObstacleMotion::kWaypoints}) {
+    for (ObstacleAtBound rule : {ObstacleAtBound::kStop, ObstacleAtBound::kBounce,
+                                 ObstacleAtBound::kWrap, ObstacleAtBound::kLeave}) {
+      Scenario s;
+      s.obstacles[0].motion = motion;
+      s.obstacles[0].at_bound = rule;
+      if (motion == ObstacleMotion::kWaypoints) s.obstacles[0].waypoints = {{2, 2}, {8, 8}};
+      EXPECT_FALSE(Validate(s).has_value());
+    }
+  }
+  Scenario s;
+  s.obstacles[0].motion = ObstacleMotion::kBounce;
+  s.obstacles[0].at_bound = ObstacleAtBound::kBounce;
+  EXPECT_FALSE(Validate(s).has_value());
+}
 
 TEST(Validate, EdgesOfTheRangesAreValid) {
   Scenario s;

@@ -94,7 +94,12 @@ engine::Scenario EveryFieldChanged() {
                   .aggressiveness = 3,
                   .noise_per_aggressiveness = 0.04,
                   .collides_after_exit = true,
-                  .responsibility = 0.3}};
+                  .responsibility = 0.3,
+                  .motion = engine::ObstacleMotion::kWaypoints,
+                  .at_bound = engine::ObstacleAtBound::kLeave,
+                  .random_walk = {.step_std = 0.02, .speed_max = 0.3},
+                  .unicycle = {.turn_rate_max = 0.5},
+                  .waypoints = {{5, 5}, {10, 5}, {10, 10}}}};
   s.sensing = {.position_noise = 0.02,
                .velocity_estimator = engine::VelocityEstimator::kLeastSquares,
                .window = 4,
