@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "engine/avoidance.h"
+#include "engine/kinematics.h"
 #include "kernels/polygon.h"
 #include "kernels/velocity_obstacle.h"
 
@@ -158,6 +159,19 @@ SampledThreats SampledThreatsOf(const Model& model, const State& state, Scratch&
   return threats;
 }
 
+// Unicycle robots choose among the candidates they can reach in one step only
+// (scratch.candidate_reachable, marked for the robot deciding).
+bool ReachableOnly(const Model& model) { return model.kinematics == KinematicsModel::kUnicycle; }
+
+// Clears the `free` flag of the candidates [first, first + count) out of reach.
+void ExcludeUnreachable(const Model& model, Scratch& scratch, Eigen::Index first,
+                        Eigen::Index count) {
+  if (!ReachableOnly(model)) return;
+  for (Eigen::Index c = first; c < first + count; ++c) {
+    scratch.candidate_free[c] = scratch.candidate_free[c] && scratch.candidate_reachable[c];
+  }
+}
+
 kernels::ThreatsRef ThreatSegment(const Scratch& scratch, Eigen::Index first, Eigen::Index count) {
   return {scratch.threat_rel_x.segment(first, count), scratch.threat_rel_y.segment(first, count),
           scratch.threat_vel_x.segment(first, count), scratch.threat_vel_y.segment(first, count),
@@ -185,6 +199,7 @@ void ScoreAllCandidates(const Model& model, const State& state, Scratch& scratch
   kernels::InsideAfterStep(model.bound, state.x[i], state.y[i], scratch.candidate_x,
                            scratch.candidate_y, model.dt, scratch.candidate_inside);
   scratch.candidate_free = scratch.candidate_free && scratch.candidate_inside;
+  ExcludeUnreachable(model, scratch, 0, scratch.candidate_x.size());
 }
 
 // The same for the candidates of one group, [first, first + count): one pass over both sets of
@@ -218,6 +233,7 @@ void ScoreGroup(const Model& model, const State& state, Scratch& scratch, Eigen:
           std::min(scratch.candidate_first_contact[c], scratch.robot_first_contact[c]);
     }
   }
+  ExcludeUnreachable(model, scratch, first, count);
   for (Eigen::Index c = first; c < first + count; ++c) {
     if (scratch.candidate_free[c] &&
         !kernels::Contains(model.bound, state.x[i] + scratch.candidate_x[c] * model.dt,
@@ -299,6 +315,7 @@ void AvoidSampled(const Model& model, State& state, Scratch& scratch) {
     // Candidate 0 is u*, candidate 1 is standing still, the rest is the fixed polar set.
     scratch.candidate_x[0] = scratch.preferred_x[i];
     scratch.candidate_y[0] = scratch.preferred_y[i];
+    if (ReachableOnly(model)) MarkReachableCandidates(model, state, scratch, i);
     // The shortcuts assume a finite u* of speed at most v_max; any other is scored in full.
     const bool finite =
         std::isfinite(scratch.preferred_x[i]) && std::isfinite(scratch.preferred_y[i]);
@@ -309,6 +326,14 @@ void AvoidSampled(const Model& model, State& state, Scratch& scratch) {
           threats.reachable_robots < threats.robots) {
         ScoreAllCandidates(model, state, scratch, i, threats.obstacles, threats.obstacles,
                            threats.robots);
+      }
+      if (ReachableOnly(model)) {
+        // Any reachable candidate before any other; among them the contacts and gaps decide.
+        for (Eigen::Index c = 0; c < scratch.candidate_x.size(); ++c) {
+          if (scratch.candidate_reachable[c]) continue;
+          scratch.candidate_first_contact[c] = -std::numeric_limits<double>::infinity();
+          scratch.candidate_gap[c] = -std::numeric_limits<double>::infinity();
+        }
       }
       chosen = kernels::ChooseCandidate(
           scratch.candidate_x, scratch.candidate_y, scratch.preferred_x[i], scratch.preferred_y[i],

@@ -24,6 +24,15 @@ double Sum(const std::vector<int>& counts) {
 
 bool IsCoverage(const Scenario& s) { return s.task.kind == TaskKind::kCoverage; }
 bool IsNavigation(const Scenario& s) { return s.task.kind == TaskKind::kNavigation; }
+bool IsUnicycle(const Scenario& s) {
+  return s.robots.kinematics.model == KinematicsModel::kUnicycle;
+}
+
+double MeanTrackingError(const RunSummary& run) {
+  double sum = 0.0;
+  for (double e : run.tracking_error) sum += e;
+  return sum / static_cast<double>(run.tracking_error.size());
+}
 
 double TotalPathLength(const RunSummary& run) {
   double total = 0.0;
@@ -56,6 +65,8 @@ constexpr MetricDefinition kMetrics[] = {
        return r.arrival_iteration[i] >= 0 ? 1.0 * r.arrival_iteration[i] : kNone;
      },
      IsNavigation},
+    {"tracking_error", true, false, [](const RunSummary& r, int i) { return r.tracking_error[i]; },
+     IsUnicycle},
     {"total_collisions", false, true,
      [](const RunSummary& r, int) { return 1.0 * r.total_collisions; }},
     {"total_events", false, true, [](const RunSummary& r, int) { return 1.0 * r.total_events; }},
@@ -93,6 +104,9 @@ constexpr MetricDefinition kMetrics[] = {
        return r.all_arrived_iteration >= 0 ? 1.0 * r.all_arrived_iteration : kNone;
      },
      IsNavigation},
+    // The robots' mean tracking error.
+    {"tracking_error", false, false, [](const RunSummary& r, int) { return MeanTrackingError(r); },
+     IsUnicycle},
     {"obstacle_exit_iteration", false, false,
      [](const RunSummary& r, int) {
        return r.obstacle_exit_iteration >= 0 ? 1.0 * r.obstacle_exit_iteration : kNone;

@@ -124,6 +124,17 @@ void CompileCandidates(const AvoidanceDef& a, double speed_max, Model& m) {
   }
 }
 
+void CompileKinematics(const Scenario& s, Model& m) {
+  const KinematicsDef& k = s.robots.kinematics;
+  m.kinematics = k.model;
+  m.turn_step = k.turn_rate_max * s.dt;
+  m.speed_step = k.acceleration_max * s.dt;
+  m.initial_heading.setZero(m.n_robots);
+  for (size_t i = 0; i < k.headings.size(); ++i) {
+    m.initial_heading[static_cast<Eigen::Index>(i)] = k.headings[i];
+  }
+}
+
 }  // namespace
 
 void CheckDensityMass(double total_weight, Eigen::Index n_samples, const Scenario& scenario) {
@@ -242,6 +253,7 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   m.start_noise = s.task.start_noise;
   m.goal_noise = s.task.goal_noise;
   m.preferred_jitter = s.task.preferred_jitter;
+  CompileKinematics(s, m);
   return m;
 }
 

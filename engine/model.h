@@ -105,6 +105,12 @@ struct Model {
 
   double epsilon = 0.0;
 
+  // robots.kinematics: how the chosen velocity becomes motion (engine/kinematics.h).
+  KinematicsModel kinematics = KinematicsModel::kHolonomic;
+  double turn_step = 0.0;          // unicycle: the largest heading change of a step, r_max dt
+  double speed_step = 0.0;         // unicycle: the largest speed change of a step, a_max dt
+  Eigen::ArrayXd initial_heading;  // (n_robots)
+
   // Navigation (task.kind): fixed goals instead of centroids, no partition at all.
   bool navigation = false;
   Eigen::ArrayXd task_goal_x;  // (n_robots) before the run's goal noise

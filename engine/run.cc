@@ -26,6 +26,7 @@ void Reserve(const Model& model, Trace& trace) {
   trace.obstacle_active.reserve(m);
   trace.position_error.reserve(rows);
   trace.objective.reserve(rows);
+  if (model.kinematics == KinematicsModel::kUnicycle) trace.heading.reserve(n);
 }
 
 void Record(const Model& model, const State& state, Trace& trace) {
@@ -46,6 +47,9 @@ void Record(const Model& model, const State& state, Trace& trace) {
   }
   trace.position_error.push_back(state.position_error);
   trace.objective.push_back(state.objective);
+  if (model.kinematics == KinematicsModel::kUnicycle) {
+    for (Eigen::Index i = 0; i < model.n_robots; ++i) trace.heading.push_back(state.heading[i]);
+  }
 }
 
 RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
@@ -92,6 +96,10 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
       s.path_ratio[i] = straight > 0.0 ? state.path_length[e] / straight
                                        : std::numeric_limits<double>::quiet_NaN();
     }
+  }
+  s.tracking_error.resize(static_cast<size_t>(state.tracking_error_sum.size()));
+  for (size_t i = 0; i < s.tracking_error.size(); ++i) {
+    s.tracking_error[i] = state.tracking_error_sum[static_cast<Eigen::Index>(i)] / model.iterations;
   }
   s.final_position_error = state.position_error;
   s.final_objective = state.objective;

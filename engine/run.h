@@ -41,8 +41,11 @@ struct RunSummary {
   std::vector<int> arrival_iteration;  // first k within the goal tolerance; -1: never
   int all_arrived_iteration = -1;      // first k with every robot there at once; -1: never
   std::vector<double> path_ratio;      // path length over the straight start-goal distance
-  double compute_seconds = 0.0;        // wall time of the run (not part of its results)
-  double decision_seconds = 0.0;       // its avoidance stage's wall time per robot-step (likewise)
+  // Unicycle robots only (holonomic runs leave it empty): the mean over the K steps of
+  // |applied - chosen velocity|, how far the kinematics kept each robot from its avoidance.
+  std::vector<double> tracking_error;
+  double compute_seconds = 0.0;   // wall time of the run (not part of its results)
+  double decision_seconds = 0.0;  // its avoidance stage's wall time per robot-step (likewise)
 };
 
 // Per-iteration record, rows k = 0..K, flattened row-major: entry (k, i) of a per-robot field
@@ -57,6 +60,7 @@ struct Trace {
   std::vector<double> observed_x, observed_y;            // (rows * n_obstacles)
   std::vector<unsigned char> obstacle_active;            // (rows * n_obstacles)
   std::vector<double> position_error, objective;         // (rows)
+  std::vector<double> heading;  // (rows * n_robots) unicycle runs only, else empty
 };
 
 RunSummary Run(const Model& model, uint64_t seed, Trace* trace = nullptr,

@@ -44,6 +44,26 @@ struct SamplesDef {
   bool operator==(const SamplesDef&) const = default;
 };
 
+// How a robot turns the velocity its avoidance chose into motion (docs/model.md, "Kinematics").
+// One switch in engine/kinematics.cc.
+enum class KinematicsModel {
+  kHolonomic,  // the chosen velocity is applied as it is (the report's robots)
+  kUnicycle,   // eqs. 3.13-3.15: forward speed along a heading, bounded turn rate and acceleration
+};
+
+struct KinematicsDef {
+  KinematicsModel model = KinematicsModel::kHolonomic;
+  // Unicycle: |heading rate| <= turn_rate_max (radians per time unit), |d speed / dt| <=
+  // acceleration_max (speed units per time unit); the forward speed stays in [0, speed_max].
+  double turn_rate_max = 1.0;
+  double acceleration_max = 0.5;
+  // The heading at k = 0, one per robot in the order of `starts` (radians from +x); empty: every
+  // robot faces +x. Robots start at rest.
+  std::vector<double> headings;
+
+  bool operator==(const KinematicsDef&) const = default;
+};
+
 struct RobotsDef {
   double radius = 1.0;
   double speed_max = 1.5;  // per time unit
@@ -56,6 +76,7 @@ struct RobotsDef {
   // One responsibility per robot, in the order of `starts`, replacing `responsibility`; empty:
   // every robot has `responsibility`.
   std::vector<double> responsibilities;
+  KinematicsDef kinematics;
 
   bool operator==(const RobotsDef&) const = default;
 };

@@ -134,6 +134,10 @@ State MakeState(const Model& model, uint64_t seed) {
   state.heading_change_sum.setZero(n);
   state.heading_steps.setZero(n);
   state.squared_acceleration.setZero(n);
+  state.heading = model.initial_heading;
+  const bool unicycle = model.kinematics == KinematicsModel::kUnicycle;
+  state.speed.setZero(unicycle ? n : 0);
+  state.tracking_error_sum.setZero(unicycle ? n : 0);
   return state;
 }
 
@@ -174,6 +178,8 @@ Scratch MakeScratch(const Model& model) {
     scratch.indexed.Reserve(n, kernels::MaxTileSlots(model.tile_size));
   }
   scratch.neighbour.setZero(n);
+  scratch.candidate_reachable.setConstant(model.kinematics == KinematicsModel::kUnicycle ? c : 0,
+                                          true);
   return scratch;
 }
 

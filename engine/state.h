@@ -103,6 +103,14 @@ struct State {
   // and at which all of them were at once.
   Eigen::ArrayXi arrival_iteration;  // (n_robots)
   int all_arrived_iteration = -1;
+
+  // Kinematics (engine/kinematics.h). Every robot's heading, radians in [-pi, pi]: a holonomic
+  // robot's is the direction of its last applied velocity whose speed exceeded 1e-9 v_max
+  // (unchanged otherwise), a unicycle's is its own state. A unicycle's forward speed, and the
+  // summed |applied - chosen velocity| over its steps.
+  Eigen::ArrayXd heading;             // (n_robots)
+  Eigen::ArrayXd speed;               // (n_robots) unicycle only, else empty
+  Eigen::ArrayXd tracking_error_sum;  // (n_robots) unicycle only, else empty
 };
 
 // Buffers reused by every step.
@@ -143,6 +151,8 @@ struct Scratch {
   kernels::RobotIndex robot_index;
   kernels::IndexedScratch indexed;  // the indexed partition's buffers (model.partition_route)
   Eigen::ArrayXi neighbour;         // (n_robots)
+  // Unicycle robots: which candidates the robot can reach in one step (engine/kinematics.h).
+  Eigen::Array<bool, Eigen::Dynamic, 1> candidate_reachable;  // (n_candidates), else empty
 };
 
 // The samples a run integrates over: the model's, or the run's own.

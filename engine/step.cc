@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/kinematics.h"
 #include "kernels/density.h"
 #include "kernels/partition.h"
 #include "kernels/partition_route.h"
@@ -264,6 +265,9 @@ void Patrol(const Model& model, State& state, Scratch& scratch) {
 }
 
 void Move(const Model& model, State& state, Scratch& scratch) {
+  Track(model, state, scratch);
+  const bool holonomic = model.kinematics == KinematicsModel::kHolonomic;
+  const double still = 1e-9 * model.speed_max;
   state.previous_x = state.x;
   state.previous_y = state.y;
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
@@ -278,6 +282,8 @@ void Move(const Model& model, State& state, Scratch& scratch) {
     AccumulateSmoothness(model, state, i, vx, vy);
     state.velocity_x[i] = vx;
     state.velocity_y[i] = vy;
+    // A holonomic robot faces where it last moved; a unicycle's heading is Track's.
+    if (holonomic && std::hypot(vx, vy) > still) state.heading[i] = std::atan2(vy, vx);
   }
 }
 

@@ -29,7 +29,8 @@ void PreferredVelocity(const Model& model, State& state, Scratch& scratch);
 void Patrol(const Model& model, State& state, Scratch& scratch);
 // 5. The avoidance method (avoidance.method; engine/avoidance.h) turns u* into the velocity.
 void Avoid(const Model& model, State& state, Scratch& scratch);
-// 6. x(k + 1) = x(k) + u dt, projected into the bound.
+// 6. The kinematics (robots.kinematics; engine/kinematics.h) turn the chosen velocity into the
+// applied u, then x(k + 1) = x(k) + u dt, projected into the bound.
 void Move(const Model& model, State& state, Scratch& scratch);
 // 7. Obstacles follow their noisy nominal path until it leaves the bound (eqs. 3.22-3.24).
 void MoveObstacles(const Model& model, State& state);

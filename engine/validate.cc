@@ -104,6 +104,23 @@ double DensityAt(const std::vector<DensityComponent>& density, double x, double 
   return sum;
 }
 
+// robots.kinematics.
+std::optional<Problem> CheckKinematics(Checker& c, const Scenario& s) {
+  const KinematicsDef& k = s.robots.kinematics;
+  c.Positive("robots.kinematics.turn_rate_max", k.turn_rate_max);
+  c.Positive("robots.kinematics.acceleration_max", k.acceleration_max);
+  if (!c.problem && !k.headings.empty() && k.headings.size() != s.robots.starts.size()) {
+    return Problem{"robots.kinematics.headings",
+                   "none, or one per robot (" + std::to_string(s.robots.starts.size()) + ")",
+                   std::to_string(k.headings.size())};
+  }
+  for (size_t i = 0; i < k.headings.size(); ++i) {
+    c.Between(Index("robots.kinematics.headings", i), k.headings[i], -std::numbers::pi,
+              std::numbers::pi, "an angle in [-pi, pi] (radians)");
+  }
+  return c.problem;
+}
+
 }  // namespace
 
 double DensityWeight(const Scenario& scenario) {
@@ -243,6 +260,7 @@ std::optional<Problem> Validate(const Scenario& s) {
   for (size_t i = 0; i < shares.size(); ++i) {
     c.Between(Index("robots.responsibilities", i), shares[i], 0.0, 1.0, "a share in [0, 1]");
   }
+  if (std::optional<Problem> problem = CheckKinematics(c, s)) return problem;
 
   for (size_t i = 0; i < s.obstacles.size(); ++i) {
     const std::string p = Index("obstacles", i);

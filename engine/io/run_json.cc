@@ -45,6 +45,8 @@ nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing
     j["coverage_complete"] = s.coverage_complete;
     j["completion_iteration"] = s.completion_iteration;
   }
+  // The kinematics' own field: holonomic runs track exactly.
+  if (!s.tracking_error.empty()) j["tracking_error"] = s.tracking_error;
   if (include_timing) {
     j["compute_seconds"] = s.compute_seconds;
     j["decision_seconds"] = s.decision_seconds;

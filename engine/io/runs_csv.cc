@@ -35,6 +35,8 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
     const bool navigation = p.scenario.task.kind == engine::TaskKind::kNavigation;
     has_navigation_ = has_navigation_ || navigation;
     has_coverage_ = has_coverage_ || !navigation;
+    has_unicycle_ =
+        has_unicycle_ || p.scenario.robots.kinematics.model == engine::KinematicsModel::kUnicycle;
   }
   header_ = "point";
   for (const std::string& axis : study.axes) header_ += "," + CsvField(axis);
@@ -52,6 +54,12 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
     for (size_t i = 1; i <= max_robots_; ++i) header_ += ",arrival_iteration_" + std::to_string(i);
     header_ += ",all_arrived_iteration";
     for (size_t i = 1; i <= max_robots_; ++i) header_ += ",path_ratio_" + std::to_string(i);
+  }
+  // The kinematics' columns only when the study has a point of unicycle robots.
+  if (has_unicycle_) {
+    for (size_t i = 1; i <= max_robots_; ++i) {
+      header_ += ",tracking_error_" + std::to_string(i);
+    }
   }
   columns_ = SplitCsvLine(header_);
   header_ += "\n";
@@ -102,6 +110,7 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
     if (navigation) row += std::to_string(s.all_arrived_iteration);
     per_robot(s.path_ratio);  // empty for coverage points
   }
+  if (has_unicycle_) per_robot(s.tracking_error);  // empty for holonomic points
   return row + "\n";
 }
 
@@ -213,7 +222,12 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
     per_robot(s.arrival_iteration);
     s.all_arrived_iteration = next(int{});
     per_robot(s.path_ratio);
+  } else if (has_navigation_) {
+    at += 2 * max_robots_ + 1;  // empty: checked by formatting the row again
   }
+  const bool unicycle = study_.points[r.index.point].scenario.robots.kinematics.model ==
+                        engine::KinematicsModel::kUnicycle;
+  if (has_unicycle_ && unicycle) per_robot(s.tracking_error);
   const std::vector<std::string> timing = SplitCsvLine(timing_line);
   if (timing.size() != 5) {
     throw InputError(timing_where, "(row)", "5 fields", std::to_string(timing.size()));

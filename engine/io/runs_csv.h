@@ -35,6 +35,7 @@ class RunsCsv {
   bool has_coverage_ = false;    // some point covers a density: its columns are there
   bool has_navigation_ = false;  // some point navigates: its columns are there
   size_t max_robots_ = 0;        // columns per per-robot field: the widest point's robot count
+  bool has_unicycle_ = false;    // some point's robots are unicycles: their columns are there
   std::string header_;
   std::vector<std::string> columns_;
 };

@@ -24,6 +24,8 @@ const std::vector<std::string> kAvoidanceMethods = {"none", "vo", "rvo", "hrvo",
 const std::vector<std::string> kAvoidanceMethodsRead = {
     "none", "vo", "rvo", "hrvo", "orca", "apf", "velocity_obstacle"};
 const std::vector<std::string> kTaskKinds = {"coverage", "navigation"};
+// In KinematicsModel's order.
+const std::vector<std::string> kKinematicsModels = {"holonomic", "unicycle"};
 
 engine::DensityComponent ReadComponent(JsonReader r) {
   engine::DensityComponent d;
@@ -47,6 +49,25 @@ engine::ObstacleDef ReadObstacle(JsonReader r) {
   r.Read("responsibility", o.responsibility);
   r.Finish();
   return o;
+}
+
+engine::KinematicsDef ReadKinematics(JsonReader r) {
+  engine::KinematicsDef k;
+  if (const int model = r.ReadChoice("model", kKinematicsModels); model >= 0) {
+    k.model = static_cast<engine::KinematicsModel>(model);
+  }
+  r.Read("turn_rate_max", k.turn_rate_max);
+  r.Read("acceleration_max", k.acceleration_max);
+  r.Read("headings", k.headings);
+  r.Finish();
+  return k;
+}
+
+json KinematicsToJson(const engine::KinematicsDef& k) {
+  return {{"model", kKinematicsModels[static_cast<size_t>(k.model)]},
+          {"turn_rate_max", k.turn_rate_max},
+          {"acceleration_max", k.acceleration_max},
+          {"headings", k.headings}};
 }
 
 }  // namespace
@@ -82,6 +103,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     robots.Read("starts", s.robots.starts);
     robots.Read("responsibility", s.robots.responsibility);
     robots.Read("responsibilities", s.robots.responsibilities);
+    s.robots.kinematics = ReadKinematics(robots.Object("kinematics"));
     robots.Finish();
   }
   if (r.Has("obstacles")) {
@@ -184,7 +206,8 @@ json ScenarioToJson(const engine::Scenario& s) {
                  {"gain", s.robots.gain},
                  {"starts", s.robots.starts},
                  {"responsibility", s.robots.responsibility},
-                 {"responsibilities", s.robots.responsibilities}};
+                 {"responsibilities", s.robots.responsibilities},
+                 {"kinematics", KinematicsToJson(s.robots.kinematics)}};
   j["obstacles"] = json::array();
   for (const engine::ObstacleDef& o : s.obstacles) {
     j["obstacles"].push_back({{"radius", o.radius},

@@ -21,7 +21,11 @@ std::string TraceToCsv(const engine::Trace& t) {
     out += ",obstacle_x_" + s + ",obstacle_y_" + s + ",observed_x_" + s + ",observed_y_" + s +
            ",active_" + s;
   }
-  out += ",position_error,objective\n";
+  out += ",position_error,objective";
+  // Unicycle runs: each robot's heading, the last columns.
+  const bool headings = !t.heading.empty();
+  for (size_t i = 1; headings && i <= n; ++i) out += ",heading_" + std::to_string(i);
+  out += '\n';
   for (size_t row = 0; row < t.iteration.size(); ++row) {
     out += std::to_string(t.iteration[row]);
     for (size_t i = 0; i < n; ++i) {
@@ -36,7 +40,9 @@ std::string TraceToCsv(const engine::Trace& t) {
              FormatDouble(t.observed_x[e]) + ',' + FormatDouble(t.observed_y[e]) + ',' +
              (t.obstacle_active[e] ? '1' : '0');
     }
-    out += ',' + FormatDouble(t.position_error[row]) + ',' + FormatDouble(t.objective[row]) + '\n';
+    out += ',' + FormatDouble(t.position_error[row]) + ',' + FormatDouble(t.objective[row]);
+    for (size_t i = 0; headings && i < n; ++i) out += ',' + FormatDouble(t.heading[row * n + i]);
+    out += '\n';
   }
   return out;
 }
@@ -47,7 +53,7 @@ namespace mrcov::io {
 namespace {
 
 // The header TraceToCsv writes for n robots and m obstacles, as column names.
-std::vector<std::string> HeaderColumns(size_t n, size_t m) {
+std::vector<std::string> HeaderColumns(size_t n, size_t m, bool headings) {
   std::vector<std::string> columns = {"k"};
   for (size_t i = 1; i <= n; ++i) {
     const std::string s = std::to_string(i);
@@ -64,6 +70,7 @@ std::vector<std::string> HeaderColumns(size_t n, size_t m) {
   }
   columns.push_back("position_error");
   columns.push_back("objective");
+  for (size_t i = 1; headings && i <= n; ++i) columns.push_back("heading_" + std::to_string(i));
   return columns;
 }
 
@@ -153,11 +160,13 @@ engine::Trace TraceFromCsv(const std::string& text, const std::string& file) {
   const std::vector<std::string_view> header = SplitFields(lines[0]);
   size_t n = 0;
   size_t m = 0;
+  bool headings = false;
   for (const std::string_view name : header) {
     if (name.rfind("x_", 0) == 0) ++n;
     if (name.rfind("obstacle_x_", 0) == 0) ++m;
+    if (name.rfind("heading_", 0) == 0) headings = true;
   }
-  const std::vector<std::string> columns = HeaderColumns(n, m);
+  const std::vector<std::string> columns = HeaderColumns(n, m, headings);
   bool header_ok = header.size() == columns.size();
   for (size_t c = 0; header_ok && c < columns.size(); ++c) header_ok = header[c] == columns[c];
   if (!header_ok) {
@@ -207,6 +216,7 @@ engine::Trace TraceFromCsv(const std::string& text, const std::string& file) {
     }
     t.position_error.push_back(row.Number());
     t.objective.push_back(row.Number());
+    for (size_t i = 0; headings && i < n; ++i) t.heading.push_back(row.Number());
   }
   if (t.iteration.empty()) {
     throw InputError(file, "line 2", "at least one row after the header", "none");

@@ -78,6 +78,8 @@ py::dict TraceArrays(const engine::Trace& t) {
   d["obstacle_active"] = Flags(t.obstacle_active, rows, obstacles);
   d["position_error"] = py::array_t<double>(rows, t.position_error.data());
   d["objective"] = py::array_t<double>(rows, t.objective.data());
+  // Unicycle runs only: (rows, robots) headings in radians.
+  if (!t.heading.empty()) d["heading"] = py::array_t<double>({rows, robots}, t.heading.data());
   return d;
 }
 

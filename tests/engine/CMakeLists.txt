@@ -1,5 +1,5 @@
 # Engine tests: one file per engine source, plus the determinism and reference-scenario checks.
-mrcov_test(engine_test avoidance_methods_test.cc avoidance_test.cc determinism_test.cc model_test.cc
+mrcov_test(engine_test avoidance_methods_test.cc avoidance_test.cc determinism_test.cc kinematics_test.cc model_test.cc
            neighbour_index_test.cc nominal_path_test.cc partition_route_test.cc reference_scenario_test.cc
            rng_test.cc run_test.cc step_test.cc validate_test.cc)
 

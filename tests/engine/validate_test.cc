@@ -188,6 +188,23 @@ const Case kCases[] = {
        s.robots.responsibilities[2] = 2;
      },
      "robots.responsibilities[2]", "a share in [0, 1]", "2"},
+    {"TurnRateZero", [](Scenario& s) { s.robots.kinematics.turn_rate_max = 0; },
+     "robots.kinematics.turn_rate_max", "a number > 0", "0"},
+    {"TurnRateInfinite", [](Scenario& s) { s.robots.kinematics.turn_rate_max = kInf; },
+     "robots.kinematics.turn_rate_max", "a finite number", "inf"},
+    {"AccelerationNegative", [](Scenario& s) { s.robots.kinematics.acceleration_max = -1; },
+     "robots.kinematics.acceleration_max", "a number > 0", "-1"},
+    {"HeadingsOnePerRobot",
+     [](Scenario& s) {
+       s.robots.kinematics.headings = {0.0, 1.0};
+     },
+     "robots.kinematics.headings", "none, or one per robot (5)", "2"},
+    {"HeadingOutOfRange",
+     [](Scenario& s) {
+       s.robots.kinematics.headings.assign(5, 0.0);
+       s.robots.kinematics.headings[3] = 4;
+     },
+     "robots.kinematics.headings[3]", "an angle in [-pi, pi] (radians)", "4"},
     {"ObstacleResponsibilityNegative", [](Scenario& s) { s.obstacles[0].responsibility = -0.1; },
      "obstacles[0].responsibility", "a share in [0, 1]", "-0.1"},
     {"OrcaNoNeighbours", [](Scenario& s) { s.avoidance.orca.max_neighbors = 0; },
