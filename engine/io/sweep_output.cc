@@ -460,7 +460,8 @@ std::string SummaryMarkdown(const SweepReport& r) {
       {"coverage complete (fraction)", "coverage_complete", 3},
       {"completion iteration (complete runs)", "completion_iteration", 1},
       {"every robot at its goal (fraction)", "success", 3},
-      {"all there from iteration (successful runs)", "all_arrived_iteration", 1}};
+      {"all there from iteration (successful runs)", "all_arrived_iteration", 1},
+      {"tracking error (unicycles, mean over robots)", "tracking_error", 4}};
   for (const auto& row : rows) {
     // A metric of the other task is in no cell: no row (absent, not zero).
     bool any = false;

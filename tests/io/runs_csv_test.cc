@@ -138,3 +138,45 @@ TEST(RunsCsvTest, RefusesRowsThatAreNotTheJobs) {
 
 }  // namespace
 }  // namespace mrcov::io
+
+namespace mrcov::io {
+namespace {
+
+// A holonomic coverage point, a unicycle navigation point and a unicycle coverage point: the
+// tracking errors are columns of their own, after the navigation columns, empty for the
+// holonomic point; and they read back.
+TEST(RunsCsvTest, TrackingErrorColumnsOfUnicyclePointsReadBack) {
+  engine::Study study = TwoPointStudy();
+  study.points.resize(3);
+  study.points[1].scenario.task.kind = engine::TaskKind::kNavigation;
+  study.points[1].scenario.robots.kinematics.model = engine::KinematicsModel::kUnicycle;
+  study.points[2].axis_values = {"\"unicycle\""};
+  study.points[2].scenario.robots.kinematics.model = engine::KinematicsModel::kUnicycle;
+  const RunsCsv csv(study);
+  EXPECT_NE(csv.Header().find(",path_ratio_5,tracking_error_1,"), std::string::npos);
+  EXPECT_EQ(csv.Header().substr(csv.Header().size() - 18), ",tracking_error_5\n");
+  for (size_t job = 0; job < engine::JobCount(study); ++job) {
+    SCOPED_TRACE("job " + std::to_string(job));
+    engine::JobResult written = ResultOf(study, job);
+    const engine::StudyPoint& point = study.points[written.index.point];
+    const size_t n = point.scenario.robots.starts.size();
+    if (point.scenario.task.kind == engine::TaskKind::kNavigation) {
+      written.summary.navigation = true;
+      written.summary.arrival_iteration.assign(n, 7);
+      written.summary.all_arrived_iteration = 9;
+      written.summary.path_ratio.assign(n, 1.25);
+    }
+    if (point.scenario.robots.kinematics.model == engine::KinematicsModel::kUnicycle) {
+      for (size_t i = 0; i < n; ++i) written.summary.tracking_error.push_back(0.5 + i);
+    }
+    const std::string row = csv.Row(written);
+    const engine::JobResult read =
+        csv.Parse(job, WithoutNewline(row), "runs.csv:2", WithoutNewline(csv.TimingRow(written)),
+                  "timing.csv:2");
+    EXPECT_EQ(csv.Row(read), row);
+    EXPECT_EQ(read.summary.tracking_error, written.summary.tracking_error);
+  }
+}
+
+}  // namespace
+}  // namespace mrcov::io

@@ -85,7 +85,7 @@ def run(scenario=None, seed=0, algorithm="modified", trace=False, memory_limit=N
     has "trace", numpy arrays over the iterations k = 0..K: "iteration" (K+1), "positions" and
     "goals" (K+1 x robots x 2), "in_collision" (K+1 x robots), "obstacle_positions" and
     "observed_obstacle_positions" (K+1 x obstacles x 2), "obstacle_active" (K+1 x obstacles),
-    "position_error" and "objective" (K+1).
+    "position_error" and "objective" (K+1); with unicycle robots, "heading" (K+1 x robots).
     """
     if scenario is None:
         scenario = {}
