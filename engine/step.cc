@@ -267,7 +267,7 @@ void Patrol(const Model& model, State& state, Scratch& scratch) {
 void Move(const Model& model, State& state, Scratch& scratch) {
   Track(model, state, scratch);
   const bool holonomic = model.kinematics == KinematicsModel::kHolonomic;
-  const double still = 1e-9 * model.speed_max;
+  const double still2 = 1e-18 * model.speed_max * model.speed_max;  // (1e-9 v_max)^2
   state.previous_x = state.x;
   state.previous_y = state.y;
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
@@ -283,7 +283,7 @@ void Move(const Model& model, State& state, Scratch& scratch) {
     state.velocity_x[i] = vx;
     state.velocity_y[i] = vy;
     // A holonomic robot faces where it last moved; a unicycle's heading is Track's.
-    if (holonomic && std::hypot(vx, vy) > still) state.heading[i] = std::atan2(vy, vx);
+    if (holonomic && vx * vx + vy * vy > still2) state.heading[i] = std::atan2(vy, vx);
   }
 }
 

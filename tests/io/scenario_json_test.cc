@@ -87,7 +87,11 @@ engine::Scenario EveryFieldChanged() {
               .gain = 0.3,
               .starts = {{3, 3}, {4, 5}, {6, 4}},
               .responsibility = 0.8,
-              .responsibilities = {0.1, 0.5, 1.0}};
+              .responsibilities = {0.1, 0.5, 1.0},
+              .kinematics = {.model = engine::KinematicsModel::kUnicycle,
+                             .turn_rate_max = 0.6,
+                             .acceleration_max = 0.9,
+                             .headings = {0.5, -1, 3}}};
   s.obstacles = {{.radius = 0.7,
                   .start = {5, 9},
                   .velocity = {0.1, -0.03},
