@@ -28,6 +28,8 @@ const std::vector<std::string> kTaskKinds = {"coverage", "navigation"};
 const std::vector<std::string> kObstacleMotions = {"line_jitter", "random_walk", "unicycle",
                                                    "bounce",      "pursuer",     "waypoints"};
 const std::vector<std::string> kObstacleAtBounds = {"stop", "bounce", "wrap", "leave"};
+// In KinematicsModel's order.
+const std::vector<std::string> kKinematicsModels = {"holonomic", "unicycle"};
 
 engine::DensityComponent ReadComponent(JsonReader r) {
   engine::DensityComponent d;
@@ -85,6 +87,25 @@ engine::ObstacleDef ReadObstacle(JsonReader r) {
   return o;
 }
 
+engine::KinematicsDef ReadKinematics(JsonReader r) {
+  engine::KinematicsDef k;
+  if (const int model = r.ReadChoice("model", kKinematicsModels); model >= 0) {
+    k.model = static_cast<engine::KinematicsModel>(model);
+  }
+  r.Read("turn_rate_max", k.turn_rate_max);
+  r.Read("acceleration_max", k.acceleration_max);
+  r.Read("headings", k.headings);
+  r.Finish();
+  return k;
+}
+
+json KinematicsToJson(const engine::KinematicsDef& k) {
+  return {{"model", kKinematicsModels[static_cast<size_t>(k.model)]},
+          {"turn_rate_max", k.turn_rate_max},
+          {"acceleration_max", k.acceleration_max},
+          {"headings", k.headings}};
+}
+
 }  // namespace
 
 engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
@@ -118,6 +139,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     robots.Read("starts", s.robots.starts);
     robots.Read("responsibility", s.robots.responsibility);
     robots.Read("responsibilities", s.robots.responsibilities);
+    s.robots.kinematics = ReadKinematics(robots.Object("kinematics"));
     robots.Finish();
   }
   if (r.Has("obstacles")) {
@@ -220,7 +242,8 @@ json ScenarioToJson(const engine::Scenario& s) {
                  {"gain", s.robots.gain},
                  {"starts", s.robots.starts},
                  {"responsibility", s.robots.responsibility},
-                 {"responsibilities", s.robots.responsibilities}};
+                 {"responsibilities", s.robots.responsibilities},
+                 {"kinematics", KinematicsToJson(s.robots.kinematics)}};
   j["obstacles"] = json::array();
   for (const engine::ObstacleDef& o : s.obstacles) {
     j["obstacles"].push_back({{"radius", o.radius},
