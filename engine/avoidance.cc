@@ -4,6 +4,7 @@
 #include "engine/avoidance.h"
 
 #include "engine/rng.h"
+#include "engine/sensing.h"
 #include "engine/step.h"
 #include "kernels/robot_index.h"
 
@@ -31,10 +32,21 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
     scratch.threat_share[count] = share;
     ++count;
   };
+  // Sensing: what robot i cannot see is no threat to it (true centres decide, the noise is on
+  // what it measures), and its own track of each obstacle when it observes them itself.
+  const bool limited = model.limited_sight;
+  const Sight sight = limited ? SightOf(model, state, i) : Sight{};
+  const Eigen::Index first_track =
+      model.obstacle_observation == ObstacleObservation::kPerRobot ? i * model.n_obstacles : 0;
   for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
     if (!state.obstacle_active[o]) continue;
-    add(state.observed_x[o] - state.x[i], state.observed_y[o] - state.y[i],
-        state.estimated_velocity_x[o], state.estimated_velocity_y[o],
+    if (limited &&
+        !sight.Sees(state.obstacle_x[o] - state.x[i], state.obstacle_y[o] - state.y[i])) {
+      continue;
+    }
+    const Eigen::Index t = first_track + o;
+    add(state.observed_x[t] - state.x[i], state.observed_y[t] - state.y[i],
+        state.estimated_velocity_x[t], state.estimated_velocity_y[t],
         model.robot_radius[i] + model.obstacle_radius[o] + model.clearance,
         Share(own, model.obstacle_responsibility[o]));
   }
@@ -42,6 +54,7 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
   counts.obstacles = count;
   const bool noisy = model.robot_position_noise > 0.0 || model.robot_velocity_noise > 0.0;
   auto add_robot = [&](Eigen::Index j) {
+    if (limited && !sight.Sees(state.x[j] - state.x[i], state.y[j] - state.y[i])) return;
     double px = state.x[j];
     double py = state.y[j];
     double vx = state.velocity_x[j];

@@ -1,10 +1,13 @@
 #include "engine/model.h"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/rng.h"
 #include "engine/validate.h"
 #include "kernels/samples.h"
 
@@ -141,6 +144,38 @@ bool SameSamples(const Scenario& a, const Scenario& b) {
   return a.bound == b.bound && a.density == b.density && a.samples == b.samples;
 }
 
+namespace {
+
+// The fields of sensing's range, field of view, per-robot observation and Kalman filter.
+void CompileSensingLimits(const Scenario& s, Model& m) {
+  const SensingDef& d = s.sensing;
+  m.sensing_range = d.range;
+  m.limited_field_of_view = d.field_of_view < 360.0;
+  m.cos_half_field_of_view = std::cos(0.5 * d.field_of_view * std::numbers::pi / 180.0);
+  m.limited_sight = std::isfinite(d.range) || m.limited_field_of_view;
+  m.obstacle_observation = d.obstacle_observation;
+  m.n_tracks = d.obstacle_observation == ObstacleObservation::kPerRobot ? m.n_robots * m.n_obstacles
+                                                                        : m.n_obstacles;
+  if (d.obstacle_observation == ObstacleObservation::kPerRobot) {
+    // Robots listed in any order meet the same noise; robots starting at the same point are
+    // told apart by how many such came before them.
+    for (size_t i = 0; i < s.robots.starts.size(); ++i) {
+      const Vec2& start = s.robots.starts[i];
+      const auto same = std::count(s.robots.starts.begin(), s.robots.starts.begin() + i, start);
+      m.observer_word.push_back(
+          HashWords({std::bit_cast<uint64_t>(start[0]), std::bit_cast<uint64_t>(start[1]),
+                     static_cast<uint64_t>(same)}));
+    }
+  }
+  m.obstacle_velocity_noise = d.velocity_noise;
+  m.kalman_process_noise = d.kalman_process_noise;
+  const double sigma = std::max(d.position_noise, d.kalman_measurement_floor);
+  m.kalman_measurement_variance = sigma * sigma;
+  m.patrol_requires_sight = s.patrol.requires_sight;
+}
+
+}  // namespace
+
 Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   if (std::optional<Problem> problem = Validate(s)) {
     throw std::invalid_argument(problem->path + ": expected " + problem->expected + ", found " +
@@ -202,6 +237,7 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   m.velocity_estimator = s.sensing.velocity_estimator;
   m.history_length =
       s.sensing.velocity_estimator == VelocityEstimator::kLeastSquares ? s.sensing.window : 2;
+  CompileSensingLimits(s, m);
 
   const Scenario preset = ApplyAlgorithm(s, algorithm);
   m.patrol_enabled = preset.patrol.enabled;

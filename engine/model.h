@@ -3,9 +3,11 @@
 // shared const by every run of it.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "engine/nominal_path.h"
 #include "engine/scenario.h"
@@ -82,6 +84,24 @@ struct Model {
   int history_length = 2;  // observations kept per obstacle
   double robot_position_noise = 0.0;
   double robot_velocity_noise = 0.0;
+
+  // What each robot senses (engine/sensing.h). limited_sight: a finite range or a field of view
+  // below 360 degrees; otherwise every threat is seen and no test is made.
+  bool limited_sight = false;
+  double sensing_range = 0.0;  // infinite when unlimited
+  bool limited_field_of_view = false;
+  double cos_half_field_of_view = -1.0;  // a threat is seen when cos(angle off heading) >= this
+  ObstacleObservation obstacle_observation = ObstacleObservation::kShared;
+  // Columns of the obstacle tracks (State::history_x): one per obstacle, shared by the robots,
+  // or one per robot and obstacle, robot i's of obstacle o at i * n_obstacles + o.
+  Eigen::Index n_tracks = 0;
+  // per_robot: each robot's word as an observer in the kObstacleObservation stream, a hash of
+  // its start (robots.starts), so that a robot meets the same noise wherever it is listed.
+  std::vector<uint64_t> observer_word;  // (n_robots), empty when shared
+  double obstacle_velocity_noise = 0.0;
+  double kalman_process_noise = 0.0;         // q, acceleration
+  double kalman_measurement_variance = 0.0;  // R = max(position_noise, floor)^2
+  bool patrol_requires_sight = false;
 
   bool patrol_enabled = false;  // patrol.enabled, off in the `existing` preset
   double patrol_radius = 0.0;

@@ -29,6 +29,8 @@ enum class Stream : uint64_t {
   kTask = 5,              // navigation: the noise on starts and goals
   kPreferredJitter = 6,   // navigation: the jitter of the preferred velocities
   kRobotObservation = 7,  // one robot's observation of another (CounterNormal)
+  // An observation of an obstacle: per robot, or the shared one's velocity noise (CounterNormal).
+  kObstacleObservation = 8,
 };
 
 // SplitMix64 (Steele, Lea and Flood): a bijective mixer, good for seeding.

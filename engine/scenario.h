@@ -4,6 +4,7 @@
 // form lives in engine/io.
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -77,7 +78,12 @@ struct ObstacleDef {
   bool operator==(const ObstacleDef&) const = default;
 };
 
-enum class VelocityEstimator { kFiniteDifference, kLeastSquares };
+enum class VelocityEstimator { kFiniteDifference, kLeastSquares, kKalman };
+
+// Who observes the obstacles: one observation per obstacle and iteration that every robot
+// uses (the report's), or one per robot, obstacle and iteration, each robot estimating the
+// velocities from its own observations.
+enum class ObstacleObservation { kShared, kPerRobot };
 
 struct SensingDef {
   // Standard deviation of the Gaussian noise on each observed obstacle position (0: exact).
@@ -90,6 +96,18 @@ struct SensingDef {
   // drawn from counter-based streams, so the noise does not depend on the robots' order.
   double robot_position_noise = 0.0;
   double robot_velocity_noise = 0.0;
+  // What each robot can sense: threats (obstacles and other robots) whose centres are within
+  // `range` of its centre and within `field_of_view` degrees centred on its heading. Infinity
+  // ("unlimited" in JSON) and 360: everything, as the report assumes.
+  double range = std::numeric_limits<double>::infinity();
+  double field_of_view = 360.0;
+  ObstacleObservation obstacle_observation = ObstacleObservation::kShared;
+  // Standard deviation of the Gaussian noise added to each estimated obstacle velocity.
+  double velocity_noise = 0.0;
+  // kalman: the standard deviation of the white acceleration of its constant-velocity model,
+  // and the smallest measurement standard deviation it assumes (position_noise otherwise).
+  double kalman_process_noise = 0.01;
+  double kalman_measurement_floor = 1e-3;
 
   bool operator==(const SensingDef&) const = default;
 };
@@ -99,6 +117,9 @@ struct PatrolDef {
   double radius = 0.5;           // r_patrol
   double speed = 0.5;            // v_patrol, tangent speed
   double settle_fraction = 0.1;  // K_settle = settle_fraction * K
+  // Whether a robot patrols only while it senses an active obstacle (sensing.range and
+  // field_of_view) rather than while any obstacle is active anywhere.
+  bool requires_sight = false;
 
   bool operator==(const PatrolDef&) const = default;
 };

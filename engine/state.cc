@@ -73,6 +73,7 @@ State MakeState(const Model& model, uint64_t seed) {
   state.goal_y = model.start_y;
   state.velocity_x.setZero(n);
   state.velocity_y.setZero(n);
+  state.heading.setZero(n);
   if (model.navigation) PlaceNavigationTask(model, seed, state);
   state.start_x = state.x;
   state.start_y = state.y;
@@ -83,12 +84,16 @@ State MakeState(const Model& model, uint64_t seed) {
   state.previous_obstacle_y = model.obstacle_start_y;
   state.obstacle_active.setConstant(m, true);
   state.obstacle_exit_iteration.setConstant(m, -1);
-  state.history_x.setZero(model.history_length, m);
-  state.history_y.setZero(model.history_length, m);
-  state.observed_x = model.obstacle_start_x;
-  state.observed_y = model.obstacle_start_y;
-  state.estimated_velocity_x.setZero(m);
-  state.estimated_velocity_y.setZero(m);
+  // One track per obstacle, or per robot and obstacle (model.n_tracks).
+  const Eigen::Index tracks = model.n_tracks;
+  const Eigen::Index copies = m > 0 ? tracks / m : 0;
+  state.history_x.setZero(model.history_length, tracks);
+  state.history_y.setZero(model.history_length, tracks);
+  state.observed_x = model.obstacle_start_x.replicate(copies, 1);
+  state.observed_y = model.obstacle_start_y.replicate(copies, 1);
+  state.estimated_velocity_x.setZero(tracks);
+  state.estimated_velocity_y.setZero(tracks);
+  if (model.velocity_estimator == VelocityEstimator::kKalman) state.kalman.Resize(tracks);
 
   if (model.nominal_path) state.nominal_path = model.nominal_path->Get(model);
 

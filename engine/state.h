@@ -10,6 +10,7 @@
 
 #include "engine/model.h"
 #include "engine/rng.h"
+#include "engine/velocity_kalman.h"
 #include "kernels/density.h"
 #include "kernels/orca.h"
 #include "kernels/partition_indexed.h"
@@ -37,6 +38,10 @@ struct State {
   // Whether H is computed at every k (a trace shows it) or only at k = K (the summary's).
   bool objective_each_step = true;
 
+  // The direction of the last applied velocity faster than 1e-9 v_max (unchanged by a slower
+  // one), 0 initially: what a robot's field of view is centred on.
+  Eigen::ArrayXd heading;  // (n_robots)
+
   Eigen::ArrayXd obstacle_x;                              // (n_obstacles) true position p(k)
   Eigen::ArrayXd obstacle_y;                              // (n_obstacles)
   Eigen::ArrayXd previous_obstacle_x;                     // (n_obstacles) p(k - 1)
@@ -51,6 +56,10 @@ struct State {
   Eigen::ArrayXd observed_y;            // (n_obstacles)
   Eigen::ArrayXd estimated_velocity_x;  // (n_obstacles) v-hat
   Eigen::ArrayXd estimated_velocity_y;  // (n_obstacles)
+  // The arrays of observations above have one column per track, model.n_tracks: one per
+  // obstacle (shared observation), or robot i's of obstacle o at i * n_obstacles + o.
+  // kalman: each track's filter; empty for the other estimators.
+  KalmanTracks kalman;
 
   // Samples drawn for this run (uniform kind) or weights of a drifting density; empty when the
   // model's static samples are used.

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/sensing.h"
 #include "kernels/density.h"
 #include "kernels/partition.h"
 #include "kernels/partition_route.h"
@@ -23,24 +24,6 @@ void ClipToSpeed(double speed_max, double& vx, double& vy) {
 }
 
 bool AnyObstacleActive(const State& state) { return state.obstacle_active.any(); }
-
-// Least-squares slope of the last `count` observations against time (one per dt).
-double FittedSlope(const Eigen::ArrayXXd& history, Eigen::Index obstacle, int newest, int count,
-                   double dt) {
-  const int length = static_cast<int>(history.rows());
-  const double mean_t = 0.5 * (count - 1);
-  double mean_p = 0.0;
-  for (int j = 0; j < count; ++j) mean_p += history((newest - j + length) % length, obstacle);
-  mean_p /= count;
-  double numerator = 0.0;
-  double denominator = 0.0;
-  for (int j = 0; j < count; ++j) {
-    const double t = (count - 1 - j) - mean_t;  // the newest observation is the latest time
-    numerator += t * (history((newest - j + length) % length, obstacle) - mean_p);
-    denominator += t * t;
-  }
-  return numerator / (denominator * dt);
-}
 
 // The change from robot i's last velocity to (vx, vy): its heading change when both have a
 // heading (a speed above 1e-9 v_max; a robot at rest has none), and its squared acceleration.
@@ -93,34 +76,28 @@ void MeasureArrivals(const Model& model, State& state) {
 void Sense(const Model& model, State& state) {
   const int length = model.history_length;
   const int newest = state.observation_count % length;
-  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
-    double ox = state.obstacle_x[o];
-    double oy = state.obstacle_y[o];
-    if (model.observation_noise > 0.0) {
-      ox += model.observation_noise * state.sensing_rng.Normal();
-      oy += model.observation_noise * state.sensing_rng.Normal();
-    }
-    state.history_x(newest, o) = ox;
-    state.history_y(newest, o) = oy;
-    state.observed_x[o] = ox;
-    state.observed_y[o] = oy;
+  switch (model.obstacle_observation) {
+    case ObstacleObservation::kShared:
+      for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+        double ox = state.obstacle_x[o];
+        double oy = state.obstacle_y[o];
+        if (model.observation_noise > 0.0) {
+          ox += model.observation_noise * state.sensing_rng.Normal();
+          oy += model.observation_noise * state.sensing_rng.Normal();
+        }
+        state.history_x(newest, o) = ox;
+        state.history_y(newest, o) = oy;
+        state.observed_x[o] = ox;
+        state.observed_y[o] = oy;
+      }
+      break;
+    case ObstacleObservation::kPerRobot:
+      ObservePerRobot(model, state, newest);
+      break;
   }
   ++state.observation_count;
-  const int count = std::min(state.observation_count, length);
-  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
-    if (count < 2) {
-      state.estimated_velocity_x[o] = 0.0;
-      state.estimated_velocity_y[o] = 0.0;
-    } else if (model.velocity_estimator == VelocityEstimator::kFiniteDifference) {
-      const int previous = (newest - 1 + length) % length;
-      state.estimated_velocity_x[o] =
-          (state.history_x(newest, o) - state.history_x(previous, o)) / model.dt;
-      state.estimated_velocity_y[o] =
-          (state.history_y(newest, o) - state.history_y(previous, o)) / model.dt;
-    } else {
-      state.estimated_velocity_x[o] = FittedSlope(state.history_x, o, newest, count, model.dt);
-      state.estimated_velocity_y[o] = FittedSlope(state.history_y, o, newest, count, model.dt);
-    }
+  for (Eigen::Index t = 0; t < model.n_tracks; ++t) {
+    EstimateVelocity(model, state, t, newest, state.observation_count);
   }
 }
 
@@ -250,6 +227,7 @@ void Patrol(const Model& model, State& state, Scratch& scratch) {
     const double ey = state.y[i] - state.goal_y[i];
     const double distance = std::hypot(ex, ey);
     if (distance > model.patrol_radius) continue;
+    if (model.patrol_requires_sight && !SeesActiveObstacle(model, state, i)) continue;
     // Unit radial direction; a robot exactly on its goal starts its circle along +x.
     const double rx = distance > 0.0 ? ex / distance : 1.0;
     const double ry = distance > 0.0 ? ey / distance : 0.0;
@@ -278,6 +256,7 @@ void Move(const Model& model, State& state, Scratch& scratch) {
     AccumulateSmoothness(model, state, i, vx, vy);
     state.velocity_x[i] = vx;
     state.velocity_y[i] = vy;
+    if (std::hypot(vx, vy) > 1e-9 * model.speed_max) state.heading[i] = std::atan2(vy, vx);
   }
 }
 

@@ -74,6 +74,20 @@ class Checker {
   }
 };
 
+// Range (infinite: unlimited), field of view, velocity noise and the Kalman filter's parameters.
+void CheckSensingLimits(Checker& c, const SensingDef& d) {
+  if (!c.problem && !(d.range > 0)) {
+    c.problem = Problem{"sensing.range", "a number > 0 or \"unlimited\"", Format(d.range)};
+  }
+  c.Finite("sensing.field_of_view", d.field_of_view);
+  if (!c.problem && !(d.field_of_view > 0 && d.field_of_view <= 360)) {
+    c.problem = Problem{"sensing.field_of_view", "degrees in (0, 360]", Format(d.field_of_view)};
+  }
+  c.NonNegative("sensing.velocity_noise", d.velocity_noise);
+  c.NonNegative("sensing.kalman_process_noise", d.kalman_process_noise);
+  c.Positive("sensing.kalman_measurement_floor", d.kalman_measurement_floor);
+}
+
 // The grid's cell centres inside the bound, one by one in GridSamples's order, without storing
 // them: `visit(x, y)` returns false to stop.
 template <typename Visit>
@@ -259,6 +273,7 @@ std::optional<Problem> Validate(const Scenario& s) {
   c.AtLeast("sensing.window", s.sensing.window, 2);
   c.NonNegative("sensing.robot_position_noise", s.sensing.robot_position_noise);
   c.NonNegative("sensing.robot_velocity_noise", s.sensing.robot_velocity_noise);
+  CheckSensingLimits(c, s.sensing);
 
   c.Positive("patrol.radius", s.patrol.radius);
   c.Positive("patrol.speed", s.patrol.speed);

@@ -1,5 +1,8 @@
 #include "engine/io/scenario_json.h"
 
+#include <cmath>
+#include <limits>
+
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
@@ -17,7 +20,10 @@ using nlohmann::json;
 const std::vector<std::string> kSampleKinds = {"grid", "uniform"};
 const std::vector<std::string> kPartitionRoutes = {"auto", "brute_force", "grid_rows",
                                                    "robot_index"};
-const std::vector<std::string> kEstimators = {"finite_difference", "least_squares"};
+const std::vector<std::string> kEstimators = {"finite_difference", "least_squares", "kalman"};
+const std::vector<std::string> kObstacleObservations = {"shared", "per_robot"};
+// JSON has no infinity: an unlimited sensing range is written as this string.
+const char* const kUnlimited = "unlimited";
 // In AvoidanceMethod's order.
 const std::vector<std::string> kAvoidanceMethods = {"none", "vo", "rvo", "hrvo", "orca", "apf"};
 // Earlier files name the report's method in full; read as "vo", written as "vo".
@@ -34,6 +40,42 @@ engine::DensityComponent ReadComponent(JsonReader r) {
   r.Read("mean_velocity", d.mean_velocity);
   r.Finish();
   return d;
+}
+
+// sensing.range: a number, or "unlimited" for infinity.
+void ReadRange(JsonReader& sensing, double& range) {
+  if (!sensing.Has("range")) return;
+  const json& value = sensing.Raw("range");
+  if (value.is_string() && value.get<std::string>() == kUnlimited) {
+    range = std::numeric_limits<double>::infinity();
+  } else if (value.is_number()) {
+    range = value.get<double>();
+  } else {
+    sensing.Fail("range", "a number or \"unlimited\"", value);
+  }
+}
+
+// The sensing fields beyond the report's: range, field of view, per-robot observation, the
+// velocity noise and the Kalman filter's parameters.
+void ReadSensingLimits(JsonReader& sensing, engine::SensingDef& d) {
+  ReadRange(sensing, d.range);
+  sensing.Read("field_of_view", d.field_of_view);
+  if (const int o = sensing.ReadChoice("obstacle_observation", kObstacleObservations); o >= 0) {
+    d.obstacle_observation = static_cast<engine::ObstacleObservation>(o);
+  }
+  sensing.Read("velocity_noise", d.velocity_noise);
+  sensing.Read("kalman_process_noise", d.kalman_process_noise);
+  sensing.Read("kalman_measurement_floor", d.kalman_measurement_floor);
+}
+
+void WriteSensingLimits(const engine::SensingDef& d, json& sensing) {
+  sensing["range"] = std::isinf(d.range) ? json(kUnlimited) : json(d.range);
+  sensing["field_of_view"] = d.field_of_view;
+  sensing["obstacle_observation"] =
+      kObstacleObservations[static_cast<size_t>(d.obstacle_observation)];
+  sensing["velocity_noise"] = d.velocity_noise;
+  sensing["kalman_process_noise"] = d.kalman_process_noise;
+  sensing["kalman_measurement_floor"] = d.kalman_measurement_floor;
 }
 
 engine::ObstacleDef ReadObstacle(JsonReader r) {
@@ -97,6 +139,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     sensing.Read("window", s.sensing.window);
     sensing.Read("robot_position_noise", s.sensing.robot_position_noise);
     sensing.Read("robot_velocity_noise", s.sensing.robot_velocity_noise);
+    ReadSensingLimits(sensing, s.sensing);
     sensing.Finish();
   }
   {
@@ -105,6 +148,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     patrol.Read("radius", s.patrol.radius);
     patrol.Read("speed", s.patrol.speed);
     patrol.Read("settle_fraction", s.patrol.settle_fraction);
+    patrol.Read("requires_sight", s.patrol.requires_sight);
     patrol.Finish();
   }
   {
@@ -201,10 +245,12 @@ json ScenarioToJson(const engine::Scenario& s) {
       {"window", s.sensing.window},
       {"robot_position_noise", s.sensing.robot_position_noise},
       {"robot_velocity_noise", s.sensing.robot_velocity_noise}};
+  WriteSensingLimits(s.sensing, j["sensing"]);
   j["patrol"] = {{"enabled", s.patrol.enabled},
                  {"radius", s.patrol.radius},
                  {"speed", s.patrol.speed},
                  {"settle_fraction", s.patrol.settle_fraction}};
+  j["patrol"]["requires_sight"] = s.patrol.requires_sight;
   j["avoidance"] = {
       {"method", kAvoidanceMethods[static_cast<size_t>(s.avoidance.method)]},
       {"safety_margin", s.avoidance.safety_margin},

@@ -8,3 +8,10 @@ mrcov_test(engine_test avoidance_methods_test.cc avoidance_test.cc determinism_t
 if(NOT MRCOV_SANITIZE)
   mrcov_test(resources_test resources_test.cc ../support/allocation_counter.cc)
 endif()
+
+# Sensing: range, field of view, per-robot observation, velocity noise and the Kalman filter;
+# the filter's error against the finite difference's over seeds, in the statistical tier.
+mrcov_test(sensing_test sensing_test.cc)
+set(MRCOV_TEST_TIER statistical)
+mrcov_test(sensing_statistical_test sensing_statistical_test.cc)
+set(MRCOV_TEST_TIER unit)

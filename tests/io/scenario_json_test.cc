@@ -101,6 +101,13 @@ engine::Scenario EveryFieldChanged() {
                .robot_position_noise = 0.1,
                .robot_velocity_noise = 0.2};
   s.patrol = {.enabled = false, .radius = 0.6, .speed = 0.7, .settle_fraction = 0.2};
+  s.sensing.range = 3.5;
+  s.sensing.field_of_view = 120;
+  s.sensing.obstacle_observation = engine::ObstacleObservation::kPerRobot;
+  s.sensing.velocity_noise = 0.03;
+  s.sensing.kalman_process_noise = 0.2;
+  s.sensing.kalman_measurement_floor = 0.01;
+  s.patrol.requires_sight = true;
   s.avoidance.method = engine::AvoidanceMethod::kHybridReciprocal;
   s.avoidance.safety_margin = 4;
   s.avoidance.clearance = 0.3;
@@ -270,6 +277,21 @@ TEST(ScenarioJson, WrongTypes) {
   EXPECT_EQ(ErrorOf("[1, 2]"),
             "f.json: (top level): expected an object, found an array of 2 "
             "elements");
+}
+
+// JSON has no infinity: the unlimited range is a string, any other range a number.
+TEST(ScenarioJson, SensingRangeIsANumberOrUnlimited) {
+  EXPECT_EQ(Default()["sensing"]["range"], "unlimited");
+  EXPECT_TRUE(std::isinf(FromText(R"({"sensing": {"range": "unlimited"}})").sensing.range));
+  EXPECT_EQ(FromText(R"({"sensing": {"range": 2.5}})").sensing.range, 2.5);
+  EXPECT_EQ(ScenarioToJson(FromText(R"({"sensing": {"range": 2}})"))["sensing"]["range"], 2.0);
+  EXPECT_EQ(ErrorOf(R"({"sensing": {"range": "far"}})"),
+            "f.json: sensing.range: expected a number or \"unlimited\", found the string \"far\"");
+  EXPECT_EQ(ErrorOf(R"({"sensing": {"range": 0}})"),
+            "f.json: sensing.range: expected a number > 0 or \"unlimited\", found 0");
+  EXPECT_EQ(ErrorOf(R"({"sensing": {"obstacle_observation": "each"}})"),
+            "f.json: sensing.obstacle_observation: expected one of \"shared\", \"per_robot\", "
+            "found the string \"each\"");
 }
 
 TEST(ScenarioJson, OutOfRangeValuesAreValidated) {
