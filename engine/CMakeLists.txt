@@ -2,6 +2,7 @@
 add_library(mrcov_engine STATIC aggregate.cc avoidance.cc avoidance_apf.cc avoidance_orca.cc avoidance_sampled.cc bootstrap.cc hypothesis.cc metrics.cc model.cc nominal_path.cc resources.cc run.cc state.cc
                                 statistics.cc
                                 step.cc validate.cc)
+target_sources(mrcov_engine PRIVATE static_obstacles.cc)
 target_include_directories(mrcov_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrcov_engine PUBLIC mrcov_kernels)
 mrcov_precompile(mrcov_engine <Eigen/Core>)

@@ -3,6 +3,8 @@
 
 #include "engine/avoidance.h"
 
+#include <cmath>
+
 #include "engine/rng.h"
 #include "engine/step.h"
 #include "kernels/robot_index.h"
@@ -13,6 +15,40 @@ namespace {
 // The part of a pairwise avoidance a robot of responsibility `own` takes against a partner of
 // responsibility `other`: own / (own + other), 0 when it takes none.
 double Share(double own, double other) { return own > 0.0 ? own / (own + other) : 0.0; }
+
+// Robot i's static threats, from scratch.threat_* entry `count` on, at rest and avoided by the
+// robot alone: each disc as itself, each polygon as the nearest point of its surface (its
+// nearest threat; the candidates' ends are tested against the whole polygon by the sampled
+// methods, and orca bounds it by its supporting line), both when their surface is within
+// `range`.
+void AddStaticThreats(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
+                      double range, Eigen::Index& count, ThreatCounts& counts) {
+  const StaticObstacles& obstacles = model.static_obstacles;
+  const double x = state.x[i];
+  const double y = state.y[i];
+  auto add = [&](double rx, double ry, double radius) {
+    scratch.threat_rel_x[count] = rx;
+    scratch.threat_rel_y[count] = ry;
+    scratch.threat_vel_x[count] = 0.0;
+    scratch.threat_vel_y[count] = 0.0;
+    scratch.threat_radius[count] = radius;
+    scratch.threat_share[count] = 1.0;
+    ++count;
+    ++counts.static_obstacles;
+  };
+  for (Eigen::Index d = 0; d < obstacles.disc_x.size(); ++d) {
+    const double rx = obstacles.disc_x[d] - x;
+    const double ry = obstacles.disc_y[d] - y;
+    if (std::hypot(rx, ry) - obstacles.disc_radius[d] >= range) continue;
+    add(rx, ry, model.robot_radius[i] + obstacles.disc_radius[d] + model.clearance);
+  }
+  for (const kernels::ConvexPolygon& polygon : obstacles.polygons) {
+    const SurfacePoint p = NearestOnPolygon(polygon, x, y);
+    if (p.distance >= range) continue;
+    add(p.x - x, p.y - y, model.robot_radius[i] + model.clearance);
+    ++counts.static_polygons;
+  }
+}
 
 }  // namespace
 
@@ -39,6 +75,8 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
         Share(own, model.obstacle_responsibility[o]));
   }
   ThreatCounts counts;
+  if (!model.static_obstacles.empty())
+    AddStaticThreats(model, state, scratch, i, range, count, counts);
   counts.obstacles = count;
   const bool noisy = model.robot_position_noise > 0.0 || model.robot_velocity_noise > 0.0;
   auto add_robot = [&](Eigen::Index j) {

@@ -15,12 +15,18 @@ namespace mrcov::engine {
 struct ThreatCounts {
   Eigen::Index obstacles = 0;
   Eigen::Index robots = 0;
+  // Of the obstacles, the last ones are the static obstacles (at rest, share 1): discs, then
+  // `static_polygons` polygons, each as the nearest point of its surface with radius
+  // r_i + clearance.
+  Eigen::Index static_obstacles = 0;
+  Eigen::Index static_polygons = 0;
 };
 
 // The threats of robot i whose centres are nearer than `range`: active obstacles as observed
 // (position and estimated velocity), then other robots (positions and last velocities) when
 // model.robots_are_threats. Relative positions p_B - x_i; radius r_i + r_B + clearance; share
-// the part of the avoidance robot i takes (RobotsDef::responsibility). When the model indexes
+// the part of the avoidance robot i takes (RobotsDef::responsibility). Static obstacles come
+// after the moving ones, within `range` of their surfaces. When the model indexes
 // its robots, scratch.robot_index must hold x(k) on cells of at least `range`.
 ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
                            double range);

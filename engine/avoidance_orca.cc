@@ -7,6 +7,7 @@
 // ordinary lines, relaxed with the robots' when they cannot all be met.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 
@@ -46,6 +47,35 @@ void AddBoundLines(const Model& model, const State& state, Eigen::Index i, Scrat
   }
 }
 
+// The static obstacles' half-planes, held like the bound's: a disc as an agent at rest that
+// does not avoid back (its threat's share is 1), and a convex polygon by its supporting line at
+// the surface point nearest the robot: the polygon lies wholly beyond that line, so a velocity
+// that keeps the robot r + clearance short of the line for time_horizon_obst (one step when it
+// is nearer already) keeps it out of the polygon. The line is RVO2's obstacle line without its
+// legs: it forbids more than the polygon's truncated cone near its corners, never less.
+void AddStaticLines(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
+                    const ThreatCounts& threats) {
+  const Eigen::Index first = threats.obstacles - threats.static_obstacles;
+  const Eigen::Index polygons = threats.obstacles - threats.static_polygons;
+  for (Eigen::Index t = first; t < polygons; ++t) {
+    scratch.orca_lines.push_back(
+        LineAgainst(model, state, scratch, i, t, model.orca.time_horizon_obst));
+  }
+  for (Eigen::Index t = polygons; t < threats.obstacles; ++t) {
+    const double px = scratch.threat_rel_x[t];
+    const double py = scratch.threat_rel_y[t];
+    const double distance = std::hypot(px, py);
+    if (!(distance > 0.0)) continue;  // on the surface: Move keeps the centre out
+    // n, the unit normal out of the polygon towards the robot: n . v >= (R - d) / tau.
+    const double nx = -px / distance;
+    const double ny = -py / distance;
+    const double reach = scratch.threat_radius[t];
+    const double tau = distance > reach ? model.orca.time_horizon_obst : model.dt;
+    const double limit = (reach - distance) / tau;
+    scratch.orca_lines.push_back({{limit * nx, limit * ny}, {ny, -nx}});
+  }
+}
+
 }  // namespace
 
 void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
@@ -58,7 +88,9 @@ void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
     scratch.orca_lines.clear();
     AddBoundLines(model, state, i, scratch);
     const int bound_lines = static_cast<int>(scratch.orca_lines.size());
-    for (Eigen::Index t = 0; t < threats.obstacles; ++t) {
+    AddStaticLines(model, state, scratch, i, threats);
+    const int fixed_lines = static_cast<int>(scratch.orca_lines.size());
+    for (Eigen::Index t = 0; t < threats.obstacles - threats.static_obstacles; ++t) {
       if (scratch.threat_share[t] > 0.0) {
         scratch.orca_lines.push_back(
             LineAgainst(model, state, scratch, i, t, orca.time_horizon_obst));
@@ -82,7 +114,7 @@ void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
     }
     if (scratch.orca_lines.size() == static_cast<size_t>(bound_lines)) continue;
     const kernels::Vec2d chosen = kernels::SolveOrca(
-        scratch.orca_lines, bound_lines, model.speed_max,
+        scratch.orca_lines, fixed_lines, model.speed_max,
         {scratch.preferred_x[i], scratch.preferred_y[i]}, scratch.orca_projected);
     scratch.next_velocity_x[i] = chosen.x;
     scratch.next_velocity_y[i] = chosen.y;

@@ -164,6 +164,19 @@ kernels::ThreatsRef ThreatSegment(const Scratch& scratch, Eigen::Index first, Ei
           scratch.threat_radius.segment(first, count)};
 }
 
+// Whether candidate c takes robot i's body (its centre, without keep_body_inside) into a
+// static obstacle within the step. A polygon's threat is only its nearest surface point, whose
+// cone misses the rest of the polygon: this end-of-step test covers the polygon whole, though
+// not a path that cuts a corner within the step and ends outside (Move's projection keeps the
+// centre out all the same).
+bool EndsInStatic(const Model& model, const State& state, const Scratch& scratch, Eigen::Index i,
+                  Eigen::Index c) {
+  if (model.static_obstacles.empty()) return false;
+  const double body = model.keep_body_inside ? model.robot_radius[i] : 0.0;
+  return SurfaceGap(model.static_obstacles, state.x[i] + scratch.candidate_x[c] * model.dt,
+                    state.y[i] + scratch.candidate_y[c] * model.dt, body) < 0.0;
+}
+
 // Every candidate against the obstacle threats [0, obstacles) with the obstacle horizon and the
 // robot threats [robots_first, robots_first + robots) with the robot horizon, merged (free of
 // both, the smaller gap, the earlier contact), and against the bound: a candidate that leaves
@@ -185,6 +198,11 @@ void ScoreAllCandidates(const Model& model, const State& state, Scratch& scratch
   kernels::InsideAfterStep(model.bound, state.x[i], state.y[i], scratch.candidate_x,
                            scratch.candidate_y, model.dt, scratch.candidate_inside);
   scratch.candidate_free = scratch.candidate_free && scratch.candidate_inside;
+  for (Eigen::Index c = 0; c < scratch.candidate_x.size(); ++c) {
+    if (scratch.candidate_free[c] && EndsInStatic(model, state, scratch, i, c)) {
+      scratch.candidate_free[c] = false;
+    }
+  }
 }
 
 // The same for the candidates of one group, [first, first + count): one pass over both sets of
@@ -220,8 +238,9 @@ void ScoreGroup(const Model& model, const State& state, Scratch& scratch, Eigen:
   }
   for (Eigen::Index c = first; c < first + count; ++c) {
     if (scratch.candidate_free[c] &&
-        !kernels::Contains(model.bound, state.x[i] + scratch.candidate_x[c] * model.dt,
-                           state.y[i] + scratch.candidate_y[c] * model.dt)) {
+        (!kernels::Contains(model.bound, state.x[i] + scratch.candidate_x[c] * model.dt,
+                            state.y[i] + scratch.candidate_y[c] * model.dt) ||
+         EndsInStatic(model, state, scratch, i, c))) {
       scratch.candidate_free[c] = false;
     }
   }

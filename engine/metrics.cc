@@ -24,6 +24,16 @@ double Sum(const std::vector<int>& counts) {
 
 bool IsCoverage(const Scenario& s) { return s.task.kind == TaskKind::kCoverage; }
 bool IsNavigation(const Scenario& s) { return s.task.kind == TaskKind::kNavigation; }
+// Static obstacles or bodies kept inside: the runs measure their bodies against the limits.
+bool HasWorldLimits(const Scenario& s) {
+  return !s.static_obstacles.empty() || s.robots.keep_body_inside;
+}
+
+double SmallestStaticGap(const RunSummary& run) {
+  double smallest = INFINITY;
+  for (double g : run.min_static_gap) smallest = std::min(smallest, g);
+  return smallest;
+}
 
 double TotalPathLength(const RunSummary& run) {
   double total = 0.0;
@@ -56,6 +66,13 @@ constexpr MetricDefinition kMetrics[] = {
        return r.arrival_iteration[i] >= 0 ? 1.0 * r.arrival_iteration[i] : kNone;
      },
      IsNavigation},
+    {"wall_contacts", true, true,
+     [](const RunSummary& r, int i) { return 1.0 * r.wall_contacts[i]; }, HasWorldLimits},
+    {"static_overlaps", true, true,
+     [](const RunSummary& r, int i) { return 1.0 * r.static_overlaps[i]; }, HasWorldLimits},
+    // Without static obstacles (bodies kept inside alone) the gap is never measured.
+    {"min_static_gap", true, false,
+     [](const RunSummary& r, int i) { return Finite(r.min_static_gap[i]); }, HasWorldLimits},
     {"total_collisions", false, true,
      [](const RunSummary& r, int) { return 1.0 * r.total_collisions; }},
     {"total_events", false, true, [](const RunSummary& r, int) { return 1.0 * r.total_events; }},
@@ -93,6 +110,12 @@ constexpr MetricDefinition kMetrics[] = {
        return r.all_arrived_iteration >= 0 ? 1.0 * r.all_arrived_iteration : kNone;
      },
      IsNavigation},
+    {"total_wall_contacts", false, true,
+     [](const RunSummary& r, int) { return Sum(r.wall_contacts); }, HasWorldLimits},
+    {"total_static_overlaps", false, true,
+     [](const RunSummary& r, int) { return Sum(r.static_overlaps); }, HasWorldLimits},
+    {"min_static_gap", false, false,
+     [](const RunSummary& r, int) { return Finite(SmallestStaticGap(r)); }, HasWorldLimits},
     {"obstacle_exit_iteration", false, false,
      [](const RunSummary& r, int) {
        return r.obstacle_exit_iteration >= 0 ? 1.0 * r.obstacle_exit_iteration : kNone;

@@ -56,6 +56,8 @@ void CompileSamples(const Scenario& s, const Model* shared, Model& m) {
   samples->weight.resize(m.n_samples);
   kernels::EvaluateDensity(m.density, samples->x, samples->y, samples->weight);
   samples->weight *= m.bound_area / static_cast<double>(m.n_samples);
+  samples->inside_static = SamplesInside(m.static_obstacles, samples->x, samples->y);
+  for (const int inside : samples->inside_static) samples->weight[inside] = 0.0;
   CheckDensityMass(samples->weight.sum(), m.n_samples, s);
   m.grid_samples = std::move(samples);
 }
@@ -124,6 +126,13 @@ void CompileCandidates(const AvoidanceDef& a, double speed_max, Model& m) {
   }
 }
 
+void CompileStaticWorld(const Scenario& s, Model& m) {
+  m.static_obstacles = CompileStaticObstacles(s.static_obstacles);
+  m.keep_body_inside = s.robots.keep_body_inside;
+  if (m.keep_body_inside) m.body_bound = ShrunkBound(m.bound, s.robots.radius);
+  m.world_limits = m.keep_body_inside || !m.static_obstacles.empty();
+}
+
 }  // namespace
 
 void CheckDensityMass(double total_weight, Eigen::Index n_samples, const Scenario& scenario) {
@@ -138,7 +147,8 @@ void CheckDensityMass(double total_weight, Eigen::Index n_samples, const Scenari
 }
 
 bool SameSamples(const Scenario& a, const Scenario& b) {
-  return a.bound == b.bound && a.density == b.density && a.samples == b.samples;
+  return a.bound == b.bound && a.density == b.density && a.samples == b.samples &&
+         a.static_obstacles == b.static_obstacles;
 }
 
 Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
@@ -164,6 +174,7 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   m.bound_area = kernels::SignedArea(m.bound.x, m.bound.y);
 
   CompileDensity(s, m);
+  CompileStaticWorld(s, m);
   CompileSamples(s, shared, m);
 
   m.n_robots = static_cast<Eigen::Index>(s.robots.starts.size());

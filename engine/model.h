@@ -9,6 +9,7 @@
 
 #include "engine/nominal_path.h"
 #include "engine/scenario.h"
+#include "engine/static_obstacles.h"
 #include "kernels/density.h"
 #include "kernels/partition_route.h"
 #include "kernels/polygon.h"
@@ -25,6 +26,8 @@ struct WeightedSamples {
   Eigen::ArrayXd x;       // (n_samples)
   Eigen::ArrayXd y;       // (n_samples)
   Eigen::ArrayXd weight;  // (n_samples) phi(q) A / S
+  // The samples inside a static obstacle, whose weight is zero (a drifting density's too).
+  Eigen::ArrayXi inside_static;
 };
 
 struct Model {
@@ -114,6 +117,14 @@ struct Model {
   double start_noise = 0.0;
   double goal_noise = 0.0;
   double preferred_jitter = 0.0;
+
+  // The static obstacles, and whether Move keeps the robots' bodies inside `body_bound` (the
+  // bound shrunk by their radius) and clear of them, or only the centres inside the bound and
+  // out of them. world_limits: either is in use, and Move and Measure check them.
+  StaticObstacles static_obstacles;
+  bool keep_body_inside = false;
+  kernels::ConvexPolygon body_bound;
+  bool world_limits = false;
 
   // Where the runs of a sweep find the model's nominal path (engine/nominal_path.h), shared by
   // them and filled by the first; null (a model compiled alone): every run partitions itself.

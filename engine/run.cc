@@ -93,6 +93,11 @@ RunSummary Summarise(const Model& model, const State& state, uint64_t seed) {
                                        : std::numeric_limits<double>::quiet_NaN();
     }
   }
+  if (model.world_limits) {
+    s.wall_contacts.assign(state.wall_contacts.begin(), state.wall_contacts.end());
+    s.static_overlaps.assign(state.static_overlaps.begin(), state.static_overlaps.end());
+    s.min_static_gap.assign(state.min_static_gap.begin(), state.min_static_gap.end());
+  }
   s.final_position_error = state.position_error;
   s.final_objective = state.objective;
   s.coverage_complete = !model.navigation && state.last_iteration_above_epsilon < model.iterations;

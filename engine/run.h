@@ -43,6 +43,12 @@ struct RunSummary {
   std::vector<double> path_ratio;      // path length over the straight start-goal distance
   double compute_seconds = 0.0;        // wall time of the run (not part of its results)
   double decision_seconds = 0.0;       // its avoidance stage's wall time per robot-step (likewise)
+  // With static obstacles or robots.keep_body_inside (else empty): iterations with the robot's
+  // body crossing the bound's edge and overlapping a static obstacle, and its smallest surface
+  // gap to a static obstacle (+infinity without any).
+  std::vector<int> wall_contacts;
+  std::vector<int> static_overlaps;
+  std::vector<double> min_static_gap;
 };
 
 // Per-iteration record, rows k = 0..K, flattened row-major: entry (k, i) of a per-robot field

@@ -56,6 +56,10 @@ struct RobotsDef {
   // One responsibility per robot, in the order of `starts`, replacing `responsibility`; empty:
   // every robot has `responsibility`.
   std::vector<double> responsibilities;
+  // Whether the robots' bodies (discs of `radius`), not only their centres, are kept inside the
+  // bound and out of the static obstacles when they move: false, the report's model, keeps the
+  // centres alone.
+  bool keep_body_inside = false;
 
   bool operator==(const RobotsDef&) const = default;
 };
@@ -75,6 +79,21 @@ struct ObstacleDef {
   double responsibility = 0.0;
 
   bool operator==(const ObstacleDef&) const = default;
+};
+
+// The shape of a static obstacle.
+enum class StaticShape { kDisc, kPolygon };
+
+// An obstacle that never moves: a disc, or a convex polygon (vertices in either orientation).
+// It may overlap the bound or lie partly outside it. Samples inside carry no density, robot
+// centres never enter it, and every avoidance method treats it as a threat at rest.
+struct StaticObstacleDef {
+  StaticShape shape = StaticShape::kDisc;
+  Vec2 centre = {5.0, 5.0};    // disc
+  double radius = 1.0;         // disc
+  std::vector<Vec2> vertices;  // polygon, at least 3
+
+  bool operator==(const StaticObstacleDef&) const = default;
 };
 
 enum class VelocityEstimator { kFiniteDifference, kLeastSquares };
@@ -195,6 +214,7 @@ struct Scenario {
   AvoidanceDef avoidance;
   CoverageDef coverage;
   TaskDef task;
+  std::vector<StaticObstacleDef> static_obstacles;  // none: the report's world
 
   bool operator==(const Scenario&) const = default;
 };

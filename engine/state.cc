@@ -24,6 +24,8 @@ void DrawUniformSamples(const Model& model, uint64_t seed, State& state) {
   state.sample_x.resize(n);
   state.sample_y.resize(n);
   kernels::UniformSamples(model.bound, u_triangle, u_a, u_b, state.sample_x, state.sample_y);
+  state.sample_inside_static =
+      SamplesInside(model.static_obstacles, state.sample_x, state.sample_y);
 }
 
 // Navigation: the starts and goals of this run, moved by the task's noise (its own stream, so
@@ -40,12 +42,26 @@ void PlaceNavigationTask(const Model& model, uint64_t seed, State& state) {
     state.goal_y[i] += model.goal_noise * rng.Normal();
     kernels::ProjectInto(model.bound, state.x[i], state.y[i]);
     kernels::ProjectInto(model.bound, state.goal_x[i], state.goal_y[i]);
+    // Inside the world's limits as Move keeps the robots there, or at the start as written.
+    if (model.world_limits) {
+      ConfineMove(model, model.start_x[i], model.start_y[i], state.x[i], state.y[i]);
+    }
+    PushOut(model.static_obstacles, 0.0, state.goal_x[i], state.goal_y[i]);
   }
   state.previous_x = state.x;
   state.previous_y = state.y;
 }
 
 }  // namespace
+
+const Eigen::ArrayXi& SamplesInsideStatic(const Model& model, const State& state) {
+  return model.sample_kind == SampleKind::kUniform ? state.sample_inside_static
+                                                   : model.grid_samples->inside_static;
+}
+
+void ZeroInsideStatic(const Eigen::ArrayXi& inside, Eigen::ArrayXd& weight) {
+  for (const int s : inside) weight[s] = 0.0;
+}
 
 SampleView Samples(const Model& model, const State& state) {
   const bool own_points = model.sample_kind == SampleKind::kUniform;
@@ -104,6 +120,7 @@ State MakeState(const Model& model, uint64_t seed) {
     const SampleView samples = Samples(model, state);
     kernels::EvaluateDensity(model.density, samples.x, samples.y, state.sample_weight);
     state.sample_weight *= model.bound_area / static_cast<double>(model.n_samples);
+    ZeroInsideStatic(SamplesInsideStatic(model, state), state.sample_weight);
     if (model.sample_kind == SampleKind::kUniform) {
       CheckDensityMass(state.sample_weight.sum(), model.n_samples, model.scenario);
     }
@@ -134,13 +151,18 @@ State MakeState(const Model& model, uint64_t seed) {
   state.heading_change_sum.setZero(n);
   state.heading_steps.setZero(n);
   state.squared_acceleration.setZero(n);
+  if (model.world_limits) {
+    state.wall_contacts.setZero(n);
+    state.static_overlaps.setZero(n);
+    state.min_static_gap.setConstant(n, std::numeric_limits<double>::infinity());
+  }
   return state;
 }
 
 Scratch MakeScratch(const Model& model) {
   const Eigen::Index n = model.n_robots;
   const Eigen::Index c = model.candidate_x.size();
-  const Eigen::Index threats = n - 1 + model.n_obstacles;
+  const Eigen::Index threats = n - 1 + model.n_obstacles + StaticThreats(model.static_obstacles);
   Scratch scratch;
   for (Eigen::ArrayXd* a :
        {&scratch.mass, &scratch.moment_x, &scratch.moment_y, &scratch.preferred_x,

@@ -57,6 +57,8 @@ struct State {
   Eigen::ArrayXd sample_x;       // (n_samples)
   Eigen::ArrayXd sample_y;       // (n_samples)
   Eigen::ArrayXd sample_weight;  // (n_samples)
+  // Of the run's own samples (uniform kind), those inside a static obstacle: zero weight.
+  Eigen::ArrayXi sample_inside_static;
   // The same samples in tiles when the indexed route partitions them (see TilesOf).
   kernels::SampleTiles tiles;
 
@@ -103,6 +105,12 @@ struct State {
   // and at which all of them were at once.
   Eigen::ArrayXi arrival_iteration;  // (n_robots)
   int all_arrived_iteration = -1;
+  // With static obstacles or robots.keep_body_inside (model.world_limits): iterations with the
+  // robot's body crossing the bound's edge, and overlapping a static obstacle, and its smallest
+  // surface gap to a static obstacle. Empty otherwise.
+  Eigen::ArrayXi wall_contacts;    // (n_robots)
+  Eigen::ArrayXi static_overlaps;  // (n_robots)
+  Eigen::ArrayXd min_static_gap;   // (n_robots)
 };
 
 // Buffers reused by every step.
@@ -152,6 +160,12 @@ struct SampleView {
   const Eigen::ArrayXd& weight;
 };
 SampleView Samples(const Model& model, const State& state);
+
+// The samples of Samples() inside a static obstacle, whose weights are zero.
+const Eigen::ArrayXi& SamplesInsideStatic(const Model& model, const State& state);
+
+// Zeroes the weights of the samples inside a static obstacle.
+void ZeroInsideStatic(const Eigen::ArrayXi& inside, Eigen::ArrayXd& weight);
 
 // The samples in tiles for the indexed route: the model's, or the run's own (uniform samples,
 // or a drifting density's weights).

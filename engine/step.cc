@@ -88,6 +88,18 @@ void MeasureArrivals(const Model& model, State& state) {
   if (all && state.all_arrived_iteration < 0) state.all_arrived_iteration = state.k;
 }
 
+// Robot i's body against the bound's edges and the static obstacles at k: overlaps by more
+// than 1e-9 of its radius count (a body Move holds against a limit touches it up to rounding).
+void MeasureWorldLimits(const Model& model, State& state, Eigen::Index i) {
+  const double r = model.robot_radius[i];
+  const double allowance = 1e-9 * r;
+  state.wall_contacts[i] +=
+      DepthInside(model.bound, state.x[i], state.y[i]) < r - allowance ? 1 : 0;
+  const double gap = SurfaceGap(model.static_obstacles, state.x[i], state.y[i], r);
+  state.static_overlaps[i] += gap < -allowance ? 1 : 0;
+  state.min_static_gap[i] = std::min(state.min_static_gap[i], gap);
+}
+
 }  // namespace
 
 void Sense(const Model& model, State& state) {
@@ -198,6 +210,7 @@ void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
     const SampleView samples = Samples(model, state);
     kernels::EvaluateDensity(now, samples.x, samples.y, state.sample_weight);
     state.sample_weight *= model.bound_area / static_cast<double>(model.n_samples);
+    ZeroInsideStatic(SamplesInsideStatic(model, state), state.sample_weight);
     if (model.partition_route == kernels::Route::kIndexed) {
       kernels::SetTileWeights(state.sample_weight, state.tiles);
     }
@@ -270,6 +283,7 @@ void Move(const Model& model, State& state, Scratch& scratch) {
     double nx = state.x[i] + scratch.next_velocity_x[i] * model.dt;
     double ny = state.y[i] + scratch.next_velocity_y[i] * model.dt;
     kernels::ProjectInto(model.bound, nx, ny);
+    if (model.world_limits) ConfineMove(model, state.x[i], state.y[i], nx, ny);
     state.path_length[i] += std::hypot(nx - state.x[i], ny - state.y[i]);
     state.x[i] = nx;
     state.y[i] = ny;
@@ -278,6 +292,26 @@ void Move(const Model& model, State& state, Scratch& scratch) {
     AccumulateSmoothness(model, state, i, vx, vy);
     state.velocity_x[i] = vx;
     state.velocity_y[i] = vy;
+  }
+}
+
+void ConfineMove(const Model& model, double from_x, double from_y, double& x, double& y) {
+  const kernels::ConvexPolygon& limit = model.keep_body_inside ? model.body_bound : model.bound;
+  const double body = model.keep_body_inside ? model.robot_radius[0] : 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    kernels::ProjectInto(limit, x, y);
+    PushOut(model.static_obstacles, body, x, y);
+  }
+  // Last, so that neither a long step nor a push out through the far side of an obstacle (its
+  // nearest surface there) takes the robot across it: the move from `from` stops at the first
+  // surface it meets, inside the convex limit as both its ends are.
+  StopAtFirstEntry(model.static_obstacles, body, from_x, from_y, x, y);
+  // The projections land on the limits up to rounding; anything beyond that is a real overlap.
+  const double tolerance = 1e-12 * (1.0 + std::abs(x) + std::abs(y) + body);
+  if (DepthInside(limit, x, y) < -tolerance ||
+      SurfaceGap(model.static_obstacles, x, y, body) < -tolerance) {
+    x = from_x;
+    y = from_y;
   }
 }
 
@@ -358,6 +392,7 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
     }
     state.robot_contacts[i] += touching_robot ? 1 : 0;
     state.swept_robot_contacts[i] += swept_robot ? 1 : 0;
+    if (model.world_limits) MeasureWorldLimits(model, state, i);
   }
 }
 

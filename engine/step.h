@@ -31,6 +31,14 @@ void Patrol(const Model& model, State& state, Scratch& scratch);
 void Avoid(const Model& model, State& state, Scratch& scratch);
 // 6. x(k + 1) = x(k) + u dt, projected into the bound.
 void Move(const Model& model, State& state, Scratch& scratch);
+
+// With model.world_limits: moves (x, y), a robot's new position already inside the bound, back
+// inside the world's limits (the bound, shrunk by the robot's radius with keep_body_inside, and
+// out of every static obstacle, grown by it): projected into the bound and pushed out of each
+// obstacle, twice over, then stopped where the move from (from_x, from_y) first enters an
+// obstacle it would pass through. Where that still leaves it outside (a pocket between obstacles), the
+// robot stays at (from_x, from_y), which is inside.
+void ConfineMove(const Model& model, double from_x, double from_y, double& x, double& y);
 // 7. Obstacles follow their noisy nominal path until it leaves the bound (eqs. 3.22-3.24).
 void MoveObstacles(const Model& model, State& state);
 // 8. Collisions, separations and path lengths at k + 1.

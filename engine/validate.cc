@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "engine/static_obstacles.h"
 #include "kernels/polygon.h"
 
 namespace mrcov::engine {
@@ -102,6 +103,89 @@ double DensityAt(const std::vector<DensityComponent>& density, double x, double 
            std::exp(-(dx * dx - 2.0 * d.rho * dx * dy + dy * dy) / (2.0 * q));
   }
   return sum;
+}
+
+// static_obstacles: each shape well formed; then no robot starting inside one (nor, with
+// robots.keep_body_inside, a body starting outside the bound or over one), and no navigation
+// goal inside one, which could never be reached.
+std::optional<Problem> ValidateStaticObstacles(const Scenario& s,
+                                               const kernels::ConvexPolygon& bound) {
+  Checker c;
+  for (size_t i = 0; i < s.static_obstacles.size(); ++i) {
+    const std::string p = Index("static_obstacles", i);
+    const StaticObstacleDef& o = s.static_obstacles[i];
+    if (o.shape == StaticShape::kDisc) {
+      c.FinitePoint(p + ".centre", o.centre);
+      c.Positive(p + ".radius", o.radius);
+      if (!c.problem && !o.vertices.empty()) {
+        return Problem{p + ".vertices", "no vertices for a disc",
+                       std::to_string(o.vertices.size()) + " vertices"};
+      }
+      continue;
+    }
+    if (!c.problem && o.vertices.size() < 3) {
+      return Problem{p + ".vertices", "at least 3 vertices",
+                     std::to_string(o.vertices.size()) + " vertices"};
+    }
+    Eigen::ArrayXd x(static_cast<Eigen::Index>(o.vertices.size()));
+    Eigen::ArrayXd y(x.size());
+    for (size_t v = 0; v < o.vertices.size(); ++v) {
+      c.FinitePoint(Index(p + ".vertices", v), o.vertices[v]);
+      x[static_cast<Eigen::Index>(v)] = o.vertices[v][0];
+      y[static_cast<Eigen::Index>(v)] = o.vertices[v][1];
+    }
+    if (c.problem) return c.problem;
+    if (!kernels::IsStrictlyConvex(x, y)) {
+      return Problem{p + ".vertices",
+                     "the vertices of a convex polygon with non-zero area, in order",
+                     "a non-convex or degenerate polygon"};
+    }
+  }
+  if (c.problem) return c.problem;
+  const StaticObstacles obstacles = CompileStaticObstacles(s.static_obstacles);
+  const bool body = s.robots.keep_body_inside;
+  const double radius = s.robots.radius;
+  if (body && ShrunkBound(bound, radius).x.size() == 0) {
+    return Problem{"robots.radius",
+                   "with robots.keep_body_inside, a radius that leaves every edge of the bound "
+                   "shrunk by it",
+                   Format(radius)};
+  }
+  // The first obstacle the point is inside (a body: overlaps), or -1.
+  auto first_over = [&](const Vec2& q, double reach) -> long long {
+    for (size_t i = 0; i < s.static_obstacles.size(); ++i) {
+      const StaticObstacles one = CompileStaticObstacles({s.static_obstacles[i]});
+      const bool over =
+          reach > 0.0 ? SurfaceGap(one, q[0], q[1], reach) < 0.0 : InsideAny(one, q[0], q[1]);
+      if (over) return static_cast<long long>(i);
+    }
+    return -1;
+  };
+  for (size_t i = 0; i < s.robots.starts.size(); ++i) {
+    const Vec2& q = s.robots.starts[i];
+    const std::string p = Index("robots.starts", i);
+    if (body && DepthInside(bound, q[0], q[1]) < radius) {
+      return Problem{p,
+                     "with robots.keep_body_inside, a start at least robots.radius inside "
+                     "the bound",
+                     Format(q)};
+    }
+    if (obstacles.empty()) continue;
+    if (const long long o = first_over(q, body ? radius : 0.0); o >= 0) {
+      return Problem{p,
+                     body ? "a start whose body is clear of every static obstacle"
+                          : "a start outside every static obstacle",
+                     Format(q) + ", inside " + Index("static_obstacles", static_cast<size_t>(o))};
+    }
+  }
+  for (size_t i = 0; i < s.task.goals.size() && !obstacles.empty(); ++i) {
+    const Vec2& q = s.task.goals[i];
+    if (const long long o = first_over(q, 0.0); o >= 0) {
+      return Problem{Index("task.goals", i), "a goal outside every static obstacle",
+                     Format(q) + ", inside " + Index("static_obstacles", static_cast<size_t>(o))};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -298,7 +382,8 @@ std::optional<Problem> Validate(const Scenario& s) {
   c.NonNegative("task.start_noise", task.start_noise);
   c.NonNegative("task.goal_noise", task.goal_noise);
   c.NonNegative("task.preferred_jitter", task.preferred_jitter);
-  return c.problem;
+  if (c.problem) return c.problem;
+  return ValidateStaticObstacles(s, bound);
 }
 
 }  // namespace mrcov::engine

@@ -45,6 +45,12 @@ nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing
     j["coverage_complete"] = s.coverage_complete;
     j["completion_iteration"] = s.completion_iteration;
   }
+  // The world limits' fields only where they were measured.
+  if (!s.wall_contacts.empty()) {
+    j["wall_contacts"] = s.wall_contacts;
+    j["static_overlaps"] = s.static_overlaps;
+    j["min_static_gap"] = FiniteAll(s.min_static_gap);
+  }
   if (include_timing) {
     j["compute_seconds"] = s.compute_seconds;
     j["decision_seconds"] = s.decision_seconds;

@@ -35,6 +35,8 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
     const bool navigation = p.scenario.task.kind == engine::TaskKind::kNavigation;
     has_navigation_ = has_navigation_ || navigation;
     has_coverage_ = has_coverage_ || !navigation;
+    has_world_limits_ = has_world_limits_ || !p.scenario.static_obstacles.empty() ||
+                        p.scenario.robots.keep_body_inside;
   }
   header_ = "point";
   for (const std::string& axis : study.axes) header_ += "," + CsvField(axis);
@@ -52,6 +54,13 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
     for (size_t i = 1; i <= max_robots_; ++i) header_ += ",arrival_iteration_" + std::to_string(i);
     header_ += ",all_arrived_iteration";
     for (size_t i = 1; i <= max_robots_; ++i) header_ += ",path_ratio_" + std::to_string(i);
+  }
+  if (has_world_limits_) {
+    for (const char* field : {"wall_contacts", "static_overlaps", "min_static_gap"}) {
+      for (size_t i = 1; i <= max_robots_; ++i) {
+        header_ += std::string(",") + field + "_" + std::to_string(i);
+      }
+    }
   }
   columns_ = SplitCsvLine(header_);
   header_ += "\n";
@@ -102,7 +111,17 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
     if (navigation) row += std::to_string(s.all_arrived_iteration);
     per_robot(s.path_ratio);  // empty for coverage points
   }
+  if (has_world_limits_) {  // empty for points without world limits
+    per_robot(s.wall_contacts);
+    per_robot(s.static_overlaps);
+    per_robot(s.min_static_gap);
+  }
   return row + "\n";
+}
+
+bool RunsCsv::HasWorldLimits(size_t point) const {
+  const engine::Scenario& s = study_.points[point].scenario;
+  return !s.static_obstacles.empty() || s.robots.keep_body_inside;
 }
 
 bool RunsCsv::IsNavigation(size_t point) const {
@@ -213,6 +232,13 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
     per_robot(s.arrival_iteration);
     s.all_arrived_iteration = next(int{});
     per_robot(s.path_ratio);
+  } else if (has_navigation_) {
+    at += 2 * max_robots_ + 1;  // empty: checked by formatting the row again
+  }
+  if (has_world_limits_ && HasWorldLimits(r.index.point)) {
+    per_robot(s.wall_contacts);
+    per_robot(s.static_overlaps);
+    per_robot(s.min_static_gap);
   }
   const std::vector<std::string> timing = SplitCsvLine(timing_line);
   if (timing.size() != 5) {

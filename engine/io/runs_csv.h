@@ -29,12 +29,15 @@ class RunsCsv {
                           const std::string& timing_line, const std::string& timing_where) const;
 
  private:
+  bool HasWorldLimits(size_t point) const;
   bool IsNavigation(size_t point) const;
 
   const engine::Study& study_;
   bool has_coverage_ = false;    // some point covers a density: its columns are there
   bool has_navigation_ = false;  // some point navigates: its columns are there
   size_t max_robots_ = 0;        // columns per per-robot field: the widest point's robot count
+  // Some point has static obstacles or keeps bodies inside: the world limits' columns.
+  bool has_world_limits_ = false;
   std::string header_;
   std::vector<std::string> columns_;
 };

@@ -24,6 +24,7 @@ const std::vector<std::string> kAvoidanceMethods = {"none", "vo", "rvo", "hrvo",
 const std::vector<std::string> kAvoidanceMethodsRead = {
     "none", "vo", "rvo", "hrvo", "orca", "apf", "velocity_obstacle"};
 const std::vector<std::string> kTaskKinds = {"coverage", "navigation"};
+const std::vector<std::string> kStaticShapes = {"disc", "polygon"};  // in StaticShape's order
 
 engine::DensityComponent ReadComponent(JsonReader r) {
   engine::DensityComponent d;
@@ -47,6 +48,30 @@ engine::ObstacleDef ReadObstacle(JsonReader r) {
   r.Read("responsibility", o.responsibility);
   r.Finish();
   return o;
+}
+
+// A disc reads its centre and radius, a polygon its vertices; the other shape's keys are
+// unknown keys.
+engine::StaticObstacleDef ReadStaticObstacle(JsonReader r) {
+  engine::StaticObstacleDef o;
+  if (const int shape = r.ReadChoice("shape", kStaticShapes); shape >= 0) {
+    o.shape = static_cast<engine::StaticShape>(shape);
+  }
+  if (o.shape == engine::StaticShape::kDisc) {
+    r.Read("centre", o.centre);
+    r.Read("radius", o.radius);
+  } else {
+    r.Read("vertices", o.vertices);
+  }
+  r.Finish();
+  return o;
+}
+
+json StaticObstacleToJson(const engine::StaticObstacleDef& o) {
+  if (o.shape == engine::StaticShape::kDisc) {
+    return {{"shape", "disc"}, {"centre", o.centre}, {"radius", o.radius}};
+  }
+  return {{"shape", "polygon"}, {"vertices", o.vertices}};
 }
 
 }  // namespace
@@ -82,6 +107,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     robots.Read("starts", s.robots.starts);
     robots.Read("responsibility", s.robots.responsibility);
     robots.Read("responsibilities", s.robots.responsibilities);
+    robots.Read("keep_body_inside", s.robots.keep_body_inside);
     robots.Finish();
   }
   if (r.Has("obstacles")) {
@@ -154,6 +180,9 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     task.Read("preferred_jitter", s.task.preferred_jitter);
     task.Finish();
   }
+  for (JsonReader& o : r.Objects("static_obstacles")) {
+    s.static_obstacles.push_back(ReadStaticObstacle(o));
+  }
   r.Finish();
   if (std::optional<engine::Problem> problem = engine::Validate(s)) {
     const std::string full = path.empty() ? problem->path : path + "." + problem->path;
@@ -184,7 +213,8 @@ json ScenarioToJson(const engine::Scenario& s) {
                  {"gain", s.robots.gain},
                  {"starts", s.robots.starts},
                  {"responsibility", s.robots.responsibility},
-                 {"responsibilities", s.robots.responsibilities}};
+                 {"responsibilities", s.robots.responsibilities},
+                 {"keep_body_inside", s.robots.keep_body_inside}};
   j["obstacles"] = json::array();
   for (const engine::ObstacleDef& o : s.obstacles) {
     j["obstacles"].push_back({{"radius", o.radius},
@@ -228,6 +258,10 @@ json ScenarioToJson(const engine::Scenario& s) {
                {"start_noise", s.task.start_noise},
                {"goal_noise", s.task.goal_noise},
                {"preferred_jitter", s.task.preferred_jitter}};
+  j["static_obstacles"] = json::array();
+  for (const engine::StaticObstacleDef& o : s.static_obstacles) {
+    j["static_obstacles"].push_back(StaticObstacleToJson(o));
+  }
   return j;
 }
 

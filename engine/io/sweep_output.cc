@@ -460,7 +460,10 @@ std::string SummaryMarkdown(const SweepReport& r) {
       {"coverage complete (fraction)", "coverage_complete", 3},
       {"completion iteration (complete runs)", "completion_iteration", 1},
       {"every robot at its goal (fraction)", "success", 3},
-      {"all there from iteration (successful runs)", "all_arrived_iteration", 1}};
+      {"all there from iteration (successful runs)", "all_arrived_iteration", 1},
+      {"body across the wall (iterations, total)", "total_wall_contacts", 2},
+      {"body over a static obstacle (iterations, total)", "total_static_overlaps", 2},
+      {"min gap to a static obstacle (surface gap)", "min_static_gap", 3}};
   for (const auto& row : rows) {
     // A metric of the other task is in no cell: no row (absent, not zero).
     bool any = false;

@@ -245,6 +245,25 @@ std::string SeriesFigure(const engine::Model& model, const engine::Trace& trace,
 
 }  // namespace
 
+Element StaticObstacleShapes(const Frame& frame, const engine::Model& model) {
+  Element shapes("g");
+  shapes.Attr("class", "static-obstacles")
+      .Attr("fill", "#9a9a9a")
+      .Attr("stroke", "#333333")
+      .Attr("stroke-width", 1.2);
+  const engine::StaticObstacles& o = model.static_obstacles;
+  for (Eigen::Index d = 0; d < o.disc_x.size(); ++d) {
+    shapes.Add(DataCircle(frame, o.disc_x[d], o.disc_y[d], o.disc_radius[d]));
+  }
+  for (const kernels::ConvexPolygon& polygon : o.polygons) {
+    Polygon shape;
+    shape.x.assign(polygon.x.data(), polygon.x.data() + polygon.x.size());
+    shape.y.assign(polygon.y.data(), polygon.y.data() + polygon.y.size());
+    shapes.Add(DataPolygon(frame, shape));
+  }
+  return shapes;
+}
+
 std::string SanitiseId(const std::string& id) {
   if (id.empty()) return "run";
   std::string out = id;
@@ -372,6 +391,7 @@ std::string ArenaSvg(const engine::Model& model, const engine::Trace& trace,
   const double max = GridMax(model, grid);
   density.Add(HeatMap(frame, grid, PaleRamp(), {0.0, max}, 10));
   density.Add(Contours(frame, grid, ContourLevels(max, 4), "#8a9bb5", 0.8));
+  if (!model.static_obstacles.empty()) density.Add(StaticObstacleShapes(frame, model));
   svg.Add(std::move(defs));
   svg.Add(std::move(density));
   svg.Add(Axes(frame, MakeAxis("x (distance)", false), MakeAxis("y (distance)", false)));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "engine/plot/chart.h"
 #include "engine/plot/geometry.h"
 #include "engine/run.h"
 
@@ -28,6 +29,10 @@ int ObstacleExitRow(const engine::Trace& trace);
 Grid DensityGrid(const engine::Model& model, int nx, int ny, double time = 0.0);
 
 // The exact Voronoi cells of the robots' positions in the trace's last row, one per robot.
+// The model's static obstacles as grey shapes, to be added to a group clipped to the bound;
+// nothing (an empty group) without any.
+Element StaticObstacleShapes(const Frame& frame, const engine::Model& model);
+
 std::vector<Polygon> FinalVoronoiCells(const engine::Model& model, const engine::Trace& trace);
 
 // (a) The arena (Figs. 4.1, 4.6): bound, density heat map and contours, final Voronoi cells,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/plot/chart.h"
+#include "engine/plot/figures.h"
 #include "engine/plot/svg.h"
 
 namespace mrcov::plot {
@@ -313,6 +314,7 @@ std::string ReplayFragment(const engine::Model& model, const engine::Trace& trac
   Element background("g");
   background.Attr("class", "background").Attr("clip-path", "url(#" + id + "-replay-bound)");
   background.Add(HeatMap(frame, grid, PaleRamp(), {0.0, max}, 8));
+  if (!model.static_obstacles.empty()) background.Add(StaticObstacleShapes(frame, model));
   svg.Add(std::move(background));
   svg.Add(DataPolygon(frame, bound)
               .Attr("class", "bound")

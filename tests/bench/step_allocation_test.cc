@@ -81,6 +81,22 @@ std::vector<Variant> Variants() {
   walk.samples.partition = PartitionRoute::kGridRows;
   walk.iterations = 60;
   variants.push_back({"grid-row partition", walk});
+  for (const AvoidanceMethod method :
+       {AvoidanceMethod::kVelocityObstacle, AvoidanceMethod::kOptimalReciprocal,
+        AvoidanceMethod::kArtificialPotentialField}) {
+    Scenario world;
+    world.avoidance.method = method;
+    world.samples.kind = SampleKind::kUniform;
+    world.samples.uniform_count = 3000;
+    world.density[0].mean_velocity = {0.01, 0.0};
+    world.robots.keep_body_inside = true;
+    world.robots.starts = {{1.2, 1.4}, {1.4, 2.5}, {2.8, 1.3}, {1.2, 3.6}, {3.7, 2.65}};
+    StaticObstacleDef polygon;
+    polygon.shape = StaticShape::kPolygon;
+    polygon.vertices = {{4, 4}, {6, 4}, {6, 6}, {4, 6}};
+    world.static_obstacles = {StaticObstacleDef{.centre = {3, 7}, .radius = 0.8}, polygon};
+    variants.push_back({"static obstacles, bodies kept inside", world});
+  }
   return variants;
 }
 

@@ -9,6 +9,8 @@
 #include <functional>
 #include <limits>
 #include <ostream>
+#include <utility>
+#include <vector>
 
 namespace mrcov::engine {
 namespace {
@@ -221,6 +223,102 @@ const Case kCases[] = {
      "task.preferred_speed", "a number > 0", "0"},
 };
 
+StaticObstacleDef Disc(Vec2 centre, double radius) {
+  StaticObstacleDef o;
+  o.centre = centre;
+  o.radius = radius;
+  return o;
+}
+
+StaticObstacleDef Polygon(std::vector<Vec2> vertices) {
+  StaticObstacleDef o;
+  o.shape = StaticShape::kPolygon;
+  o.vertices = std::move(vertices);
+  return o;
+}
+
+const Case kStaticCases[] = {
+    {"StaticDiscRadiusZero",
+     [](Scenario& s) {
+       s.static_obstacles = {Disc({5, 5}, 0)};
+     },
+     "static_obstacles[0].radius", "a number > 0", "0"},
+    {"StaticDiscCentreNotFinite",
+     [](Scenario& s) {
+       s.static_obstacles = {Disc({5, 5}, 1), Disc({kNaN, 5}, 1)};
+     },
+     "static_obstacles[1].centre[0]", "a finite number", "nan"},
+    {"StaticDiscWithVertices",
+     [](Scenario& s) {
+       s.static_obstacles = {Disc({5, 5}, 1)};
+       s.static_obstacles[0].vertices = {{1, 1}};
+     },
+     "static_obstacles[0].vertices", "no vertices for a disc", "1 vertices"},
+    {"StaticPolygonTwoVertices",
+     [](Scenario& s) {
+       s.static_obstacles = {Polygon({{4, 4}, {6, 4}})};
+     },
+     "static_obstacles[0].vertices", "at least 3 vertices", "2 vertices"},
+    {"StaticPolygonVertexInfinite",
+     [](Scenario& s) {
+       s.static_obstacles = {Polygon({{4, 4}, {6, 4}, {5, kInf}})};
+     },
+     "static_obstacles[0].vertices[2][1]", "a finite number", "inf"},
+    {"StaticPolygonNonConvex",
+     [](Scenario& s) {
+       s.static_obstacles = {Polygon({{4, 4}, {6, 4}, {5, 4.5}, {6, 6}, {4, 6}})};
+     },
+     "static_obstacles[0].vertices",
+     "the vertices of a convex polygon with non-zero area, in order",
+     "a non-convex or degenerate polygon"},
+    {"StaticPolygonZeroArea",
+     [](Scenario& s) {
+       s.static_obstacles = {Polygon({{4, 4}, {5, 5}, {6, 6}})};
+     },
+     "static_obstacles[0].vertices",
+     "the vertices of a convex polygon with non-zero area, in order",
+     "a non-convex or degenerate polygon"},
+    {"StartInsideStaticDisc",
+     [](Scenario& s) {
+       s.static_obstacles = {Disc({8, 8}, 1), Disc({0.4, 0.5}, 0.05)};
+     },
+     "robots.starts[1]", "a start outside every static obstacle",
+     "[0.4, 0.5], inside static_obstacles[1]"},
+    {"StartInsideStaticPolygon",
+     [](Scenario& s) {
+       s.static_obstacles = {Polygon({{0.5, 0}, {1, 0}, {1, 1}, {0.5, 1}})};
+     },
+     "robots.starts[2]", "a start outside every static obstacle",
+     "[0.8, 0.3], inside static_obstacles[0]"},
+    {"GoalInsideStaticObstacle",
+     [](Scenario& s) {
+       s.task.kind = TaskKind::kNavigation;
+       s.task.goals.assign(5, {9, 9});
+       s.task.goals[4] = {5, 5};
+       s.static_obstacles = {Disc({5, 5}, 1)};
+     },
+     "task.goals[4]", "a goal outside every static obstacle", "[5, 5], inside static_obstacles[0]"},
+    {"BodyStartAcrossTheWall", [](Scenario& s) { s.robots.keep_body_inside = true; },
+     "robots.starts[0]",
+     "with robots.keep_body_inside, a start at least robots.radius inside the bound", "[0.2, 0.4]"},
+    {"BodyStartOverStaticObstacle",
+     [](Scenario& s) {
+       s.robots.keep_body_inside = true;
+       s.robots.starts = {{2, 2}};
+       s.static_obstacles = {Disc({3.5, 2}, 0.6)};
+     },
+     "robots.starts[0]", "a start whose body is clear of every static obstacle",
+     "[2, 2], inside static_obstacles[0]"},
+    {"BodyRadiusLeavesNoBound",
+     [](Scenario& s) {
+       s.robots.keep_body_inside = true;
+       s.robots.radius = 5;
+     },
+     "robots.radius",
+     "with robots.keep_body_inside, a radius that leaves every edge of the bound shrunk by it",
+     "5"},
+};
+
 class ValidateCase : public testing::TestWithParam<Case> {};
 
 TEST_P(ValidateCase, NamesPathExpectedAndFound) {
@@ -235,6 +333,21 @@ TEST_P(ValidateCase, NamesPathExpectedAndFound) {
 
 INSTANTIATE_TEST_SUITE_P(Validate, ValidateCase, testing::ValuesIn(kCases),
                          [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(ValidateStatic, ValidateCase, testing::ValuesIn(kStaticCases),
+                         [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// Either orientation, overlapping the bound or partly outside it, the body option with starts
+// clear: all valid.
+TEST(Validate, StaticObstaclesInAnyOrientationAndPlace) {
+  Scenario s;
+  s.static_obstacles = {Polygon({{4, 4}, {6, 4}, {6, 6}, {4, 6}}),
+                        Polygon({{4, 7}, {4, 9}, {6, 9}}), Disc({10, 5}, 2),
+                        Polygon({{-1, 8}, {2, 8}, {2, 11}})};
+  EXPECT_FALSE(Validate(s).has_value());
+  s.robots.keep_body_inside = true;
+  s.robots.starts = {{1.5, 1.5}, {3, 1.2}};
+  EXPECT_FALSE(Validate(s).has_value());
+}
 
 TEST(Validate, ReferenceScenarioIsValid) { EXPECT_FALSE(Validate(Scenario{}).has_value()); }
 

@@ -120,6 +120,10 @@ engine::Scenario EveryFieldChanged() {
             .start_noise = 0.1,
             .goal_noise = 0.05,
             .preferred_jitter = 1e-3};
+  s.robots.keep_body_inside = true;
+  s.static_obstacles = {
+      {.centre = {8, 2}, .radius = 0.5},
+      {.shape = engine::StaticShape::kPolygon, .vertices = {{8, 8}, {9, 8}, {9, 9}}}};
   return s;
 }
 
