@@ -34,6 +34,17 @@ double MeanTrackingError(const RunSummary& run) {
   return sum / static_cast<double>(run.tracking_error.size());
 }
 
+// Static obstacles or bodies kept inside: the runs measure their bodies against the limits.
+bool HasWorldLimits(const Scenario& s) {
+  return !s.static_obstacles.empty() || s.robots.keep_body_inside;
+}
+
+double SmallestStaticGap(const RunSummary& run) {
+  double smallest = INFINITY;
+  for (double g : run.min_static_gap) smallest = std::min(smallest, g);
+  return smallest;
+}
+
 double TotalPathLength(const RunSummary& run) {
   double total = 0.0;
   for (double length : run.path_length) total += length;
@@ -67,6 +78,13 @@ constexpr MetricDefinition kMetrics[] = {
      IsNavigation},
     {"tracking_error", true, false, [](const RunSummary& r, int i) { return r.tracking_error[i]; },
      IsUnicycle},
+    {"wall_contacts", true, true,
+     [](const RunSummary& r, int i) { return 1.0 * r.wall_contacts[i]; }, HasWorldLimits},
+    {"static_overlaps", true, true,
+     [](const RunSummary& r, int i) { return 1.0 * r.static_overlaps[i]; }, HasWorldLimits},
+    // Without static obstacles (bodies kept inside alone) the gap is never measured.
+    {"min_static_gap", true, false,
+     [](const RunSummary& r, int i) { return Finite(r.min_static_gap[i]); }, HasWorldLimits},
     {"total_collisions", false, true,
      [](const RunSummary& r, int) { return 1.0 * r.total_collisions; }},
     {"total_events", false, true, [](const RunSummary& r, int) { return 1.0 * r.total_events; }},
@@ -107,6 +125,12 @@ constexpr MetricDefinition kMetrics[] = {
     // The robots' mean tracking error.
     {"tracking_error", false, false, [](const RunSummary& r, int) { return MeanTrackingError(r); },
      IsUnicycle},
+    {"total_wall_contacts", false, true,
+     [](const RunSummary& r, int) { return Sum(r.wall_contacts); }, HasWorldLimits},
+    {"total_static_overlaps", false, true,
+     [](const RunSummary& r, int) { return Sum(r.static_overlaps); }, HasWorldLimits},
+    {"min_static_gap", false, false,
+     [](const RunSummary& r, int) { return Finite(SmallestStaticGap(r)); }, HasWorldLimits},
     {"obstacle_exit_iteration", false, false,
      [](const RunSummary& r, int) {
        return r.obstacle_exit_iteration >= 0 ? 1.0 * r.obstacle_exit_iteration : kNone;

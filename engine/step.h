@@ -32,6 +32,14 @@ void Avoid(const Model& model, State& state, Scratch& scratch);
 // 6. The kinematics (robots.kinematics; engine/kinematics.h) turn the chosen velocity into the
 // applied u, then x(k + 1) = x(k) + u dt, projected into the bound.
 void Move(const Model& model, State& state, Scratch& scratch);
+
+// With model.world_limits: moves (x, y), a robot's new position already inside the bound, back
+// inside the world's limits (the bound, shrunk by the robot's radius with keep_body_inside, and
+// out of every static obstacle, grown by it): projected into the bound and pushed out of each
+// obstacle, twice over, then stopped where the move from (from_x, from_y) first enters an
+// obstacle it would pass through. Where that still leaves it outside (a pocket between obstacles),
+// the robot stays at (from_x, from_y), which is inside.
+void ConfineMove(const Model& model, double from_x, double from_y, double& x, double& y);
 // 7. Obstacles move by their motion models (engine/obstacle_motion.cc): each one's step is
 // decided from the state at k, the robots' x(k) among it, before the robots move ...
 void DecideObstacles(const Model& model, State& state);

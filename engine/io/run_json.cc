@@ -47,6 +47,12 @@ nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing
   }
   // The kinematics' own field: holonomic runs track exactly.
   if (!s.tracking_error.empty()) j["tracking_error"] = s.tracking_error;
+  // The world limits' fields only where they were measured.
+  if (!s.wall_contacts.empty()) {
+    j["wall_contacts"] = s.wall_contacts;
+    j["static_overlaps"] = s.static_overlaps;
+    j["min_static_gap"] = FiniteAll(s.min_static_gap);
+  }
   if (include_timing) {
     j["compute_seconds"] = s.compute_seconds;
     j["decision_seconds"] = s.decision_seconds;

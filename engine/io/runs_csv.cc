@@ -37,6 +37,8 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
     has_coverage_ = has_coverage_ || !navigation;
     has_unicycle_ =
         has_unicycle_ || p.scenario.robots.kinematics.model == engine::KinematicsModel::kUnicycle;
+    has_world_limits_ = has_world_limits_ || !p.scenario.static_obstacles.empty() ||
+                        p.scenario.robots.keep_body_inside;
   }
   header_ = "point";
   for (const std::string& axis : study.axes) header_ += "," + CsvField(axis);
@@ -54,6 +56,13 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
     for (size_t i = 1; i <= max_robots_; ++i) header_ += ",arrival_iteration_" + std::to_string(i);
     header_ += ",all_arrived_iteration";
     for (size_t i = 1; i <= max_robots_; ++i) header_ += ",path_ratio_" + std::to_string(i);
+  }
+  if (has_world_limits_) {
+    for (const char* field : {"wall_contacts", "static_overlaps", "min_static_gap"}) {
+      for (size_t i = 1; i <= max_robots_; ++i) {
+        header_ += std::string(",") + field + "_" + std::to_string(i);
+      }
+    }
   }
   // The kinematics' columns only when the study has a point of unicycle robots.
   if (has_unicycle_) {
@@ -110,8 +119,18 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
     if (navigation) row += std::to_string(s.all_arrived_iteration);
     per_robot(s.path_ratio);  // empty for coverage points
   }
+  if (has_world_limits_) {  // empty for points without world limits
+    per_robot(s.wall_contacts);
+    per_robot(s.static_overlaps);
+    per_robot(s.min_static_gap);
+  }
   if (has_unicycle_) per_robot(s.tracking_error);  // empty for holonomic points
   return row + "\n";
+}
+
+bool RunsCsv::HasWorldLimits(size_t point) const {
+  const engine::Scenario& s = study_.points[point].scenario;
+  return !s.static_obstacles.empty() || s.robots.keep_body_inside;
 }
 
 bool RunsCsv::IsNavigation(size_t point) const {
@@ -224,6 +243,13 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
     per_robot(s.path_ratio);
   } else if (has_navigation_) {
     at += 2 * max_robots_ + 1;  // empty: checked by formatting the row again
+  }
+  if (has_world_limits_ && HasWorldLimits(r.index.point)) {
+    per_robot(s.wall_contacts);
+    per_robot(s.static_overlaps);
+    per_robot(s.min_static_gap);
+  } else if (has_world_limits_) {
+    at += 3 * max_robots_;  // empty: checked by formatting the row again
   }
   const bool unicycle = study_.points[r.index.point].scenario.robots.kinematics.model ==
                         engine::KinematicsModel::kUnicycle;

@@ -36,6 +36,7 @@ const std::vector<std::string> kObstacleMotions = {"line_jitter", "random_walk",
 const std::vector<std::string> kObstacleAtBounds = {"stop", "bounce", "wrap", "leave"};
 // In KinematicsModel's order.
 const std::vector<std::string> kKinematicsModels = {"holonomic", "unicycle"};
+const std::vector<std::string> kStaticShapes = {"disc", "polygon"};  // in StaticShape's order
 
 engine::DensityComponent ReadComponent(JsonReader r) {
   engine::DensityComponent d;
@@ -148,6 +149,30 @@ json KinematicsToJson(const engine::KinematicsDef& k) {
           {"headings", k.headings}};
 }
 
+// A disc reads its centre and radius, a polygon its vertices; the other shape's keys are
+// unknown keys.
+engine::StaticObstacleDef ReadStaticObstacle(JsonReader r) {
+  engine::StaticObstacleDef o;
+  if (const int shape = r.ReadChoice("shape", kStaticShapes); shape >= 0) {
+    o.shape = static_cast<engine::StaticShape>(shape);
+  }
+  if (o.shape == engine::StaticShape::kDisc) {
+    r.Read("centre", o.centre);
+    r.Read("radius", o.radius);
+  } else {
+    r.Read("vertices", o.vertices);
+  }
+  r.Finish();
+  return o;
+}
+
+json StaticObstacleToJson(const engine::StaticObstacleDef& o) {
+  if (o.shape == engine::StaticShape::kDisc) {
+    return {{"shape", "disc"}, {"centre", o.centre}, {"radius", o.radius}};
+  }
+  return {{"shape", "polygon"}, {"vertices", o.vertices}};
+}
+
 }  // namespace
 
 engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
@@ -182,6 +207,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     robots.Read("responsibility", s.robots.responsibility);
     robots.Read("responsibilities", s.robots.responsibilities);
     s.robots.kinematics = ReadKinematics(robots.Object("kinematics"));
+    robots.Read("keep_body_inside", s.robots.keep_body_inside);
     robots.Finish();
   }
   if (r.Has("obstacles")) {
@@ -256,6 +282,9 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     task.Read("preferred_jitter", s.task.preferred_jitter);
     task.Finish();
   }
+  for (JsonReader& o : r.Objects("static_obstacles")) {
+    s.static_obstacles.push_back(ReadStaticObstacle(o));
+  }
   r.Finish();
   if (std::optional<engine::Problem> problem = engine::Validate(s)) {
     const std::string full = path.empty() ? problem->path : path + "." + problem->path;
@@ -287,7 +316,8 @@ json ScenarioToJson(const engine::Scenario& s) {
                  {"starts", s.robots.starts},
                  {"responsibility", s.robots.responsibility},
                  {"responsibilities", s.robots.responsibilities},
-                 {"kinematics", KinematicsToJson(s.robots.kinematics)}};
+                 {"kinematics", KinematicsToJson(s.robots.kinematics)},
+                 {"keep_body_inside", s.robots.keep_body_inside}};
   j["obstacles"] = json::array();
   for (const engine::ObstacleDef& o : s.obstacles) {
     j["obstacles"].push_back({{"radius", o.radius},
@@ -334,6 +364,10 @@ json ScenarioToJson(const engine::Scenario& s) {
                {"start_noise", s.task.start_noise},
                {"goal_noise", s.task.goal_noise},
                {"preferred_jitter", s.task.preferred_jitter}};
+  j["static_obstacles"] = json::array();
+  for (const engine::StaticObstacleDef& o : s.static_obstacles) {
+    j["static_obstacles"].push_back(StaticObstacleToJson(o));
+  }
   return j;
 }
 
