@@ -13,7 +13,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "bench/bench_common.h"
+#include "bench/step_through_runs.h"
 #include "engine/model.h"
 #include "engine/rng.h"
 #include "engine/state.h"
@@ -29,10 +29,6 @@ constexpr engine::AvoidanceMethod kMethods[] = {engine::AvoidanceMethod::kNone,
                                                 engine::AvoidanceMethod::kOptimalReciprocal,
                                                 engine::AvoidanceMethod::kArtificialPotentialField};
 constexpr const char* kMethodNames[] = {"none", "vo", "rvo", "hrvo", "orca", "apf"};
-
-const char* const kStageNames[engine::kStageCount] = {"sense_us",    "partition_us", "preferred_us",
-                                                      "patrol_us",   "avoid_us",     "move_us",
-                                                      "obstacle_us", "measure_us"};
 
 engine::Scenario ScaledWorld(int robots, int obstacles, engine::AvoidanceMethod method) {
   engine::Scenario s;
@@ -67,29 +63,8 @@ void Step(benchmark::State& bench_state) {
   const auto method = static_cast<size_t>(bench_state.range(2));
   const engine::Model model = engine::Compile(ScaledWorld(robots, obstacles, kMethods[method]),
                                               engine::Algorithm::kModified);
-  engine::State state = engine::MakeState(model, 1);
-  state.objective_each_step = false;  // as in a run without a trace: H at k = K only
-  engine::Scratch scratch = engine::MakeScratch(model);
-  engine::PartitionAndGoals(model, state, scratch);
-  engine::StageProfile profile;
-  uint64_t seed = 1;
-  for (auto _ : bench_state) {
-    engine::Step(model, state, scratch, &profile);
-    if (state.k == model.iterations) {
-      bench_state.PauseTiming();
-      state = engine::MakeState(model, ++seed);
-      state.objective_each_step = false;
-      engine::PartitionAndGoals(model, state, scratch);
-      bench_state.ResumeTiming();
-    }
-  }
   bench_state.SetLabel(kMethodNames[method]);
-  Rate(bench_state, "steps/s", 1.0);
-  Rate(bench_state, "robot-steps/s", robots);
-  for (int s = 0; s < engine::kStageCount; ++s) {
-    bench_state.counters[kStageNames[s]] =
-        1e6 * profile.seconds[static_cast<size_t>(s)] / static_cast<double>(profile.steps);
-  }
+  StepThroughRuns(bench_state, model);
 }
 
 BENCHMARK(Step)

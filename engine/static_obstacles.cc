@@ -71,22 +71,7 @@ SurfacePoint NearestOnPolygon(const kernels::ConvexPolygon& polygon, double qx, 
     p.distance = -least;
     return p;
   }
-  double best_d2 = std::numeric_limits<double>::infinity();
-  for (Eigen::Index v = 0; v < n; ++v) {
-    const Eigen::Index next = (v + 1) % n;
-    const double ex = polygon.x[next] - polygon.x[v];
-    const double ey = polygon.y[next] - polygon.y[v];
-    double t = ((qx - polygon.x[v]) * ex + (qy - polygon.y[v]) * ey) / (ex * ex + ey * ey);
-    t = std::clamp(t, 0.0, 1.0);
-    const double px = polygon.x[v] + t * ex;
-    const double py = polygon.y[v] + t * ey;
-    const double d2 = (qx - px) * (qx - px) + (qy - py) * (qy - py);
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      p.x = px;
-      p.y = py;
-    }
-  }
+  const double best_d2 = kernels::NearestBoundaryPoint(polygon, qx, qy, p.x, p.y);
   p.distance = std::sqrt(best_d2);
   if (p.distance > 0.0) {
     p.normal_x = (qx - p.x) / p.distance;

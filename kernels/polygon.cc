@@ -114,6 +114,11 @@ void InsideAfterStep(const ConvexPolygon& polygon, double x, double y,
 void ProjectInto(const ConvexPolygon& polygon, double& qx, double& qy) {
   if (Contains(polygon, qx, qy)) return;
   // Outside a convex polygon the closest point lies on the boundary: the best edge projection.
+  NearestBoundaryPoint(polygon, qx, qy, qx, qy);
+}
+
+double NearestBoundaryPoint(const ConvexPolygon& polygon, double qx, double qy, double& px,
+                            double& py) {
   double best_d2 = std::numeric_limits<double>::infinity();
   double best_x = qx;
   double best_y = qy;
@@ -124,17 +129,18 @@ void ProjectInto(const ConvexPolygon& polygon, double& qx, double& qy) {
     const double ey = polygon.y[next] - polygon.y[v];
     double t = ((qx - polygon.x[v]) * ex + (qy - polygon.y[v]) * ey) / (ex * ex + ey * ey);
     t = std::clamp(t, 0.0, 1.0);
-    const double px = polygon.x[v] + t * ex;
-    const double py = polygon.y[v] + t * ey;
-    const double d2 = (qx - px) * (qx - px) + (qy - py) * (qy - py);
+    const double ox = polygon.x[v] + t * ex;
+    const double oy = polygon.y[v] + t * ey;
+    const double d2 = (qx - ox) * (qx - ox) + (qy - oy) * (qy - oy);
     if (d2 < best_d2) {
       best_d2 = d2;
-      best_x = px;
-      best_y = py;
+      best_x = ox;
+      best_y = oy;
     }
   }
-  qx = best_x;
-  qy = best_y;
+  px = best_x;
+  py = best_y;
+  return best_d2;
 }
 
 }  // namespace mrcov::kernels

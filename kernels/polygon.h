@@ -41,4 +41,9 @@ void InsideAfterStep(const ConvexPolygon& polygon, double x, double y,
 // The closest point of the polygon to q (q itself when inside).
 void ProjectInto(const ConvexPolygon& polygon, double& qx, double& qy);
 
+// The point of the polygon's boundary nearest q, (px, py), the best projection of q on an edge
+// segment (the first such edge on a tie); returns its squared distance to q.
+double NearestBoundaryPoint(const ConvexPolygon& polygon, double qx, double qy, double& px,
+                            double& py);
+
 }  // namespace mrcov::kernels

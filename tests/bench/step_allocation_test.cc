@@ -57,7 +57,10 @@ std::vector<Variant> Variants() {
   noisy.obstacles[0].aggressiveness = 9.0;
   variants.push_back({"noisy sensing, least squares", noisy});
   Scenario crowded;
-  crowded.obstacles.push_back(ObstacleDef{.start = {9.0, 6.0}, .velocity = {-0.04, 0.01}});
+  ObstacleDef second;
+  second.start = {9.0, 6.0};
+  second.velocity = {-0.04, 0.01};
+  crowded.obstacles.push_back(second);
   crowded.robots.starts.clear();
   for (int i = 0; i < 50; ++i) {
     crowded.robots.starts.push_back({0.1 + 0.19 * (i % 10), 0.1 + 0.19 * (i / 10)});
@@ -94,7 +97,10 @@ std::vector<Variant> Variants() {
     StaticObstacleDef polygon;
     polygon.shape = StaticShape::kPolygon;
     polygon.vertices = {{4, 4}, {6, 4}, {6, 6}, {4, 6}};
-    world.static_obstacles = {StaticObstacleDef{.centre = {3, 7}, .radius = 0.8}, polygon};
+    StaticObstacleDef disc;
+    disc.centre = {3, 7};
+    disc.radius = 0.8;
+    world.static_obstacles = {disc, polygon};
     variants.push_back({"static obstacles, bodies kept inside", world});
   }
   return variants;

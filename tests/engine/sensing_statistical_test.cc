@@ -22,6 +22,7 @@ double VelocityError(VelocityEstimator estimator, uint64_t seed) {
   double sum2 = 0.0;
   int count = 0;
   for (int k = 1; k <= 150; ++k) {
+    DecideObstacles(model, state);
     MoveObstacles(model, state);
     ++state.k;
     Sense(model, state);

@@ -284,10 +284,11 @@ TEST(Sensing, VelocityNoiseIsAddedToTheEstimate) {
   s.obstacles[0].aggressiveness = 0;
   s.sensing.velocity_noise = 0.1;
   Rig t(s);
-  // The obstacle moves without the robots (MoveObstacles alone), far from its exit.
+  // The obstacle moves without the robots (its decision and move alone), far from its exit.
   double sum2 = 0;
   const int count = 150;
   for (int k = 0; k < count; ++k) {
+    DecideObstacles(t.model, t.state);
     MoveObstacles(t.model, t.state);
     ++t.state.k;
     Sense(t.model, t.state);

@@ -15,33 +15,12 @@
 #include "engine/io/input_error.h"
 #include "engine/io/run_journal.h"
 #include "engine/io/runs_csv.h"
-
-namespace {
-
-const mrcov::engine::Study& SmallStudy() {
-  static const mrcov::engine::Study study = [] {
-    mrcov::engine::Study s;
-    s.name = "fuzz";
-    s.algorithms = {mrcov::engine::Algorithm::kExisting, mrcov::engine::Algorithm::kModified};
-    s.seed_count = 3;
-    s.axes = {"iterations"};
-    for (int k : {20, 30}) {
-      mrcov::engine::StudyPoint point;
-      point.axis_values = {std::to_string(k)};
-      point.scenario.iterations = k;
-      s.points.push_back(point);
-    }
-    return s;
-  }();
-  return study;
-}
-
-}  // namespace
+#include "tests/fuzz/small_study.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const mrcov::io::RunsCsv csv(SmallStudy());
+  static const mrcov::io::RunsCsv csv(mrcov::fuzz::SmallStudy());
   static const std::string identity =
-      mrcov::io::JournalIdentity(SmallStudy(), {0, 12}, csv.Header());
+      mrcov::io::JournalIdentity(mrcov::fuzz::SmallStudy(), {0, 12}, csv.Header());
   static const std::string file = "journal-fuzz-" + std::to_string(::getpid());
   {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);

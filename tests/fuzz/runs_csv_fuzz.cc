@@ -8,35 +8,14 @@
 
 #include "engine/io/input_error.h"
 #include "engine/io/runs_csv.h"
-
-namespace {
-
-const mrcov::engine::Study& SmallStudy() {
-  static const mrcov::engine::Study study = [] {
-    mrcov::engine::Study s;
-    s.name = "fuzz";
-    s.algorithms = {mrcov::engine::Algorithm::kExisting, mrcov::engine::Algorithm::kModified};
-    s.seed_count = 3;
-    s.axes = {"iterations"};
-    for (int k : {20, 30}) {
-      mrcov::engine::StudyPoint point;
-      point.axis_values = {std::to_string(k)};
-      point.scenario.iterations = k;
-      s.points.push_back(point);
-    }
-    return s;
-  }();
-  return study;
-}
-
-}  // namespace
+#include "tests/fuzz/small_study.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   const size_t newline = text.find('\n');
   const std::string runs_line = text.substr(0, newline);
   const std::string timing_line = newline == std::string::npos ? "" : text.substr(newline + 1);
-  static const mrcov::io::RunsCsv csv(SmallStudy());
+  static const mrcov::io::RunsCsv csv(mrcov::fuzz::SmallStudy());
   // The job number from the row's first byte, so every job's checks are reached.
   const size_t job = size > 0 ? data[0] % 12 : 0;
   try {

@@ -138,8 +138,11 @@ engine::Scenario EveryFieldChanged() {
             .preferred_jitter = 1e-3};
   s.robots.keep_body_inside = true;
   s.static_obstacles = {
-      {.centre = {8, 2}, .radius = 0.5},
-      {.shape = engine::StaticShape::kPolygon, .vertices = {{8, 8}, {9, 8}, {9, 9}}}};
+      {.shape = engine::StaticShape::kDisc, .centre = {8, 2}, .radius = 0.5, .vertices = {}},
+      {.shape = engine::StaticShape::kPolygon,
+       .centre = {5, 5},
+       .radius = 1.0,
+       .vertices = {{8, 8}, {9, 8}, {9, 9}}}};
   return s;
 }
 
