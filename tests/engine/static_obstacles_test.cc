@@ -14,23 +14,13 @@
 #include "engine/state.h"
 #include "engine/static_obstacles.h"
 #include "engine/step.h"
+#include "tests/support/static_shapes.h"
 
 namespace mrcov::engine {
 namespace {
 
-StaticObstacleDef Disc(Vec2 centre, double radius) {
-  StaticObstacleDef o;
-  o.centre = centre;
-  o.radius = radius;
-  return o;
-}
-
-StaticObstacleDef Polygon(std::vector<Vec2> vertices) {
-  StaticObstacleDef o;
-  o.shape = StaticShape::kPolygon;
-  o.vertices = std::move(vertices);
-  return o;
-}
+using test::Disc;
+using test::Polygon;
 
 // The study's world: two discs and a quadrilateral (clockwise, normalised when compiled) in the
 // report's square, one of the discs crossing the wall.

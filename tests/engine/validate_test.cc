@@ -1,6 +1,7 @@
 // Range checks of a scenario: every rule names its path, what it expected and what it found.
 
 #include "engine/validate.h"
+#include "tests/support/static_shapes.h"
 
 #include <gtest/gtest.h>
 
@@ -302,19 +303,8 @@ const Case kCases[] = {
      "task.preferred_speed", "a number > 0", "0"},
 };
 
-StaticObstacleDef Disc(Vec2 centre, double radius) {
-  StaticObstacleDef o;
-  o.centre = centre;
-  o.radius = radius;
-  return o;
-}
-
-StaticObstacleDef Polygon(std::vector<Vec2> vertices) {
-  StaticObstacleDef o;
-  o.shape = StaticShape::kPolygon;
-  o.vertices = std::move(vertices);
-  return o;
-}
+using test::Disc;
+using test::Polygon;
 
 const Case kStaticCases[] = {
     {"StaticDiscRadiusZero",
