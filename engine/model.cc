@@ -149,15 +149,21 @@ void CompileStaticWorld(const Scenario& s, Model& m) {
 
 }  // namespace
 
-void CheckDensityMass(double total_weight, Eigen::Index n_samples, const Scenario& scenario) {
+void CheckDensityMass(double total_weight, Eigen::Index n_samples, const Scenario& scenario,
+                      int iteration) {
   const double share = total_weight / DensityWeight(scenario);
   if (share >= kMinMassFraction && std::isfinite(total_weight)) return;
   char text[64];
   std::snprintf(text, sizeof text, "%g (%g of its weights)", total_weight, share);
+  const std::string when =
+      iteration < 0 ? std::string()
+                    : " at iteration " + std::to_string(iteration) +
+                          ": the drifting means (density[].mean_velocity) carried it out";
   throw RunError("density",
                  "density: expected a density with mass in the bound (at least 1e-200 "
                  "of its weights), found a sum of " +
-                     std::string(text) + " over its " + std::to_string(n_samples) + " samples");
+                     std::string(text) + " over its " + std::to_string(n_samples) + " samples" +
+                     when);
 }
 
 bool SameSamples(const Scenario& a, const Scenario& b) {

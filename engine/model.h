@@ -176,8 +176,10 @@ class RunError : public std::runtime_error {
 
 // Throws RunError unless the samples' weights, summed, are finite and at least
 // kMinMassFraction of the components' weights (eq. 3.9 integrates to their sum over the plane):
-// below that the density has no mass in the bound, only what rounding leaves.
-void CheckDensityMass(double total_weight, Eigen::Index n_samples, const Scenario& scenario);
+// below that the density has no mass in the bound, only what rounding leaves. A drifting
+// density is checked at every iteration (`iteration` >= 0): its means may carry it out.
+void CheckDensityMass(double total_weight, Eigen::Index n_samples, const Scenario& scenario,
+                      int iteration = -1);
 
 // Whether two scenarios give the same grid samples and weights: the same bound, density and
 // samples fields.

@@ -206,6 +206,8 @@ void PartitionAndGoals(const Model& model, State& state, Scratch& scratch) {
     kernels::EvaluateDensity(now, samples.x, samples.y, state.sample_weight);
     state.sample_weight *= model.bound_area / static_cast<double>(model.n_samples);
     ZeroInsideStatic(SamplesInsideStatic(model, state), state.sample_weight);
+    // Without mass the centroids are 0/0 and H is 0: "coverage complete" would be a lie.
+    CheckDensityMass(state.sample_weight.sum(), model.n_samples, model.scenario, state.k);
     if (model.partition_route == kernels::Route::kIndexed) {
       kernels::SetTileWeights(state.sample_weight, state.tiles);
     }

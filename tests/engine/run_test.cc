@@ -296,6 +296,29 @@ TEST(Run, UniformSamplesWithoutMassAreAnError) {
   }
 }
 
+// A drifting density is checked at every iteration: once its means have carried it out of the
+// bound (about 30 sigma, where exp(-d^2 / 2 sigma^2) falls below 1e-200 of its weight), the run
+// ends with an error naming the iteration instead of reporting coverage of nothing as complete.
+TEST(Run, DensityDriftingOutOfTheBoundIsAnError) {
+  Scenario s = Short(200);
+  s.obstacles.clear();
+  s.density[0].mean_velocity = {1.0, 0.0};  // sigma 2 from x = 5: mass gone by about t = 66
+  const Model m = Compile(s, Algorithm::kExisting);
+  try {
+    engine::Run(m, 0);
+    FAIL() << "a run whose density left the bound returned a summary";
+  } catch (const RunError& e) {
+    EXPECT_EQ(e.field(), "density");
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("density: expected a density with mass in the bound", 0), 0u) << what;
+    EXPECT_NE(what.find("at iteration "), std::string::npos) << what;
+    EXPECT_NE(what.find("density[].mean_velocity"), std::string::npos) << what;
+  }
+  // The same drift for fewer iterations keeps mass in the bound (at t = 40, 1e-67): no error.
+  s.iterations = 40;
+  EXPECT_NO_THROW(engine::Run(Compile(s, Algorithm::kExisting), 0));
+}
+
 // A grid density with no mass is refused when compiled (Validate checks the smaller grids).
 TEST(Run, GridSamplesWithoutMassAreRefusedByCompile) {
   Scenario s;
