@@ -21,6 +21,18 @@ constexpr double kCandidateRunBytes = 72.0;  // the scratch's nine arrays and he
 constexpr double kRobotRunBytes = 8.0 * 64;  // state, scratch and index per robot
 constexpr double kThreatRunBytes = 8.0 * 6;
 constexpr double kRunBaseBytes = 64.0 * 1024;
+// The nominal path: x, y and the goal per robot and iteration, H and the error per iteration.
+constexpr double kNominalRobotBytes = 4 * 8;
+constexpr double kNominalRowBytes = 2 * 8;
+// A vertex of the bound: the compiled polygon's arrays (vertices, normals, offsets) and, on a
+// run, an ORCA line for each edge of the bound. A static polygon's vertex also has the model's
+// copy of the scenario and the copies compiling it makes (128 bytes measured at 1e5 vertices).
+constexpr double kVertexModelBytes = 8.0 * 8;
+constexpr double kStaticVertexBytes = 8.0 * 20;
+constexpr double kBoundEdgeRunBytes = 8.0 * 12;
+// An obstacle track (per obstacle, or per robot and obstacle): estimate, observation and
+// the Kalman filter's five terms, besides its window of positions.
+constexpr double kTrackBytes = 8.0 * 11;
 // A trace row: the binary columns, then the CSV text (about 25 characters a field).
 constexpr double kTraceRobotBytes = 4 * 8 + 1 + 5 * 25.0;
 constexpr double kTraceObstacleBytes = 4 * 8 + 1 + 5 * 25.0;
@@ -109,7 +121,21 @@ MemoryEstimate EstimateMemory(const Scenario& s, bool trace) {
   t.Add(&MemoryEstimate::per_run, "avoidance.speeds", kCandidateRunBytes * candidates);
   const double history =
       s.sensing.velocity_estimator == VelocityEstimator::kLeastSquares ? s.sensing.window : 2;
-  t.Add(&MemoryEstimate::per_run, "sensing.window", 16.0 * history * obstacles);
+  const double tracks =
+      obstacles * (s.sensing.obstacle_observation == ObstacleObservation::kPerRobot ? robots : 1);
+  t.Add(&MemoryEstimate::per_run, "sensing.window", (16.0 * history + kTrackBytes) * tracks);
+  double static_vertices = 0.0;
+  for (const StaticObstacleDef& o : s.static_obstacles) {
+    static_vertices += 1.0 + static_cast<double>(o.vertices.size());
+  }
+  t.Add(&MemoryEstimate::shared, "static_obstacles",
+        kStaticVertexBytes * static_vertices +
+            (s.samples.kind == SampleKind::kGrid && !s.static_obstacles.empty()
+                 ? 4.0 * GridSampleCount(s)
+                 : 0.0));
+  const double bound_vertices = static_cast<double>(s.bound.size());
+  t.Add(&MemoryEstimate::shared, "bound", kVertexModelBytes * bound_vertices);
+  t.Add(&MemoryEstimate::per_run, "bound", kBoundEdgeRunBytes * bound_vertices);
   t.Add(&MemoryEstimate::per_run, "robots.starts",
         kRunBaseBytes + kRobotRunBytes * robots + kThreatRunBytes * (robots + obstacles));
   if (trace) {
@@ -118,6 +144,16 @@ MemoryEstimate EstimateMemory(const Scenario& s, bool trace) {
           rows * (kTraceRowBytes + kTraceRobotBytes * robots + kTraceObstacleBytes * obstacles));
   }
   return t.estimate;
+}
+
+uint64_t NominalPathBytes(const Scenario& s) {
+  const double columns = static_cast<double>(s.iterations) + 1;
+  const double entries = static_cast<double>(s.robots.starts.size()) * columns;
+  if (s.task.kind != TaskKind::kCoverage || s.samples.kind != SampleKind::kGrid ||
+      entries > static_cast<double>(kNominalPathMaxEntries)) {
+    return 0;
+  }
+  return ToBytes(kNominalRobotBytes * entries + kNominalRowBytes * columns);
 }
 
 uint64_t EstimateBytes(const Scenario& scenario, bool trace) {
@@ -238,8 +274,13 @@ std::optional<StudyResourceProblem> CheckStudyResources(const Study& study, int 
       firsts.push_back(p);
       shared += static_cast<double>(e.shared) - candidates;
     }
-    if (static_cast<double>(e.per_run) > per_run) {
-      per_run = static_cast<double>(e.per_run);
+    // A run in flight may hold its model's nominal path, and the run that computes one holds
+    // that computation's state besides its own.
+    const uint64_t path = NominalPathBytes(s);
+    const double run =
+        static_cast<double>(e.per_run) * (path > 0 ? 2.0 : 1.0) + static_cast<double>(path);
+    if (run > per_run) {
+      per_run = run;
       costliest = p;
     }
     const uint64_t total = ToBytes(shared + per_run * concurrent);

@@ -6,11 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/io/trace_csv.h"
 #include "engine/model.h"
 #include "engine/run.h"
+#include "engine/validate.h"
 #include "tests/support/allocation_counter.h"
 
 namespace mrcov::engine {
@@ -92,6 +96,78 @@ TEST(EstimateBytes, LongTraceWithinTheFactor) {
   s.iterations = 20000;
   s.samples.grid_cells = {10, 10};
   ExpectWithinFactor(s, true, "trace of 20001 rows");
+}
+
+// A sweep's model on grid samples keeps its nominal path, computed by its first run with a
+// second run's state: 5 robots over 200 000 iterations, 32 MB.
+TEST(EstimateBytes, NominalPathWithinTheFactor) {
+  Scenario s;
+  s.iterations = 200000;
+  s.samples.grid_cells = {10, 10};
+  const uint64_t path = NominalPathBytes(s);
+  ASSERT_GT(path, uint64_t{30} << 20);
+  const MemoryEstimate e = EstimateMemory(s, false);
+  const uint64_t estimate = e.shared + 2 * e.per_run + path;
+  test_support::StartMeasuringPeakBytes();
+  {
+    Model model = Compile(s, Algorithm::kModified);
+    model.nominal_path = std::make_shared<NominalPathCache>();
+    engine::Run(model, 7);
+  }
+  const auto peak = static_cast<double>(test_support::PeakBytes());
+  EXPECT_GE(static_cast<double>(estimate), peak);
+  EXPECT_LE(static_cast<double>(estimate), kFactor * peak);
+  // None is kept beyond its cap, on uniform samples or for navigation.
+  s.iterations = 300000;
+  EXPECT_EQ(NominalPathBytes(s), 0u);
+  s.iterations = 20;
+  EXPECT_GT(NominalPathBytes(s), 0u);
+  s.samples.kind = SampleKind::kUniform;
+  EXPECT_EQ(NominalPathBytes(s), 0u);
+}
+
+// Per-robot observations give every robot its own window of every obstacle's positions.
+TEST(EstimateBytes, PerRobotObservationWindowsWithinTheFactor) {
+  Scenario s = Short();
+  s.iterations = 3;
+  s.samples.grid_cells = {10, 10};
+  s.robots.starts.clear();
+  for (int i = 0; i < 400; ++i)
+    s.robots.starts.push_back({0.25 + 0.5 * (i % 20), 0.25 + 0.5 * (i / 20)});
+  s.sensing.velocity_estimator = VelocityEstimator::kLeastSquares;
+  s.sensing.window = 1000;
+  s.sensing.obstacle_observation = ObstacleObservation::kPerRobot;
+  ASSERT_FALSE(Validate(s).has_value());
+  ExpectWithinFactor(s, false, "400 robots x 1000 observations");
+  EXPECT_EQ(EstimateMemory(s, false).dominant, "sensing.window");
+}
+
+// A bound or a static polygon of many vertices.
+TEST(EstimateBytes, ManyVerticesWithinTheFactor) {
+  constexpr int kVertices = 100000;
+  std::vector<Vec2> circle;
+  for (int v = 0; v < kVertices; ++v) {
+    const double a = 2.0 * 3.141592653589793 * v / kVertices;
+    circle.push_back({5.0 + 5.0 * std::cos(a), 5.0 + 5.0 * std::sin(a)});
+  }
+  Scenario bound = Short();
+  bound.iterations = 3;
+  bound.samples.grid_cells = {10, 10};
+  bound.bound = circle;
+  bound.obstacles.clear();
+  bound.robots.starts = {{4.0, 5.0}, {5.0, 4.0}, {6.0, 5.0}, {5.0, 6.0}, {5.0, 5.0}};
+  ASSERT_FALSE(Validate(bound).has_value());
+  ExpectWithinFactor(bound, false, "a bound of 1e5 vertices");
+  Scenario shape = Short();
+  shape.iterations = 3;
+  shape.samples.grid_cells = {10, 10};
+  StaticObstacleDef polygon;
+  polygon.shape = StaticShape::kPolygon;
+  for (const Vec2& v : circle)
+    polygon.vertices.push_back({5.0 + (v[0] - 5.0) / 10, 5.0 + (v[1] - 5.0) / 10});
+  shape.static_obstacles = {polygon};
+  ASSERT_FALSE(Validate(shape).has_value());
+  ExpectWithinFactor(shape, false, "a static polygon of 1e5 vertices");
 }
 
 // Which field the estimate names as the largest part.
