@@ -209,9 +209,10 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
         chunk_done.notify_one();
       });
       std::unique_lock<std::mutex> lock(mutex);
-      while (!finished) {
-        chunk_done.wait_for(lock, std::chrono::milliseconds(20));
-        if (!finished && options.abort->load()) {
+      while (true) {
+        // A second signal during the chunk ends the sweep this way even when the chunk has
+        // finished since, so that what it does does not depend on when the runs in progress end.
+        if (options.abort->load()) {
           lock.unlock();
           std::exception_ptr delivery_error;
           try {
@@ -223,6 +224,8 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
           if (options.on_abort) options.on_abort(outcome, delivery_error);
           std::terminate();  // on_abort must not return: the runner still uses this frame
         }
+        if (finished) break;
+        chunk_done.wait_for(lock, std::chrono::milliseconds(20));
       }
       lock.unlock();
       runner.join();

@@ -194,6 +194,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   options.abort = schedule.abort;
   options.on_result = take;
   options.on_progress = [&](size_t done, size_t total) { progress.Update(done, total); };
+  options.on_finished = SignalHookFromEnvironment();
   // An interruption keeps the finished runs in <target>.partial and leaves the target as it
   // was; the journal keeps them for --resume.
   auto keep_partial = [&](const engine::SweepOutcome& outcome) {
@@ -268,46 +269,34 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   return true;
 }
 
-// One study of a merge: its shards, and its rows read into temporaries and cells.
+// One study of a merge: its shards, and the merged results in a new folder.
 struct StudyMerge {
   const engine::Study* study;
   std::string folder;
   std::vector<io::ShardManifest> shards;
   std::unique_ptr<io::FolderUpdate> update;  // the merged results, put in place of `folder`
-  std::unique_ptr<io::RunsWriter> writer;
-  std::vector<engine::Aggregate> cells;
-  std::unique_ptr<engine::ComparisonAccumulator> comparisons;
 };
 
-// Reads every shard of every study, in job order, into the studies' runs.csv and timing.csv
-// temporaries and cells; on a bad row of any study, discards all temporaries and rethrows.
-void ReadAllShards(std::vector<StudyMerge>& merges) {
+// Reads one study's shards in job order into its new folder's runs.csv and timing.csv and
+// writes what the unsharded sweep writes beside them; the cells and comparisons are freed once
+// written, so that a merge holds one study's at a time.
+void MergeInto(StudyMerge& m) {
+  const engine::Study& study = *m.study;
+  m.update = std::make_unique<io::FolderUpdate>(m.folder);
+  io::RunsWriter writer(m.update->folder(), study);
+  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
+  engine::ComparisonAccumulator comparisons(study);
   try {
-    for (StudyMerge& m : merges) {
-      const engine::Study& study = *m.study;
-      m.update = std::make_unique<io::FolderUpdate>(m.folder);
-      m.writer = std::make_unique<io::RunsWriter>(m.update->folder(), study);
-      m.cells = engine::EmptyCells(study);
-      m.comparisons = std::make_unique<engine::ComparisonAccumulator>(study);
-      io::ReadShardRuns(m.folder, study, m.shards, [&](const engine::JobResult& r) {
-        m.writer->Write(r);
-        m.cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
-        m.comparisons->Add(r);
-      });
-    }
+    io::ReadShardRuns(m.folder, study, m.shards, [&](const engine::JobResult& r) {
+      writer.Write(r);
+      cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
+      comparisons.Add(r);
+    });
   } catch (...) {
-    for (StudyMerge& m : merges) {
-      if (m.writer) m.writer->Discard();  // leave every folder as it was
-      m.update.reset();
-    }
+    writer.Discard();
     throw;
   }
-}
-
-// Puts one study's merged rows in place and writes what the unsharded sweep writes.
-void FinishMerge(StudyMerge& m) {
-  const engine::Study& study = *m.study;
-  m.writer->Finish();
+  writer.Finish();
   io::RunInfo info;
   info.runs = engine::JobCount(study);
   info.shards = m.shards.size();
@@ -317,12 +306,20 @@ void FinishMerge(StudyMerge& m) {
     info.wall_seconds += shard.wall_seconds;
     info.peak_resident_bytes = std::max(info.peak_resident_bytes, shard.peak_resident_bytes);
   }
-  std::fprintf(stderr, "%s: %zu runs merged from %zu shards into %s/\n", study.name.c_str(),
-               info.runs, m.shards.size(), m.folder.c_str());
-  WriteResults(*m.update, study, std::move(m.cells), *m.comparisons, info,
-               engine::CompileStudy(study));
-  m.update->Commit();
-  std::fprintf(stderr, "%s: page %s/index.html\n", study.name.c_str(), m.folder.c_str());
+  WriteResults(*m.update, study, std::move(cells), comparisons, info, engine::CompileStudy(study));
+}
+
+// Merges every study into its new folder, then puts them all in place: a bad shard, row or
+// write anywhere leaves every folder as it was (the new folders are removed with their
+// FolderUpdate).
+void MergeAll(std::vector<StudyMerge>& merges) {
+  for (StudyMerge& m : merges) MergeInto(m);
+  for (StudyMerge& m : merges) {
+    m.update->Commit();
+    std::fprintf(stderr, "%s: %zu runs merged from %zu shards into %s/\n", m.study->name.c_str(),
+                 engine::JobCount(*m.study), m.shards.size(), m.folder.c_str());
+    std::fprintf(stderr, "%s: page %s/index.html\n", m.study->name.c_str(), m.folder.c_str());
+  }
 }
 
 // The command as the lock file records it.
@@ -483,11 +480,9 @@ int MergeCommand(const std::vector<std::string>& args) {
   std::vector<StudyMerge> merges;
   for (const engine::Study& study : studies) {
     const std::string folder = a.out + "/" + study.name;
-    merges.push_back(
-        {&study, folder, io::FindShards(folder, study), nullptr, nullptr, {}, nullptr});
+    merges.push_back({&study, folder, io::FindShards(folder, study), nullptr});
   }
-  ReadAllShards(merges);
-  for (StudyMerge& m : merges) FinishMerge(m);
+  MergeAll(merges);
   return 0;
 }
 

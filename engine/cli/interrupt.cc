@@ -3,7 +3,11 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace mrcov::cli {
 namespace {
@@ -46,6 +50,37 @@ const std::atomic<bool>* AbortOnSecondInterrupt() { return &g_abort; }
 int InterruptExitCode() {
   const int signal = g_signal.load();
   return 128 + (signal ? signal : SIGINT);
+}
+
+std::function<void(size_t)> SignalHookFromEnvironment() {
+  const char* text = std::getenv("MRCOV_SIGNAL_AFTER_RUNS");
+  if (text == nullptr || *text == '\0') return {};
+  const auto malformed = [&] {
+    return std::invalid_argument(std::string("MRCOV_SIGNAL_AFTER_RUNS: expected N:SIGNALS, e.g. "
+                                             "\"40:INT,INT\" (signals INT or TERM), found \"") +
+                                 text + "\"");
+  };
+  char* end = nullptr;
+  const unsigned long long after = std::strtoull(text, &end, 10);
+  if (end == text || *end != ':' || after == 0) throw malformed();
+  std::vector<int> signals;
+  for (const char* name = end + 1;;) {
+    const char* comma = std::strchr(name, ',');
+    const std::string one = comma ? std::string(name, comma) : std::string(name);
+    if (one == "INT") {
+      signals.push_back(SIGINT);
+    } else if (one == "TERM") {
+      signals.push_back(SIGTERM);
+    } else {
+      throw malformed();
+    }
+    if (!comma) break;
+    name = comma + 1;
+  }
+  return [after, signals](size_t finished) {
+    if (finished != after) return;
+    for (const int signal : signals) std::raise(signal);
+  };
 }
 
 AbortScope::AbortScope() { g_abortable.store(true); }

@@ -25,14 +25,10 @@ namespace {
 constexpr const char* kSmallStudy = R"({"name": "det", "algorithms": ["existing", "modified"],
   "seeds": {"count": 8, "base": 3}, "overrides": {"iterations": 60}})";
 
-// Long enough to be interrupted: the reference scenario, seconds of work on two cores, with a
-// progress line (every 10%) well before the end.
+// The reference scenario: 400 runs, interrupted after the 40th by the test hook.
 constexpr const char* kLongStudy = R"({"name": "long", "algorithms": ["modified"],
   "seeds": {"count": 400}})";
-// Fewer, slower runs (a finer avoidance search, about 0.4 s each): a second signal comes while
-// the runs in progress still run.
-constexpr const char* kSlowStudy = R"({"name": "slow", "algorithms": ["modified"],
-  "seeds": {"count": 32}, "overrides": {"avoidance.speeds": 64, "avoidance.headings": 512}})";
+constexpr size_t kSignalAfter = 40;
 
 size_t Rows(const std::string& csv) {
   const size_t lines = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n'));
@@ -50,7 +46,6 @@ class OutputTest : public testing::Test {
     dir_ = TestDirectory();
     WriteText(dir_ / "det.json", kSmallStudy);
     WriteText(dir_ / "long.json", kLongStudy);
-    WriteText(dir_ / "slow.json", kSlowStudy);
     out_ = dir_ / "out";
   }
   Process Sweep(const std::vector<std::string>& extra, const std::string& shell = "") {
@@ -194,10 +189,12 @@ TEST_F(OutputTest, WhatAKilledSwapLeftIsTidiedAndNothingButResultsIsLost) {
   EXPECT_EQ(Rows(ReadText(out_ / "det" / "runs.csv")), 6u);
 }
 
-// Interrupts a long rerun over a complete result with `signals` once it reported finished runs;
-// returns its exit code and checks what it left.
+// Interrupts a long rerun over a complete result with `signals` (as "INT,INT") when its
+// kSignalAfter-th run finishes, through the sweep's test hook (MRCOV_SIGNAL_AFTER_RUNS,
+// engine/cli/interrupt.h): an exact point, no timing. Returns its exit code and checks what it
+// left.
 int InterruptRerun(const fs::path& dir, const fs::path& out, const std::string& name, size_t runs,
-                   const std::vector<int>& signals) {
+                   const std::string& signals) {
   const std::string study = (dir / (name + ".json")).string();
   const std::string total = std::to_string(runs);
   const Process complete =
@@ -205,37 +202,24 @@ int InterruptRerun(const fs::path& dir, const fs::path& out, const std::string& 
   EXPECT_EQ(complete.exit_code, 0) << complete.err;
   const std::map<std::string, std::string> before = Snapshot(out / name);
 
-  Spawned sweep({"sweep", study, "--threads", "2", "--out", out.string()}, dir);
-  // The first progress line ("<name>: N/<runs> runs (10%)") says N runs finished.
-  if (!sweep.WaitForErr("/" + total + " runs (", 120.0)) {
-    ADD_FAILURE() << "no progress line: " << sweep.Err();
-    return -1;
-  }
-  const std::string line = sweep.Err();
-  const size_t reported = std::stoul(line.substr(line.find(name + ": ") + name.size() + 2));
-  EXPECT_TRUE(sweep.Running()) << "the sweep ended before the interrupt";
-  for (size_t s = 0; s < signals.size(); ++s) {
-    // Each signal once the one before was taken (the first says it is stopping).
-    if (s == 1) {
-      EXPECT_TRUE(sweep.WaitForErr("stopping: waiting for the runs in progress", 60.0));
-    }
-    EXPECT_EQ(kill(sweep.pid(), signals[s]), 0);
-  }
-  const int code = sweep.Wait(60.0);
-  const std::string err = sweep.Err();
-  if (signals.size() > 1) {
+  const Process sweep =
+      RunMrcov({"sweep", study, "--threads", "2", "--out", out.string()}, dir,
+               "MRCOV_SIGNAL_AFTER_RUNS=" + std::to_string(kSignalAfter) + ":" + signals + " exec");
+  const std::string& err = sweep.err;
+  EXPECT_NE(err.find("stopping: waiting for the runs in progress"), std::string::npos) << err;
+  if (signals.find(',') != std::string::npos) {
     EXPECT_NE(err.find(name + ": interrupted again: ending without the runs in progress"),
               std::string::npos)
         << err;
   }
-
   // The previous complete set is as it was; the finished runs are in <name>.partial, unsummarised.
   EXPECT_EQ(Snapshot(out / name), before) << err;
   const fs::path partial = out / (name + ".partial");
   EXPECT_EQ(Listing(partial), (std::vector<std::string>{"runs.csv", "timing.csv"})) << err;
   const size_t rows = Rows(ReadText(partial / "runs.csv"));
-  EXPECT_GE(rows, reported) << "finished runs were lost: " << err;
-  EXPECT_LT(rows, runs);
+  EXPECT_GE(rows, kSignalAfter) << "finished runs were lost: " << err;
+  // Besides those, at most the runs in progress on the two threads: none started after.
+  EXPECT_LE(rows, kSignalAfter + 2) << err;
   EXPECT_EQ(Rows(ReadText(partial / "timing.csv")), rows);
   EXPECT_NE(err.find(std::to_string(rows) + " of " + total + " runs finished and are in " +
                      partial.string() + "/runs.csv"),
@@ -250,19 +234,19 @@ int InterruptRerun(const fs::path& dir, const fs::path& out, const std::string& 
       RunMrcov({"sweep", study, "--seeds", "3", "--threads", "2", "--out", out.string()}, dir);
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(Listing(out), Sorted({"." + name + ".journal", ".mrcov.lock", name}));
-  return code;
+  return sweep.exit_code;
 }
 
 TEST_F(OutputTest, AnInterruptedRerunLeavesThePreviousSetAndKeepsItsFinishedRuns) {
-  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 400, {SIGINT}), 130);
+  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 400, "INT"), 130);
 }
 
 TEST_F(OutputTest, SigtermKeepsTheFinishedRunsLikeSigint) {
-  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 400, {SIGTERM}), 143);
+  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 400, "TERM"), 143);
 }
 
 TEST_F(OutputTest, ASecondInterruptEndsAtOnceAndKeepsTheFinishedRuns) {
-  EXPECT_EQ(InterruptRerun(dir_, out_, "slow", 32, {SIGINT, SIGINT}), 130);
+  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 400, "INT,INT"), 130);
 }
 
 }  // namespace
