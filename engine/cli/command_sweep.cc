@@ -178,6 +178,11 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   if (complete && std::filesystem::is_directory(target)) {
     std::fprintf(stderr, "%s: complete in %s/ (its journal says so): nothing to resume\n",
                  study.name.c_str(), target.c_str());
+    // The other ranks of an MPI job wait for this study's chunks: they are told there are none.
+    engine::SweepOptions none;
+    none.jobs = {jobs.end, jobs.end};
+    none.threads = schedule.threads;
+    schedule.run(study, models, none);
     return true;
   }
   if (complete) journal = io::RunJournal::Start(journal_file, identity);

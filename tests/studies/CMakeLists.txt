@@ -10,7 +10,7 @@ mrcov_test(golden_runs_test golden_runs_test.cc)
 # With MPI: `mpirun -np R mrcov sweep` against the single-process sweep (mpi_sweep_test.py).
 # Open MPI refuses to run as root without the two variables; CI runs as root.
 if(MRCOV_WITH_MPI)
-  foreach(case outputs bad-input world-size)
+  foreach(case outputs bad-input world-size resume)
     add_test(NAME MpiSweep.${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_test.py ${case}
                      --mrcov $<TARGET_FILE:mrcov> --mpirun ${MPIEXEC_EXECUTABLE}
