@@ -38,19 +38,28 @@ def check(condition, what):
         print("FAIL: " + what, file=sys.stderr)
 
 
+def ending(pid):
+    """Whether a process has ended or is ending: a zombie (mpirun, ending its ranks, may leave
+    them to init to reap), or one with a SIGKILL pending."""
+    with open("/proc/%d/stat" % pid) as f:
+        if f.read().rsplit(")", 1)[1].split()[0] in ("Z", "X"):
+            return True
+    with open("/proc/%d/status" % pid) as f:
+        pending = [int(line.split()[1], 16) for line in f
+                   if line.startswith(("SigPnd:", "ShdPnd:"))]
+    return any(mask & (1 << (signal.SIGKILL - 1)) for mask in pending)
+
+
 def session_processes(session):
     """The live processes of a session but this one (mpirun puts each rank in a process group of
-    its own, not a session). A zombie has ended: mpirun, ending its ranks, may leave them to
-    init to reap."""
+    its own, not a session)."""
     found = []
     for entry in os.listdir("/proc"):
         if entry.isdigit() and int(entry) != os.getpid():
             try:
-                with open("/proc/%s/stat" % entry) as f:
-                    state = f.read().rsplit(")", 1)[1].split()[0]
-                if os.getsid(int(entry)) == session and state not in ("Z", "X"):
+                if os.getsid(int(entry)) == session and not ending(int(entry)):
                     found.append(int(entry))
-            except (OSError, IndexError):  # ended meanwhile
+            except (OSError, IndexError, ValueError):  # ended meanwhile
                 pass
     return found
 
