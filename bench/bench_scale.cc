@@ -22,12 +22,6 @@
 namespace mrcov::bench {
 namespace {
 
-constexpr engine::AvoidanceMethod kMethods[] = {engine::AvoidanceMethod::kNone,
-                                                engine::AvoidanceMethod::kVelocityObstacle,
-                                                engine::AvoidanceMethod::kReciprocal,
-                                                engine::AvoidanceMethod::kHybridReciprocal,
-                                                engine::AvoidanceMethod::kOptimalReciprocal,
-                                                engine::AvoidanceMethod::kArtificialPotentialField};
 constexpr const char* kMethodNames[] = {"none", "vo", "rvo", "hrvo", "orca", "apf"};
 
 engine::Scenario ScaledWorld(int robots, int obstacles, engine::AvoidanceMethod method) {
@@ -61,8 +55,9 @@ void Step(benchmark::State& bench_state) {
   const int robots = static_cast<int>(bench_state.range(0));
   const int obstacles = static_cast<int>(bench_state.range(1));
   const auto method = static_cast<size_t>(bench_state.range(2));
-  const engine::Model model = engine::Compile(ScaledWorld(robots, obstacles, kMethods[method]),
-                                              engine::Algorithm::kModified);
+  const engine::Model model =
+      engine::Compile(ScaledWorld(robots, obstacles, engine::kEveryAvoidanceMethod[method]),
+                      engine::Algorithm::kModified);
   bench_state.SetLabel(kMethodNames[method]);
   StepThroughRuns(bench_state, model);
 }

@@ -3,7 +3,10 @@
 
 #include "engine/avoidance.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "engine/rng.h"
 #include "engine/sensing.h"
@@ -51,10 +54,38 @@ void AddStaticThreats(const Model& model, const State& state, Scratch& scratch, 
   }
 }
 
+// Keeps the `keep` nearest of the robot threats [first, end) (ties in index order), moved to
+// [first, first + keep) in the order they were in; returns first + keep.
+Eigen::Index KeepNearestRobots(Scratch& scratch, Eigen::Index first, Eigen::Index end,
+                               Eigen::Index keep) {
+  if (end - first <= keep) return end;
+  std::vector<std::pair<double, Eigen::Index>>& order = scratch.nearest_robots;
+  order.clear();
+  for (Eigen::Index t = first; t < end; ++t) {
+    order.emplace_back(scratch.threat_rel_x[t] * scratch.threat_rel_x[t] +
+                           scratch.threat_rel_y[t] * scratch.threat_rel_y[t],
+                       t);
+  }
+  const auto kept = order.begin() + keep;
+  std::nth_element(order.begin(), kept, order.end());
+  // Back in their gathered order; each moves down or stays, so moving in that order is safe.
+  std::sort(order.begin(), kept, [](const auto& a, const auto& b) { return a.second < b.second; });
+  Eigen::Index to = first;
+  for (auto it = order.begin(); it != kept; ++it, ++to) {
+    const Eigen::Index from = it->second;
+    for (Eigen::ArrayXd* a :
+         {&scratch.threat_rel_x, &scratch.threat_rel_y, &scratch.threat_vel_x,
+          &scratch.threat_vel_y, &scratch.threat_radius, &scratch.threat_share}) {
+      (*a)[to] = (*a)[from];
+    }
+  }
+  return to;
+}
+
 }  // namespace
 
 ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
-                           double range) {
+                           double range, Eigen::Index max_robots) {
   const double range2 = range * range;
   const double own = model.robot_responsibility[i];
   Eigen::Index count = 0;
@@ -122,6 +153,7 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
       if (j != i) add_robot(j);
     }
   }
+  if (max_robots > 0) count = KeepNearestRobots(scratch, counts.obstacles, count, max_robots);
   counts.robots = count - counts.obstacles;
   return counts;
 }

@@ -27,9 +27,11 @@ struct ThreatCounts {
 // model.robots_are_threats. Relative positions p_B - x_i; radius r_i + r_B + clearance; share
 // the part of the avoidance robot i takes (RobotsDef::responsibility). Static obstacles come
 // after the moving ones, within `range` of their surfaces. When the model indexes
-// its robots, scratch.robot_index must hold x(k) on cells of at least `range`.
+// its robots, scratch.robot_index must hold x(k) on cells of at least `range`. With
+// `max_robots` > 0 only the nearest that many robots stay (ties in index order), still in index
+// order.
 ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
-                           double range);
+                           double range, Eigen::Index max_robots = 0);
 
 // vo, rvo, hrvo: the sampled velocity obstacles.
 void AvoidSampled(const Model& model, State& state, Scratch& scratch);

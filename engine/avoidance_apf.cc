@@ -37,7 +37,8 @@ void AvoidPotentialField(const Model& model, State& state, Scratch& scratch) {
     scratch.robot_index.Build(state.x, state.y, model.safety_margin);
   }
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
-    const ThreatCounts threats = GatherThreats(model, state, scratch, i, model.safety_margin);
+    const ThreatCounts threats =
+        GatherThreats(model, state, scratch, i, model.safety_margin, model.max_neighbors);
     double vx = scratch.preferred_x[i];
     double vy = scratch.preferred_y[i];
     for (Eigen::Index t = 0; t < threats.obstacles + threats.robots; ++t) {

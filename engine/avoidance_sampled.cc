@@ -143,7 +143,8 @@ void ReciprocalApexes(const Model& model, const State& state, Scratch& scratch, 
 // The threats of robot i within the safety margin as the method sees them, reachable first.
 SampledThreats SampledThreatsOf(const Model& model, const State& state, Scratch& scratch,
                                 Eigen::Index i) {
-  const ThreatCounts gathered = GatherThreats(model, state, scratch, i, model.safety_margin);
+  const ThreatCounts gathered =
+      GatherThreats(model, state, scratch, i, model.safety_margin, model.max_neighbors);
   SampledThreats threats{gathered.obstacles, gathered.robots, 0, 0};
   if (model.avoidance != AvoidanceMethod::kVelocityObstacle) {
     const Eigen::Index end = gathered.obstacles + gathered.robots;

@@ -24,19 +24,11 @@ double Sum(const std::vector<int>& counts) {
 
 bool IsCoverage(const Scenario& s) { return s.task.kind == TaskKind::kCoverage; }
 bool IsNavigation(const Scenario& s) { return s.task.kind == TaskKind::kNavigation; }
-bool IsUnicycle(const Scenario& s) {
-  return s.robots.kinematics.model == KinematicsModel::kUnicycle;
-}
 
 double MeanTrackingError(const RunSummary& run) {
   double sum = 0.0;
   for (double e : run.tracking_error) sum += e;
   return sum / static_cast<double>(run.tracking_error.size());
-}
-
-// Static obstacles or bodies kept inside: the runs measure their bodies against the limits.
-bool HasWorldLimits(const Scenario& s) {
-  return !s.static_obstacles.empty() || s.robots.keep_body_inside;
 }
 
 double SmallestStaticGap(const RunSummary& run) {

@@ -144,7 +144,7 @@ void CompileStaticWorld(const Scenario& s, Model& m) {
   m.static_obstacles = CompileStaticObstacles(s.static_obstacles);
   m.keep_body_inside = s.robots.keep_body_inside;
   if (m.keep_body_inside) m.body_bound = ShrunkBound(m.bound, s.robots.radius);
-  m.world_limits = m.keep_body_inside || !m.static_obstacles.empty();
+  m.world_limits = HasWorldLimits(s);
 }
 
 }  // namespace
@@ -281,6 +281,7 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   m.horizon = s.avoidance.horizon;
   m.robot_horizon = s.avoidance.robot_horizon;
   m.robots_are_threats = s.avoidance.robots_are_threats;
+  m.max_neighbors = s.avoidance.max_neighbors;
   m.robot_responsibility.setConstant(m.n_robots, s.robots.responsibility);
   for (size_t i = 0; i < s.robots.responsibilities.size(); ++i) {
     m.robot_responsibility[static_cast<Eigen::Index>(i)] = s.robots.responsibilities[i];

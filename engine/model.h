@@ -121,6 +121,7 @@ struct Model {
   double horizon = 0.0;
   double robot_horizon = 0.0;
   bool robots_are_threats = true;
+  Eigen::Index max_neighbors = 0;          // vo, rvo, hrvo, apf: robot threats kept, 0 for all
   Eigen::ArrayXd robot_responsibility;     // (n_robots)
   Eigen::ArrayXd obstacle_responsibility;  // (n_obstacles)
   OrcaDef orca;

@@ -217,6 +217,15 @@ enum class AvoidanceMethod {
   kArtificialPotentialField  // "apf": repulsion within an influence distance added to u*
 };
 
+// Every method, in the order above: what a test or benchmark of "each method" runs.
+inline constexpr AvoidanceMethod kEveryAvoidanceMethod[] = {
+    AvoidanceMethod::kNone,
+    AvoidanceMethod::kVelocityObstacle,
+    AvoidanceMethod::kReciprocal,
+    AvoidanceMethod::kHybridReciprocal,
+    AvoidanceMethod::kOptimalReciprocal,
+    AvoidanceMethod::kArtificialPotentialField};
+
 // ORCA's parameters, named as RVO2 names them (its examples' values by default).
 struct OrcaDef {
   double neighbor_dist = 15.0;     // robots and obstacles within this centre distance count
@@ -250,6 +259,9 @@ struct AvoidanceDef {
   int speeds = 8;                  // candidate grid: speeds in (0, v_max] ...
   int headings = 32;               // ... times headings
   bool robots_are_threats = true;  // other robots count as moving obstacles too (all methods)
+  // vo, rvo, hrvo, apf: only the nearest this many robots within safety_margin are threats
+  // (ties in index order); 0, "all" in JSON, keeps every one. orca has its own, orca below.
+  int max_neighbors = 0;
   OrcaDef orca;
   PotentialFieldDef apf;
 
@@ -302,6 +314,16 @@ struct Scenario {
 
   bool operator==(const Scenario&) const = default;
 };
+
+// What a scenario has beyond the report's world, decided once here for every metric, column
+// and stage that depends on it.
+// Static obstacles or bodies kept inside: the runs measure bodies against those limits.
+inline bool HasWorldLimits(const Scenario& s) {
+  return !s.static_obstacles.empty() || s.robots.keep_body_inside;
+}
+inline bool IsUnicycle(const Scenario& s) {
+  return s.robots.kinematics.model == KinematicsModel::kUnicycle;
+}
 
 // The two algorithms of the report, as presets over the scenario: `existing` is Lloyd's
 // algorithm alone (avoidance.method "none", patrol off); `modified` runs the scenario as it

@@ -198,6 +198,7 @@ Scratch MakeScratch(const Model& model) {
   scratch.orca_lines.reserve(lines);
   scratch.orca_projected.reserve(lines);
   scratch.orca_order.reserve(static_cast<size_t>(n));
+  if (model.max_neighbors > 0) scratch.nearest_robots.reserve(static_cast<size_t>(n));
   scratch.density_now = model.density;
   if (model.index_neighbours) scratch.robot_index.Reserve(n);
   if (model.partition_route == kernels::Route::kIndexed) {

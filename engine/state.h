@@ -159,6 +159,8 @@ struct Scratch {
   std::vector<kernels::OrcaLine> orca_lines;                // threats and bound edges at most
   std::vector<kernels::OrcaLine> orca_projected;            // same
   std::vector<std::pair<double, Eigen::Index>> orca_order;  // (n_robots - 1) at most
+  // GatherThreats's robot threats by distance, when it keeps only the nearest.
+  std::vector<std::pair<double, Eigen::Index>> nearest_robots;  // (n_robots - 1) at most
   kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
   // The robots' bucket grid for the threat search and the contact check (when
   // model.index_neighbours), and the indices a query returns.

@@ -446,6 +446,7 @@ std::optional<Problem> Validate(const Scenario& s) {
   c.AtLeast("avoidance.headings", s.avoidance.headings, 1);
   c.Positive("avoidance.orca.neighbor_dist", s.avoidance.orca.neighbor_dist);
   c.AtLeast("avoidance.orca.max_neighbors", s.avoidance.orca.max_neighbors, 1);
+  c.AtLeast("avoidance.max_neighbors", s.avoidance.max_neighbors, 0);  // 0: all
   c.Positive("avoidance.orca.time_horizon", s.avoidance.orca.time_horizon);
   c.Positive("avoidance.orca.time_horizon_obst", s.avoidance.orca.time_horizon_obst);
   c.Positive("avoidance.apf.influence", s.avoidance.apf.influence);

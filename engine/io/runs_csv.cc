@@ -35,10 +35,8 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
     const bool navigation = p.scenario.task.kind == engine::TaskKind::kNavigation;
     has_navigation_ = has_navigation_ || navigation;
     has_coverage_ = has_coverage_ || !navigation;
-    has_unicycle_ =
-        has_unicycle_ || p.scenario.robots.kinematics.model == engine::KinematicsModel::kUnicycle;
-    has_world_limits_ = has_world_limits_ || !p.scenario.static_obstacles.empty() ||
-                        p.scenario.robots.keep_body_inside;
+    has_unicycle_ = has_unicycle_ || engine::IsUnicycle(p.scenario);
+    has_world_limits_ = has_world_limits_ || engine::HasWorldLimits(p.scenario);
   }
   header_ = "point";
   for (const std::string& axis : study.axes) header_ += "," + CsvField(axis);
@@ -129,8 +127,7 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
 }
 
 bool RunsCsv::HasWorldLimits(size_t point) const {
-  const engine::Scenario& s = study_.points[point].scenario;
-  return !s.static_obstacles.empty() || s.robots.keep_body_inside;
+  return engine::HasWorldLimits(study_.points[point].scenario);
 }
 
 bool RunsCsv::IsNavigation(size_t point) const {
@@ -251,9 +248,9 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   } else if (has_world_limits_) {
     at += 3 * max_robots_;  // empty: checked by formatting the row again
   }
-  const bool unicycle = study_.points[r.index.point].scenario.robots.kinematics.model ==
-                        engine::KinematicsModel::kUnicycle;
-  if (has_unicycle_ && unicycle) per_robot(s.tracking_error);
+  if (has_unicycle_ && engine::IsUnicycle(study_.points[r.index.point].scenario)) {
+    per_robot(s.tracking_error);
+  }
   const std::vector<std::string> timing = SplitCsvLine(timing_line);
   if (timing.size() != 5) {
     throw InputError(timing_where, "(row)", "5 fields", std::to_string(timing.size()));

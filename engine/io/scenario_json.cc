@@ -93,6 +93,23 @@ void ReadRange(JsonReader& sensing, double& range) {
   }
 }
 
+// avoidance.max_neighbors: an integer >= 1, or "all" (0) for every robot in range.
+const char* const kAllNeighbors = "all";
+void ReadMaxNeighbors(JsonReader& avoidance, int& max_neighbors) {
+  if (!avoidance.Has("max_neighbors")) return;
+  const json& value = avoidance.Raw("max_neighbors");
+  if (value.is_string() && value.get<std::string>() == kAllNeighbors) {
+    max_neighbors = 0;
+    return;
+  }
+  if (value.is_number_integer() && value.get<int64_t>() >= 1 &&
+      value.get<int64_t>() <= std::numeric_limits<int>::max()) {
+    max_neighbors = value.get<int>();
+    return;
+  }
+  avoidance.Fail("max_neighbors", "an integer >= 1 or \"all\"", value);
+}
+
 // The sensing fields beyond the report's: range, field of view, per-robot observation, the
 // velocity noise and the Kalman filter's parameters.
 void ReadSensingLimits(JsonReader& sensing, engine::SensingDef& d) {
@@ -248,6 +265,7 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
     a.Read("speeds", s.avoidance.speeds);
     a.Read("headings", s.avoidance.headings);
     a.Read("robots_are_threats", s.avoidance.robots_are_threats);
+    ReadMaxNeighbors(a, s.avoidance.max_neighbors);
     {
       JsonReader orca = a.Object("orca");
       orca.Read("neighbor_dist", s.avoidance.orca.neighbor_dist);
@@ -356,6 +374,11 @@ json ScenarioToJson(const engine::Scenario& s) {
         {"time_horizon", s.avoidance.orca.time_horizon},
         {"time_horizon_obst", s.avoidance.orca.time_horizon_obst}}},
       {"apf", {{"influence", s.avoidance.apf.influence}, {"gain", s.avoidance.apf.gain}}}};
+  if (s.avoidance.max_neighbors > 0) {
+    j["avoidance"]["max_neighbors"] = s.avoidance.max_neighbors;
+  } else {
+    j["avoidance"]["max_neighbors"] = kAllNeighbors;
+  }
   j["coverage"] = {{"epsilon", s.coverage.epsilon}};
   j["task"] = {{"kind", kTaskKinds[static_cast<size_t>(s.task.kind)]},
                {"goals", s.task.goals},

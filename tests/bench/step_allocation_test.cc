@@ -75,6 +75,13 @@ std::vector<Variant> Variants() {
   }
   many.iterations = 30;
   variants.push_back({"120 robots: the robots' bucket grid", many});
+  for (const AvoidanceMethod method :
+       {AvoidanceMethod::kVelocityObstacle, AvoidanceMethod::kArtificialPotentialField}) {
+    Scenario capped = many;
+    capped.avoidance.method = method;
+    capped.avoidance.max_neighbors = 4;
+    variants.push_back({"120 robots, the 4 nearest", capped});
+  }
   // The reference takes the indexed partition; the other two routes.
   Scenario brute;
   brute.samples.partition = PartitionRoute::kBruteForce;

@@ -16,12 +16,6 @@
 namespace mrcov::engine {
 namespace {
 
-constexpr AvoidanceMethod kMethods[] = {AvoidanceMethod::kNone,
-                                        AvoidanceMethod::kVelocityObstacle,
-                                        AvoidanceMethod::kReciprocal,
-                                        AvoidanceMethod::kHybridReciprocal,
-                                        AvoidanceMethod::kOptimalReciprocal,
-                                        AvoidanceMethod::kArtificialPotentialField};
 constexpr ObstacleMotion kMotions[] = {ObstacleMotion::kLineJitter, ObstacleMotion::kRandomWalk,
                                        ObstacleMotion::kUnicycle,   ObstacleMotion::kBounce,
                                        ObstacleMotion::kPursuer,    ObstacleMotion::kWaypoints};
@@ -64,7 +58,7 @@ Scenario Combination(AvoidanceMethod method, KinematicsModel kinematics, Obstacl
 
 TEST(CombinationsTest, EveryMethodKinematicsMotionAndSensingRunsFiniteAndInside) {
   int runs = 0;
-  for (AvoidanceMethod method : kMethods) {
+  for (AvoidanceMethod method : kEveryAvoidanceMethod) {
     for (KinematicsModel kinematics : {KinematicsModel::kHolonomic, KinematicsModel::kUnicycle}) {
       for (ObstacleMotion motion : kMotions) {
         for (bool limited : {false, true}) {

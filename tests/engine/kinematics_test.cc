@@ -88,12 +88,7 @@ TEST_P(UnicycleBounds, TurnSpeedAndAccelerationStayWithinTheirBounds) {
   EXPECT_GT(turns_at_the_bound, 0);  // the bound is reached, so the check above can fail
 }
 
-INSTANTIATE_TEST_SUITE_P(Kinematics, UnicycleBounds,
-                         testing::Values(AvoidanceMethod::kNone, AvoidanceMethod::kVelocityObstacle,
-                                         AvoidanceMethod::kReciprocal,
-                                         AvoidanceMethod::kHybridReciprocal,
-                                         AvoidanceMethod::kOptimalReciprocal,
-                                         AvoidanceMethod::kArtificialPotentialField));
+INSTANTIATE_TEST_SUITE_P(Kinematics, UnicycleBounds, testing::ValuesIn(kEveryAvoidanceMethod));
 
 // The sampled methods choose, for a unicycle, a velocity it reaches in one step whenever one of
 // its candidates does (then the controller applies it exactly).
@@ -166,14 +161,9 @@ TEST_P(HugeBounds, UnicycleRunIsTheHolonomicRun) {
   EXPECT_EQ(b.heading.size(), b.robot_x.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Kinematics, HugeBounds,
-    testing::Combine(testing::Values(AvoidanceMethod::kNone, AvoidanceMethod::kVelocityObstacle,
-                                     AvoidanceMethod::kReciprocal,
-                                     AvoidanceMethod::kHybridReciprocal,
-                                     AvoidanceMethod::kOptimalReciprocal,
-                                     AvoidanceMethod::kArtificialPotentialField),
-                     testing::Bool()));
+INSTANTIATE_TEST_SUITE_P(Kinematics, HugeBounds,
+                         testing::Combine(testing::ValuesIn(kEveryAvoidanceMethod),
+                                          testing::Bool()));
 
 // A holonomic robot's heading is the direction of its last applied velocity, kept while it
 // stands still; the initial headings are the scenario's.

@@ -17,13 +17,6 @@
 namespace mrcov::engine {
 namespace {
 
-const AvoidanceMethod kMethods[] = {AvoidanceMethod::kNone,
-                                    AvoidanceMethod::kVelocityObstacle,
-                                    AvoidanceMethod::kReciprocal,
-                                    AvoidanceMethod::kHybridReciprocal,
-                                    AvoidanceMethod::kOptimalReciprocal,
-                                    AvoidanceMethod::kArtificialPotentialField};
-
 // A short run of the report's scenario with a noisy obstacle, with its trace.
 struct Traced {
   RunSummary summary;
@@ -54,7 +47,7 @@ void ExpectSameRun(const Traced& a, const Traced& b, const char* what) {
 // A range nobody reaches and a full field of view take the limited-sight path (its tests are
 // made) and change nothing; neither does observing per robot without noise. For every method.
 TEST(Sensing, UnreachableRangeAndExactPerRobotObservationChangeNothing) {
-  for (AvoidanceMethod method : kMethods) {
+  for (AvoidanceMethod method : kEveryAvoidanceMethod) {
     for (VelocityEstimator estimator :
          {VelocityEstimator::kFiniteDifference, VelocityEstimator::kLeastSquares,
           VelocityEstimator::kKalman}) {
@@ -94,7 +87,7 @@ TEST(Sensing, ObstacleBeyondRangeIsIgnoredByEveryMethod) {
     }
   }
   ASSERT_GT(nearest, none.sensing.range);
-  for (AvoidanceMethod method : kMethods) {
+  for (AvoidanceMethod method : kEveryAvoidanceMethod) {
     Scenario s = none;
     s.avoidance.method = method;
     ExpectSameRun(reference, RunTraced(s), "method");

@@ -146,13 +146,6 @@ TEST(StaticObstacles, DensityWithNoMassLeftIsRefused) {
   EXPECT_NO_THROW(Compile(s, Algorithm::kModified));
 }
 
-const AvoidanceMethod kMethods[] = {AvoidanceMethod::kNone,
-                                    AvoidanceMethod::kVelocityObstacle,
-                                    AvoidanceMethod::kReciprocal,
-                                    AvoidanceMethod::kHybridReciprocal,
-                                    AvoidanceMethod::kOptimalReciprocal,
-                                    AvoidanceMethod::kArtificialPotentialField};
-
 // The smallest over a trace's rows and robots of the centre's gap to the static obstacles minus
 // `body`, and of its depth inside the bound minus `body`.
 void WorstOfTrace(const Model& m, const Trace& trace, double body, double& static_gap,
@@ -212,7 +205,7 @@ TEST_P(EveryMethod, BodiesStayInsideAndClear) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(StaticObstacles, EveryMethod, testing::ValuesIn(kMethods));
+INSTANTIATE_TEST_SUITE_P(StaticObstacles, EveryMethod, testing::ValuesIn(kEveryAvoidanceMethod));
 
 // The metrics count what the trace shows: the report's robots (radius 1, starting 0.2 from the
 // walls) have bodies across the wall without the option.
