@@ -4,12 +4,15 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include "engine/cli/arguments.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/study_page.h"
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
+#include "engine/io/output_folder.h"
 #include "engine/io/scenario_json.h"
 #include "engine/io/trace_csv.h"
 #include "engine/model.h"
@@ -63,6 +66,16 @@ int PlotCommand(const std::vector<std::string>& args) {
       throw io::InputError(
           "command line: plot: a study folder takes no --scenario, --algorithm or --out "
           "(the page is drawn into it)");
+    }
+    // One writer per folder, as for sweep and merge (io/output_folder.h): the lock of the output
+    // folder the study's folder is in, before anything is written. A folder without a
+    // summary.json is no sweep's: RedrawStudyPage refuses it, and no lock is made beside it.
+    std::optional<io::FolderLock> lock;
+    if (std::filesystem::exists(std::filesystem::path(trace_path) / "summary.json", error)) {
+      std::string command = "mrcov plot";
+      for (const std::string& arg : args) command += " " + arg;
+      const std::string out = io::OutputFolderOf(trace_path);
+      lock.emplace(io::LockFile(out), out, io::FolderLock::Mode::kExclusive, command);
     }
     const std::vector<std::string> files = RedrawStudyPage(trace_path);
     std::printf("mrcov plot: %zu files written:\n", files.size());

@@ -45,7 +45,10 @@ constexpr const char* kUsage =
     "      write results/REPORT.md: the report's tables and findings against the reference\n"
     "      statistics in DIR (results/reference)\n"
     "  plot TRACE.csv [--scenario S.json] [--algorithm A] [--out DIR]\n"
-    "      figures (SVG) and a replay page (run.html) of a run traced by run --trace\n";
+    "      figures (SVG) and a replay page (run.html) of a run traced by run --trace\n"
+    "  plot DIR/<study>/\n"
+    "      a sweep's study page (index.html, figures/) again, from its summary.json and\n"
+    "      replays/; refused, like a sweep, while another mrcov writes into DIR\n";
 
 }  // namespace
 

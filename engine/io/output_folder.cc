@@ -55,6 +55,17 @@ void CarryOver(const fs::path& from, const fs::path& to) {
 
 std::string LockFile(const std::string& folder) { return folder + "/.mrcov.lock"; }
 
+std::string OutputFolderOf(const std::string& study_folder) {
+  fs::path path = fs::path(study_folder).lexically_normal();
+  if (!path.has_filename()) path = path.parent_path();  // "out/study/"
+  if (!path.has_parent_path() || path.filename() == "." || path.filename() == "..") {
+    std::error_code error;
+    path = fs::absolute(path, error).lexically_normal();
+    if (!path.has_filename()) path = path.parent_path();
+  }
+  return path.parent_path().string();
+}
+
 std::string ShardLockFile(const std::string& out, const std::string& study, const Shard& shard) {
   return out + "/." + study + ".shard-" + std::to_string(shard.index) + "-of-" +
          std::to_string(shard.count) + ".lock";

@@ -2,7 +2,8 @@
 // Who may write into an output folder, and how a folder's results change as one set.
 //
 // One writer per folder: `mrcov sweep` and `mrcov merge` hold an advisory lock (flock(2)) on
-// <out>/.mrcov.lock for as long as they run, exclusive, and a shard sweep holds it shared (the
+// <out>/.mrcov.lock for as long as they run, exclusive (so does `mrcov plot <out>/<study>`,
+// which draws the study's page again), and a shard sweep holds it shared (the
 // shards of one study run side by side) plus <out>/.<study>.shard-I-of-K.lock, exclusive. A
 // second writer is refused at once, naming the folder and the holder (the lock file holds the
 // pid, host and command of the last exclusive holder). The kernel drops the lock with the
@@ -23,6 +24,9 @@ namespace mrcov::io {
 
 // The lock file of an output folder.
 std::string LockFile(const std::string& folder);
+// The output folder <out> (the --out of `mrcov sweep`) that the study's folder <out>/<study> is
+// in: the folder whose lock a writer into the study's folder holds.
+std::string OutputFolderOf(const std::string& study_folder);
 // The lock file of shard `shard` of study `study` in output folder `out`.
 std::string ShardLockFile(const std::string& out, const std::string& study, const Shard& shard);
 

@@ -178,4 +178,23 @@ inline std::map<std::string, std::string> Snapshot(const fs::path& folder) {
   return files;
 }
 
+// The files added, removed or changed from `before` to `after` (so that a failure lists names,
+// not contents).
+inline std::vector<std::string> Changes(const std::map<std::string, std::string>& before,
+                                        const std::map<std::string, std::string>& after) {
+  std::vector<std::string> changed;
+  for (const auto& [name, content] : before) {
+    const auto now = after.find(name);
+    if (now == after.end()) {
+      changed.push_back("removed " + name);
+    } else if (now->second != content) {
+      changed.push_back("changed " + name);
+    }
+  }
+  for (const auto& [name, content] : after) {
+    if (!before.count(name)) changed.push_back("added " + name);
+  }
+  return changed;
+}
+
 }  // namespace mrcov::test
