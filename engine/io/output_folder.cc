@@ -51,6 +51,27 @@ void CarryOver(const fs::path& from, const fs::path& to) {
   }
 }
 
+// The swap is followed by removing the old results and moving out what is not results, which a
+// folder mrcov may not change (read-only, say) would stop halfway, the new set in place and the
+// old one stranded beside it: such a target is refused before anything is written. The old
+// results' folders are emptied and the others moved to another parent (which rewrites their
+// ".."), so each needs write permission as well as the target.
+void RequireReplaceable(const fs::path& target) {
+  std::error_code error;
+  if (!fs::is_directory(target, error)) return;
+  std::vector<fs::path> folders = {target};
+  for (const fs::directory_entry& entry : fs::directory_iterator(target, error)) {
+    if (!entry.is_symlink(error) && entry.is_directory(error)) folders.push_back(entry.path());
+  }
+  for (const fs::path& folder : folders) {
+    if (::faccessat(AT_FDCWD, folder.c_str(), W_OK | X_OK, AT_EACCESS) != 0) {
+      Fail(folder.string() + ": cannot be changed, so the results in " + target.string() +
+               " cannot be replaced (they are left as they are)",
+           errno);
+    }
+  }
+}
+
 }  // namespace
 
 std::string LockFile(const std::string& folder) { return folder + "/.mrcov.lock"; }
@@ -123,6 +144,7 @@ FolderUpdate::FolderUpdate(std::string target) : target_(std::move(target)) {
   std::error_code error;
   fs::create_directories(parent, error);
   Check(error, parent.string() + ": cannot be created");
+  RequireReplaceable(path);
   // Folders another process left (it ended: the caller holds the lock). Killed between the two
   // renames of a swap without exchange, it left no target: its .old- folder is the target again.
   // Killed between the swap and carrying the old folder's entries over, it left them in its

@@ -48,7 +48,9 @@ class FolderLock {
 class FolderUpdate {
  public:
   // Creates <target>.new-<pid> (removing any other <target>.new-* an ended process left: the
-  // caller holds the lock). Throws std::runtime_error naming the folder and the reason.
+  // caller holds the lock). Throws std::runtime_error naming the folder and the reason, before
+  // changing anything when the target or a folder in it may not be changed (read-only): its old
+  // set could not be removed once the new one was in place.
   explicit FolderUpdate(std::string target);
   FolderUpdate(const FolderUpdate&) = delete;
   FolderUpdate& operator=(const FolderUpdate&) = delete;
