@@ -125,6 +125,7 @@ engine::Scenario EveryFieldChanged() {
   s.avoidance.speeds = 6;
   s.avoidance.headings = 20;
   s.avoidance.robots_are_threats = false;
+  s.avoidance.max_neighbors = 7;
   s.avoidance.orca = {
       .neighbor_dist = 9, .max_neighbors = 4, .time_horizon = 3, .time_horizon_obst = 2};
   s.avoidance.apf = {.influence = 1.5, .gain = 0.2};
