@@ -309,11 +309,13 @@ int WaitFor(pid_t pid, double seconds) {
 
 TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
   // 2 algorithms (not in name order) x 100 000 seeds of the reference scenario, minutes of work
-  // on two cores, interrupted as soon as its first runs are on disk.
+  // on two cores, interrupted by the sweep's test hook (MRCOV_SIGNAL_AFTER_RUNS,
+  // engine/cli/interrupt.h) when its 300th run finishes: an exact point, no timing.
   const fs::path dir = TestDir();
   WriteText(dir / "intr.json", R"({"name": "intr", "algorithms": ["modified", "existing"],
     "seeds": {"count": 100000}})");
   constexpr size_t kTotal = 200000;
+  constexpr size_t kSignalAfter = 300;
   const fs::path folder = dir / "out" / "intr";
 
   // A complete sweep first leaves results that the interrupted one must leave as they are.
@@ -322,21 +324,13 @@ TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
   ASSERT_TRUE(fs::exists(folder / "summary.json"));
   const std::string complete_runs = ReadText(folder / "runs.csv");
 
+  ASSERT_EQ(setenv("MRCOV_SIGNAL_AFTER_RUNS", (std::to_string(kSignalAfter) + ":INT").c_str(), 1),
+            0);
   const pid_t pid = Spawn({"sweep", "intr.json", "--threads", "2", "--out", "out"}, dir);
+  unsetenv("MRCOV_SIGNAL_AFTER_RUNS");
   ASSERT_GT(pid, 0);
-  // Waits (polling, up to a minute) for the first delivered runs: runs.csv.partial, in the
-  // sweep's new folder, longer than its header line.
   const fs::path partial = dir / "out" / ("intr.new-" + std::to_string(pid)) / "runs.csv.partial";
-  for (int poll = 0; poll < 3000; ++poll) {
-    std::error_code error;
-    const std::string text = fs::exists(partial, error) ? ReadText(partial) : std::string();
-    if (std::count(text.begin(), text.end(), '\n') > 1) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, WNOHANG), 0) << "the sweep ended before the interrupt";
-  ASSERT_EQ(kill(pid, SIGINT), 0);
-  EXPECT_EQ(WaitFor(pid, 30.0), 130);
+  EXPECT_EQ(WaitFor(pid, 120.0), 130);
   const std::string err = ReadText(dir / "stderr.txt");
 
   // The complete results are as they were; the finished runs are in intr.partial, without a
@@ -355,8 +349,8 @@ TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
   const Csv csv = ReadCsv(kept / "runs.csv");
   EXPECT_TRUE(csv.ends_with_newline);
   ASSERT_FALSE(csv.header.empty());
-  EXPECT_GT(csv.rows.size(), 0u);
-  EXPECT_LT(csv.rows.size(), kTotal);
+  EXPECT_GE(csv.rows.size(), kSignalAfter);
+  EXPECT_LE(csv.rows.size(), kSignalAfter + 2);  // and the runs in progress on the two threads
   const size_t point = csv.Column("point"), algorithm = csv.Column("algorithm"),
                seed = csv.Column("seed");
   const std::map<std::string, int> order = {{"modified", 0}, {"existing", 1}};
