@@ -8,16 +8,13 @@
 #include "engine/step.h"
 #include "kernels/polygon.h"
 #include "kernels/velocity_obstacle.h"
+#include "tests/support/engine_rig.h"
 
 namespace mrcov::engine {
 namespace {
 
-struct Rig {
-  Model model;
-  State state;
-  Scratch scratch;
-  Rig(const Scenario& s, Algorithm a)
-      : model(Compile(s, a)), state(MakeState(model, 0)), scratch(MakeScratch(model)) {}
+struct Rig : test::EngineRig {
+  Rig(const Scenario& s, Algorithm a) : EngineRig(s, a) {}
 
   // Puts the obstacle at a position, seen exactly there, standing still.
   void Obstacle(double x, double y) {

@@ -13,19 +13,12 @@
 #include "engine/io/scenario_json.h"
 #include "engine/run.h"
 #include "engine/step.h"
+#include "tests/support/engine_rig.h"
 
 namespace mrcov::engine {
 namespace {
 
-struct Rig {
-  Model model;
-  State state;
-  Scratch scratch;
-  explicit Rig(const Scenario& s)
-      : model(Compile(s, Algorithm::kModified)),
-        state(MakeState(model, 0)),
-        scratch(MakeScratch(model)) {}
-};
+using Rig = test::EngineRig;
 
 // A robot's robot threats as (relative x, relative y), in the order gathered.
 std::vector<std::pair<double, double>> RobotThreats(const Scratch& scratch,

@@ -13,6 +13,7 @@
 #include "engine/avoidance.h"
 #include "engine/run.h"
 #include "engine/step.h"
+#include "tests/support/engine_rig.h"
 
 namespace mrcov::engine {
 namespace {
@@ -100,15 +101,7 @@ TEST(Sensing, ObstacleBeyondRangeIsIgnoredByEveryMethod) {
 }
 
 // One robot and its threats at k = 0, set by hand.
-struct Rig {
-  Model model;
-  State state;
-  Scratch scratch;
-  explicit Rig(const Scenario& s)
-      : model(Compile(s, Algorithm::kModified)),
-        state(MakeState(model, 0)),
-        scratch(MakeScratch(model)) {}
-};
+using Rig = test::EngineRig;
 
 Scenario TwoRobotsAndAnObstacle(double field_of_view) {
   Scenario s;

@@ -8,17 +8,15 @@
 #include <limits>
 
 #include "kernels/partition.h"
+#include "tests/support/engine_rig.h"
 
 namespace mrcov::engine {
 namespace {
 
 // A model, its state at k = 0 (partitioned) and scratch.
-struct Rig {
-  Model model;
-  State state;
-  Scratch scratch;
+struct Rig : test::EngineRig {
   explicit Rig(const Scenario& s, Algorithm a = Algorithm::kModified, uint64_t seed = 0)
-      : model(Compile(s, a)), state(MakeState(model, seed)), scratch(MakeScratch(model)) {
+      : EngineRig(s, a, seed) {
     PartitionAndGoals(model, state, scratch);
   }
 };
