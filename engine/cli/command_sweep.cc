@@ -143,6 +143,21 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   const engine::JobRange jobs = schedule.shard
                                     ? io::ShardJobs(engine::JobCount(study), *schedule.shard)
                                     : engine::JobRange{0, engine::JobCount(study)};
+  // Every run is journaled as it is taken; --resume first takes the runs a journal holds (a
+  // prefix of the jobs) and runs the rest, or nothing when the journal says the sweep finished.
+  const std::string journal_file = io::JournalFile(a.out, study.name, schedule.shard);
+  const std::string identity = io::JournalIdentity(study, jobs, io::RunsCsv(study).Header());
+  if (a.switches.count("--resume") && std::filesystem::is_directory(target) &&
+      io::RunJournal::SaysComplete(journal_file, identity)) {
+    std::fprintf(stderr, "%s: complete in %s/ (its journal says so): nothing to resume\n",
+                 study.name.c_str(), target.c_str());
+    // The other ranks of an MPI job wait for this study's chunks: they are told there are none.
+    engine::SweepOptions none;
+    none.jobs = {jobs.end, jobs.end};
+    none.threads = schedule.threads;
+    schedule.run(study, models, none);
+    return true;
+  }
   // Everything goes into a new folder, put in place of the target once complete.
   io::FolderUpdate update(target);
   io::RunsWriter writer(update.folder(), study);
@@ -156,10 +171,6 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
     comparisons.Add(r);
     if (record[m] && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
   };
-  // Every run is journaled as it is taken; --resume first takes the runs a journal holds (a
-  // prefix of the jobs) and runs the rest.
-  const std::string journal_file = io::JournalFile(a.out, study.name, schedule.shard);
-  const std::string identity = io::JournalIdentity(study, jobs, writer.csv().Header());
   size_t resumed = 0;
   bool complete = false;
   io::RunJournal journal =
@@ -175,16 +186,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
                 },
                 complete)
           : io::RunJournal::Start(journal_file, identity);
-  if (complete && std::filesystem::is_directory(target)) {
-    std::fprintf(stderr, "%s: complete in %s/ (its journal says so): nothing to resume\n",
-                 study.name.c_str(), target.c_str());
-    // The other ranks of an MPI job wait for this study's chunks: they are told there are none.
-    engine::SweepOptions none;
-    none.jobs = {jobs.end, jobs.end};
-    none.threads = schedule.threads;
-    schedule.run(study, models, none);
-    return true;
-  }
+  // Finished once, but its results are gone: the sweep starts again.
   if (complete) journal = io::RunJournal::Start(journal_file, identity);
   if (resumed > 0) {
     std::fprintf(stderr, "%s: %zu runs taken from %s; running the other %zu\n", study.name.c_str(),

@@ -177,6 +177,13 @@ RunJournal RunJournal::Start(const std::string& file, const std::string& identit
   return journal;
 }
 
+bool RunJournal::SaysComplete(const std::string& file, const std::string& identity) {
+  std::ifstream in(file, std::ios::binary);
+  std::string header, line;
+  return in && std::getline(in, header) && header + "\n" == Header(identity) &&
+         std::getline(in, line) && !in.eof() && line + "\n" == kComplete;
+}
+
 RunJournal RunJournal::Resume(const std::string& file, const std::string& identity,
                               const std::function<void(const Record&)>& on_record, bool& complete) {
   complete = false;

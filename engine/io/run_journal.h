@@ -56,6 +56,10 @@ class RunJournal {
   static RunJournal Resume(const std::string& file, const std::string& identity,
                            const std::function<void(const Record&)>& on_record, bool& complete);
 
+  // Whether `file` is the journal of a sweep of `identity` that finished; reads, writes nothing,
+  // so that a complete sweep's folder need not be writable to be resumed (a no-op).
+  static bool SaysComplete(const std::string& file, const std::string& identity);
+
   RunJournal(RunJournal&& other) noexcept;
   RunJournal& operator=(RunJournal&& other) noexcept;
   RunJournal(const RunJournal&) = delete;

@@ -173,6 +173,25 @@ TEST_F(ReadOnlyTest, ARerunThatCannotMakeItsNewFolderLeavesThePreviousSetAndJour
   EXPECT_EQ(Leftovers(dir_), std::vector<std::string>{});
 }
 
+// --resume of a sweep its journal says finished changes nothing, so it needs no write access:
+// with the study's folder read-only it says so and exits 0.
+TEST_F(ReadOnlyTest, AResumeOfACompleteSweepNeedsNoWriteAccess) {
+  ASSERT_EQ(Sweep({}).exit_code, 0);
+  const fs::path study = out_ / "det";
+  MakeReadOnly(study, true);
+  ASSERT_FALSE(UserCanCreateIn(study));
+  const std::map<std::string, std::string> before = Snapshot(out_);
+  const Process p = Sweep({"--resume"});
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_NE(p.err.find("complete in " + study.string() +
+                       "/ (its journal says so): nothing to "
+                       "resume"),
+            std::string::npos)
+      << p.err;
+  EXPECT_EQ(Changes(WithoutLock(before), WithoutLock(Snapshot(out_))), std::vector<std::string>{});
+  EXPECT_EQ(Leftovers(dir_), std::vector<std::string>{});
+}
+
 // The output folder writable, the study's folder (or a folder in it) not: swapping the new
 // folder in would succeed, but the old results could then not be removed, so the rerun is
 // refused before it runs anything. Made writable again, the rerun replaces the set.
