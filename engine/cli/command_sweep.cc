@@ -31,6 +31,7 @@
 #include "engine/io/shards.h"
 #include "engine/io/study_json.h"
 #include "engine/io/sweep_output.h"
+#include "engine/study_totals.h"
 #include "engine/sweep.h"
 
 namespace mrcov::cli {
@@ -161,14 +162,12 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   // Everything goes into a new folder, put in place of the target once complete.
   io::FolderUpdate update(target);
   io::RunsWriter writer(update.folder(), study);
-  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
-  engine::ComparisonAccumulator comparisons(study);
+  engine::StudyTotals totals(study);
   std::vector<engine::JobResult> made;  // for the memo, added once the sweep is over
   auto take = [&](const engine::JobResult& r) {
     writer.Write(r);
     const size_t m = r.index.point * study.algorithms.size() + r.index.algorithm;
-    cells[m].Add(r.summary);
-    comparisons.Add(r);
+    totals.Add(r);
     if (record[m] && made.size() < engine::RunMemo::kMaxRuns) made.push_back(r);
   };
   size_t resumed = 0;
@@ -267,7 +266,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
                  study.name.c_str(), target.c_str(), schedule.shard->index, schedule.shard->count);
     return true;
   }
-  WriteResults(update, study, std::move(cells), comparisons,
+  WriteResults(update, study, std::move(totals.cells), totals.comparisons,
                {options.threads, wall, runs, io::PeakResidentBytes()}, models);
   update.Commit();
   journal.MarkComplete();
@@ -291,13 +290,11 @@ void MergeInto(StudyMerge& m) {
   const engine::Study& study = *m.study;
   m.update = std::make_unique<io::FolderUpdate>(m.folder);
   io::RunsWriter writer(m.update->folder(), study);
-  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
-  engine::ComparisonAccumulator comparisons(study);
+  engine::StudyTotals totals(study);
   try {
     io::ReadShardRuns(m.folder, study, m.shards, [&](const engine::JobResult& r) {
       writer.Write(r);
-      cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
-      comparisons.Add(r);
+      totals.Add(r);
     });
   } catch (...) {
     writer.Discard();
@@ -313,7 +310,8 @@ void MergeInto(StudyMerge& m) {
     info.wall_seconds += shard.wall_seconds;
     info.peak_resident_bytes = std::max(info.peak_resident_bytes, shard.peak_resident_bytes);
   }
-  WriteResults(*m.update, study, std::move(cells), comparisons, info, engine::CompileStudy(study));
+  WriteResults(*m.update, study, std::move(totals.cells), totals.comparisons, info,
+               engine::CompileStudy(study));
 }
 
 // Merges every study into its new folder, then puts them all in place: a bad shard, row or

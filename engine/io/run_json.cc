@@ -17,13 +17,11 @@ nlohmann::json FiniteAll(const std::vector<double>& values) {
 }  // namespace
 
 nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing) {
-  nlohmann::json min_separation = nlohmann::json::array();
-  for (double v : s.min_separation) min_separation.push_back(Finite(v));
   nlohmann::json j = {{"seed", s.seed},
                       {"collisions", s.collisions},
                       {"events", s.events},
                       {"robot_contacts", s.robot_contacts},
-                      {"min_separation", min_separation},
+                      {"min_separation", FiniteAll(s.min_separation)},
                       {"path_length", s.path_length},
                       {"robot_min_gap", s.robot_min_gap},
                       {"swept_collisions", s.swept_collisions},

@@ -13,6 +13,7 @@
 #include "engine/io/provenance.h"
 #include "engine/io/runs_csv.h"
 #include "engine/io/sweep_output.h"
+#include "engine/study_totals.h"
 #include "engine/sweep.h"
 
 namespace mrcov::python {
@@ -38,8 +39,7 @@ struct Shared {
 SweepRows SweepInProcess(const engine::Study& study, int threads, const py::object& progress) {
   const std::vector<engine::Model> models = engine::CompileStudy(study);
   const io::RunsCsv csv(study);
-  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
-  engine::ComparisonAccumulator comparisons(study);
+  engine::StudyTotals totals(study);
   SweepRows out;
   out.header = csv.Header().substr(0, csv.Header().size() - 1);
   const size_t total = engine::JobCount(study);
@@ -53,8 +53,7 @@ SweepRows SweepInProcess(const engine::Study& study, int threads, const py::obje
     std::string row = csv.Row(r);
     row.pop_back();  // the newline
     out.rows.push_back(std::move(row));
-    cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
-    comparisons.Add(r);
+    totals.Add(r);
   };
   options.on_progress = [&](size_t done, size_t) { shared.finished.store(done); };
   const auto start = std::chrono::steady_clock::now();
@@ -103,8 +102,8 @@ SweepRows SweepInProcess(const engine::Study& study, int threads, const py::obje
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.runs = outcome.finished;
   info.peak_resident_bytes = io::PeakResidentBytes();
-  const std::vector<engine::ComparisonResult> compared = comparisons.Results();
-  out.summary_json = io::SummaryJson({study, cells, info, compared}).dump();
+  const std::vector<engine::ComparisonResult> compared = totals.comparisons.Results();
+  out.summary_json = io::SummaryJson({study, totals.cells, info, compared}).dump();
   return out;
 }
 
