@@ -7,9 +7,9 @@
 
 namespace mrcov::engine {
 
-// Calls job(i) for every i in [begin, end) on `threads` worker threads (0: all cores). Once
-// *stop becomes true no further job starts; the running ones finish. job(i) must only write
-// state owned by index i.
+// Calls job(i) for every i in [begin, end) on `threads` worker threads (0: all cores), the jobs
+// started in index order. Once *stop becomes true no further job starts; the running ones
+// finish. job(i) must only write state owned by index i.
 void ParallelFor(size_t begin, size_t end, int threads, const std::atomic<bool>* stop,
                  const std::function<void(size_t)>& job);
 

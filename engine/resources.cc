@@ -207,14 +207,14 @@ std::string FormatBytes(uint64_t bytes) {
 namespace {
 
 std::optional<Problem> CheckTotal(uint64_t total, const MemoryEstimate& e, int concurrent,
-                                  const ResourceLimits& limits) {
+                                  const ResourceLimits& limits, uint64_t paths = 0) {
   if (limits.memory_bytes == kUnlimitedMemory || total <= limits.memory_bytes) return std::nullopt;
   std::string found = "about " + FormatBytes(total) + " (" + e.dominant + ": " +
                       FormatBytes(e.dominant_bytes) +
                       (concurrent > 1 ? ", per run " + FormatBytes(e.per_run) + " x " +
                                             std::to_string(concurrent) + " runs at once"
                                       : std::string()) +
-                      ")";
+                      (paths > 0 ? ", nominal paths " + FormatBytes(paths) : std::string()) + ")";
   return Problem{e.dominant,
                  "a scenario whose runs fit in the memory limit of " +
                      FormatBytes(limits.memory_bytes) + " (--memory-limit BYTES|unlimited)",
@@ -256,6 +256,13 @@ std::optional<StudyResourceProblem> CheckStudyResources(const Study& study, int 
   double shared = 0.0;
   double per_run = 0.0;
   size_t costliest = 0;
+  // The nominal paths (engine/nominal_path.h): a sweep keeps one per model of more than one
+  // seed while that model's runs are in flight; the jobs run in order, model by model, so at
+  // most one model per run in flight holds one, and the run computing a path holds a second
+  // run's state meanwhile.
+  const size_t models = study.points.size() * study.algorithms.size();
+  const double holders = static_cast<double>(std::min<size_t>(concurrent, models));
+  double path = 0.0;
   std::vector<size_t> firsts;  // points whose samples are not an earlier point's
   for (size_t p = 0; p < study.points.size(); ++p) {
     const Scenario& s = study.points[p].scenario;
@@ -274,22 +281,20 @@ std::optional<StudyResourceProblem> CheckStudyResources(const Study& study, int 
       firsts.push_back(p);
       shared += static_cast<double>(e.shared) - candidates;
     }
-    // A run in flight may hold its model's nominal path, and the run that computes one holds
-    // that computation's state besides its own.
-    const uint64_t path = NominalPathBytes(s);
-    const double run =
-        static_cast<double>(e.per_run) * (path > 0 ? 2.0 : 1.0) + static_cast<double>(path);
-    if (run > per_run) {
-      per_run = run;
+    if (static_cast<double>(e.per_run) > per_run) {
+      per_run = static_cast<double>(e.per_run);
       costliest = p;
     }
-    const uint64_t total = ToBytes(shared + per_run * concurrent);
+    if (study.seed_count > 1) path = std::max(path, static_cast<double>(NominalPathBytes(s)));
+    const double paths = path * holders;
+    const uint64_t total =
+        ToBytes(shared + per_run * concurrent + paths + (path > 0 ? per_run : 0.0));
     if (limits.memory_bytes != kUnlimitedMemory && total > limits.memory_bytes) {
       // Name the point that tipped it over, or the costliest run when that is what grew.
       const bool runs_grew = costliest == p || seen;
       const size_t named = runs_grew ? costliest : p;
       const MemoryEstimate whole = EstimateMemory(study.points[named].scenario, false);
-      std::optional<Problem> problem = CheckTotal(total, whole, concurrent, limits);
+      std::optional<Problem> problem = CheckTotal(total, whole, concurrent, limits, ToBytes(paths));
       return StudyResourceProblem{named, *problem};
     }
   }

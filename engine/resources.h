@@ -36,8 +36,8 @@ struct MemoryEstimate {
 MemoryEstimate EstimateMemory(const Scenario& scenario, bool trace);
 // shared + per_run: one run of the scenario (with its trace when `trace`).
 uint64_t EstimateBytes(const Scenario& scenario, bool trace);
-// The nominal path a sweep's model on grid samples keeps (engine/nominal_path.h), 0 when it
-// keeps none; `mrcov run` computes none.
+// The nominal path a sweep's model on grid samples keeps (engine/nominal_path.h) when it has
+// more than one seed, 0 when it keeps none; `mrcov run` computes none.
 uint64_t NominalPathBytes(const Scenario& scenario);
 // Operations of one run (see kMaxWorkPerRun).
 double EstimateWork(const Scenario& scenario);

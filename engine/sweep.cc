@@ -138,16 +138,18 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
       outcome.missing.push_back({from, to});
     }
   };
-  // Delivers the finished slots of [begin, end) in job order.
+  // Delivers the finished slots of [begin, end) in job order, up to the first that is not: what
+  // is delivered stays a prefix of the jobs, as the journal must be to be resumed. (Jobs start
+  // in index order, so past that first gap are only runs that finished while it was in
+  // progress, when a second interruption abandons it: at most threads - 1 runs.)
   auto deliver = [&](size_t begin, size_t end) {
     for (size_t job = begin; job < end; ++job) {
-      std::optional<JobResult>& slot = slots[job - begin];
-      if (ready[job - begin].load(std::memory_order_acquire)) {
-        ++outcome.finished;
-        if (options.on_result) options.on_result(*slot);
-      } else {
-        note_missing(job, job + 1);
+      if (!ready[job - begin].load(std::memory_order_acquire)) {
+        note_missing(job, end);
+        return;
       }
+      ++outcome.finished;
+      if (options.on_result) options.on_result(*slots[job - begin]);
     }
   };
 
@@ -212,7 +214,8 @@ SweepOutcome RunSweep(const Study& study, const std::vector<Model>& models,
       while (true) {
         // A second signal during the chunk ends the sweep this way even when the chunk has
         // finished since, so that what it does does not depend on when the runs in progress end.
-        if (options.abort->load()) {
+        // An error of a chunk that has ended comes first: the sweep fails with it.
+        if (options.abort->load() && !(finished && error)) {
           lock.unlock();
           std::exception_ptr delivery_error;
           try {

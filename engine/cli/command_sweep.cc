@@ -106,6 +106,8 @@ struct Schedule {
                                      const engine::SweepOptions&)>
       run = engine::RunSweep;
   int ranks = 1;
+  // The test hook's signals (interrupt.h), read once before anything is written.
+  std::function<void(size_t)> on_finished;
 };
 
 // Which (point, algorithm) cells of studies[s] a later study has again, same scenario and
@@ -200,7 +202,7 @@ bool SweepOne(const engine::Study& study, const StudyArguments& a, const Schedul
   options.abort = schedule.abort;
   options.on_result = take;
   options.on_progress = [&](size_t done, size_t total) { progress.Update(done, total); };
-  options.on_finished = SignalHookFromEnvironment();
+  options.on_finished = schedule.on_finished;
   // An interruption keeps the finished runs in <target>.partial and leaves the target as it
   // was; the journal keeps them for --resume.
   auto keep_partial = [&](const engine::SweepOutcome& outcome) {
@@ -288,7 +290,6 @@ struct StudyMerge {
 // written, so that a merge holds one study's at a time.
 void MergeInto(StudyMerge& m) {
   const engine::Study& study = *m.study;
-  m.update = std::make_unique<io::FolderUpdate>(m.folder);
   io::RunsWriter writer(m.update->folder(), study);
   engine::StudyTotals totals(study);
   try {
@@ -318,6 +319,8 @@ void MergeInto(StudyMerge& m) {
 // write anywhere leaves every folder as it was (the new folders are removed with their
 // FolderUpdate).
 void MergeAll(std::vector<StudyMerge>& merges) {
+  // Every study's new folder first: a folder that cannot be replaced is found before any runs.
+  for (StudyMerge& m : merges) m.update = std::make_unique<io::FolderUpdate>(m.folder);
   for (StudyMerge& m : merges) MergeInto(m);
   for (StudyMerge& m : merges) {
     m.update->Commit();
@@ -465,6 +468,7 @@ int SweepCommand(const std::vector<std::string>& args) {
     std::fprintf(stderr, "--threads %d: this machine runs at most %d\n", a.threads,
                  schedule.threads);
   }
+  schedule.on_finished = SignalHookFromEnvironment();
   // One writer per folder, before anything is written or removed.
   const auto locks = LockOutput(a, studies, schedule.shard, CommandLine("sweep", args));
   schedule.stop = StopOnInterrupt();

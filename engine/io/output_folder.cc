@@ -59,12 +59,19 @@ void CarryOver(const fs::path& from, const fs::path& to) {
 void RequireReplaceable(const fs::path& target) {
   std::error_code error;
   if (!fs::is_directory(target, error)) return;
-  std::vector<fs::path> folders = {target};
+  // Listed first: a target that cannot be read cannot be checked, nor its old results removed.
+  if (::faccessat(AT_FDCWD, target.c_str(), R_OK | W_OK | X_OK, AT_EACCESS) != 0) {
+    Fail(target.string() + ": cannot be changed, so the results in " + target.string() +
+             " cannot be replaced (they are left as they are)",
+         errno);
+  }
+  std::vector<fs::path> folders;
   for (const fs::directory_entry& entry : fs::directory_iterator(target, error)) {
     if (!entry.is_symlink(error) && entry.is_directory(error)) folders.push_back(entry.path());
   }
+  Check(error, target.string() + ": cannot be listed");
   for (const fs::path& folder : folders) {
-    if (::faccessat(AT_FDCWD, folder.c_str(), W_OK | X_OK, AT_EACCESS) != 0) {
+    if (::faccessat(AT_FDCWD, folder.c_str(), R_OK | W_OK | X_OK, AT_EACCESS) != 0) {
       Fail(folder.string() + ": cannot be changed, so the results in " + target.string() +
                " cannot be replaced (they are left as they are)",
            errno);

@@ -3,6 +3,7 @@
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
+#include "engine/io/scenario_json.h"
 
 namespace mrcov::io {
 
@@ -145,7 +146,10 @@ Reference ParseReference(const nlohmann::json& root, const std::string& file) {
     for (const auto& p : root.at("points")) {
       ref.point_labels.push_back(ParseReferenceLabel(p, file));
       ref.point_values.push_back(p.at("values"));
-      ref.point_scenarios.push_back(p.at("scenario").dump());
+      // Read and written again: a reference written before a field existed and one written
+      // after compare equal when they describe the same scenario.
+      ref.point_scenarios.push_back(
+          ScenarioToJson(ScenarioFromJson(p.at("scenario"), file, "points[].scenario")).dump());
     }
     for (const auto& r : root.at("results")) ref.cells.push_back(ParseReferenceCell(r, file));
   });

@@ -217,7 +217,11 @@ int InterruptRerun(const fs::path& dir, const fs::path& out, const std::string& 
   const fs::path partial = out / (name + ".partial");
   EXPECT_EQ(Listing(partial), (std::vector<std::string>{"runs.csv", "timing.csv"})) << err;
   const size_t rows = Rows(ReadText(partial / "runs.csv"));
-  EXPECT_GE(rows, kSignalAfter) << "finished runs were lost: " << err;
+  // The runs are kept up to the first not finished (a prefix, as the journal must be): a first
+  // signal waits for the runs in progress, so all kSignalAfter are kept; a second abandons the
+  // one in progress on the other thread, which may come before some of them.
+  const bool twice = signals.find(',') != std::string::npos;
+  EXPECT_GE(rows, kSignalAfter - (twice ? 1 : 0)) << "finished runs were lost: " << err;
   // Besides those, at most the runs in progress on the two threads: none started after.
   EXPECT_LE(rows, kSignalAfter + 2) << err;
   EXPECT_EQ(Rows(ReadText(partial / "timing.csv")), rows);
@@ -228,6 +232,18 @@ int InterruptRerun(const fs::path& dir, const fs::path& out, const std::string& 
   EXPECT_NE(err.find("keeps the previous complete results unchanged"), std::string::npos) << err;
   EXPECT_EQ(Listing(out),
             Sorted({"." + name + ".journal", ".mrcov.lock", name, name + ".partial"}));
+
+  // --resume goes on from the journal and ends as a sweep never interrupted.
+  const Process resumed =
+      RunMrcov({"sweep", study, "--threads", "2", "--out", out.string(), "--resume"}, dir);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find(name + ": " + std::to_string(rows) + " runs taken from"),
+            std::string::npos)
+      << resumed.err;
+  const fs::path whole = dir / "whole";
+  EXPECT_EQ(RunMrcov({"sweep", study, "--threads", "2", "--out", whole.string()}, dir).exit_code,
+            0);
+  EXPECT_EQ(ReadText(out / name / "runs.csv"), ReadText(whole / name / "runs.csv"));
 
   // A complete sweep then supersedes the partial one.
   const Process again =
