@@ -11,6 +11,7 @@
 #include "engine/cli/arguments.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/report_avoidance.h"
+#include "engine/cli/report_world.h"
 #include "engine/cli/text_format.h"
 #include "engine/io/files.h"
 #include "engine/io/findings.h"
@@ -217,6 +218,7 @@ int ReportCommand(const std::vector<std::string>& args) {
   md += FollowUpSection(studies);
   md += SharedRunsSection(studies);
   md += AvoidanceSection(folder);
+  md += WorldSection(folder);
 
   for (const ReportTable& t : kTables) {
     const io::Reference& ref = studies.at(t.study);

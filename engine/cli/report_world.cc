@@ -1,0 +1,128 @@
+#include "engine/cli/report_world.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include "engine/cli/text_format.h"
+#include "engine/io/files.h"
+#include "engine/io/input_error.h"
+#include "engine/io/json_reader.h"
+#include "engine/io/reference_json.h"
+
+namespace mrcov::cli {
+namespace {
+
+// Every comparison of the section is one test of one family, decided by Holm's step-down
+// procedure at this level: the chance of any false "holds" in the section is at most 1%.
+constexpr double kFamilyLevel = 0.01;
+
+struct Tested {
+  std::string study;
+  const io::ReferenceComparison* comparison;
+  std::string test;
+  engine::PValue p;
+  bool holds = false;
+};
+
+std::string SideLabel(const io::Reference& r, const io::ReferenceSide& side) {
+  const std::string label =
+      side.point < r.point_labels.size() ? r.point_labels[side.point] : std::string("?");
+  return label + " " + side.algorithm +
+         (side.robot >= 0 ? " robot " + std::to_string(side.robot + 1) : std::string());
+}
+
+const io::ReferenceMetric& SideMetric(const io::Reference& r, const io::ReferenceComparison& c,
+                                      const io::ReferenceSide& side) {
+  const io::ReferenceCell* cell = r.Find(side.point, side.algorithm);
+  const io::ReferenceMetric* metric = cell ? cell->Find(c.metric, side.robot) : nullptr;
+  if (!metric)
+    throw io::InputError(r.file, "results", c.metric + " of every compared cell", "none");
+  return *metric;
+}
+
+// The one-sided test of H1 "a > b" that fits the comparison, as the study's summary.md picks it.
+void Test(const io::Reference& r, Tested& t) {
+  const io::ReferenceComparison& c = *t.comparison;
+  if (c.paired && c.counts) {
+    t.test = "Wilcoxon signed-rank (paired)";
+    t.p = engine::WilcoxonSignedRankGreater(c.differences);
+  } else if (c.paired) {
+    t.test = "paired t";
+    t.p = engine::PairedTGreater(c.difference);
+  } else if (c.counts) {
+    t.test = "Mann-Whitney U";
+    t.p = engine::MannWhitneyGreater(SideMetric(r, c, c.a).histogram,
+                                     SideMetric(r, c, c.b).histogram);
+  } else {
+    t.test = "Welch t";
+    t.p = engine::WelchGreater(SideMetric(r, c, c.a).sample, SideMetric(r, c, c.b).sample);
+  }
+}
+
+// Holm: the k p-values ascending, the i-th (from 0) holds at level / (k - i) while every
+// smaller one did.
+void Decide(std::vector<Tested>& tests) {
+  std::vector<size_t> order(tests.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return tests[a].p.log10 < tests[b].p.log10; });
+  for (size_t i = 0; i < order.size(); ++i) {
+    Tested& t = tests[order[i]];
+    t.holds = t.p.Below(kFamilyLevel / static_cast<double>(order.size() - i));
+    if (!t.holds) break;
+  }
+}
+
+}  // namespace
+
+std::string WorldSection(const std::string& folder) {
+  std::vector<io::Reference> references;
+  std::vector<std::string> descriptions;
+  for (const char* study : kWorldStudies) {
+    const std::string file = folder + "/world/" + study + ".json";
+    if (!std::filesystem::exists(file)) continue;
+    references.push_back(io::LoadReference(file));
+    const nlohmann::json summary = io::ParseJson(io::ReadFile(file), file);
+    descriptions.push_back(summary.at("study").value("description", std::string()));
+  }
+  if (references.empty()) return "";
+  std::vector<Tested> tests;
+  for (const io::Reference& r : references) {
+    for (const io::ReferenceComparison& c : r.comparisons) {
+      tests.push_back({r.study, &c, "", {}, false});
+      Test(r, tests.back());
+    }
+  }
+  Decide(tests);
+
+  std::string md =
+      "## The world beyond the report\n\n"
+      "Static obstacles, unicycle kinematics and limited, noisy sensing (docs/model.md), each a "
+      "study of `studies/` whose declared comparisons are tested here, each one-sided with H1 "
+      "\"a > b\" by the test its row names (on the per-seed differences a - b where both sides "
+      "share their seeds: Wilcoxon's signed-rank test for counts, the paired t-test otherwise; "
+      "docs/statistics.md). The " +
+      std::to_string(tests.size()) +
+      " tests are one family, decided by Holm's step-down procedure at level " +
+      Fixed(kFamilyLevel, 2) + ".\n";
+  for (size_t s = 0; s < references.size(); ++s) {
+    const io::Reference& r = references[s];
+    md += "\n### " + r.study + "\n\n" + descriptions[s] + " " + std::to_string(r.seed_count) +
+          " seeds per point, commit " + r.commit + ".\n\n";
+    md += "| metric | a | b | pairs | mean a - b | test | p | H1 (Holm, level " +
+          Fixed(kFamilyLevel, 2) + ") |\n|---|---|---|---:|---:|---|---:|---|\n";
+    for (const Tested& t : tests) {
+      if (t.study != r.study) continue;
+      const io::ReferenceComparison& c = *t.comparison;
+      md += "| " + c.metric + " | " + SideLabel(r, c.a) + " | " + SideLabel(r, c.b) + " | " +
+            std::to_string(c.pairs) + " | " +
+            (c.pairs > 0 ? Fixed(c.difference.mean, 4) : std::string("-")) + " | " + t.test +
+            " | " + engine::FormatPValue(t.p) + " | " + (t.holds ? "**holds**" : "not shown") +
+            " |\n";
+    }
+  }
+  return md;
+}
+
+}  // namespace mrcov::cli
