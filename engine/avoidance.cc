@@ -16,6 +16,9 @@
 namespace mrcov::engine {
 namespace {
 
+// GatherThreats keeps up to this many nearest robots by insertion into a sorted list.
+constexpr size_t kInsertNearestUpTo = 16;
+
 // The part of a pairwise avoidance a robot of responsibility `own` takes against a partner of
 // responsibility `other`: own / (own + other), 0 when it takes none.
 double Share(double own, double other) { return own > 0.0 ? own / (own + other) : 0.0; }
@@ -54,38 +57,10 @@ void AddStaticThreats(const Model& model, const State& state, Scratch& scratch, 
   }
 }
 
-// Keeps the `keep` nearest of the robot threats [first, end) (ties in index order), moved to
-// [first, first + keep) in the order they were in; returns first + keep.
-Eigen::Index KeepNearestRobots(Scratch& scratch, Eigen::Index first, Eigen::Index end,
-                               Eigen::Index keep) {
-  if (end - first <= keep) return end;
-  std::vector<std::pair<double, Eigen::Index>>& order = scratch.nearest_robots;
-  order.clear();
-  for (Eigen::Index t = first; t < end; ++t) {
-    order.emplace_back(scratch.threat_rel_x[t] * scratch.threat_rel_x[t] +
-                           scratch.threat_rel_y[t] * scratch.threat_rel_y[t],
-                       t);
-  }
-  const auto kept = order.begin() + keep;
-  std::nth_element(order.begin(), kept, order.end());
-  // Back in their gathered order; each moves down or stays, so moving in that order is safe.
-  std::sort(order.begin(), kept, [](const auto& a, const auto& b) { return a.second < b.second; });
-  Eigen::Index to = first;
-  for (auto it = order.begin(); it != kept; ++it, ++to) {
-    const Eigen::Index from = it->second;
-    for (Eigen::ArrayXd* a :
-         {&scratch.threat_rel_x, &scratch.threat_rel_y, &scratch.threat_vel_x,
-          &scratch.threat_vel_y, &scratch.threat_radius, &scratch.threat_share}) {
-      (*a)[to] = (*a)[from];
-    }
-  }
-  return to;
-}
-
 }  // namespace
 
 ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
-                           double range, Eigen::Index max_robots) {
+                           double range, Eigen::Index max_robots, RobotOrder order) {
   const double range2 = range * range;
   const double own = model.robot_responsibility[i];
   Eigen::Index count = 0;
@@ -122,38 +97,92 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
     AddStaticThreats(model, state, scratch, i, range, count, counts);
   counts.obstacles = count;
   const bool noisy = model.robot_position_noise > 0.0 || model.robot_velocity_noise > 0.0;
-  auto add_robot = [&](Eigen::Index j) {
-    if (limited && !sight.Sees(state.x[j] - state.x[i], state.y[j] - state.y[i])) return;
-    double px = state.x[j];
-    double py = state.y[j];
-    double vx = state.velocity_x[j];
-    double vy = state.velocity_y[j];
+  // Robot j as robot i observes it: position and velocity.
+  struct Seen {
+    double x, y, vx, vy;
+  };
+  auto observe = [&](Eigen::Index j) {
+    Seen seen{state.x[j], state.y[j], state.velocity_x[j], state.velocity_y[j]};
     if (noisy) {
       // Robot i's own observation of robot j at this iteration.
       auto normal = [&](uint64_t component) {
         return CounterNormal(state.seed, Stream::kRobotObservation, static_cast<uint64_t>(state.k),
                              static_cast<uint64_t>(i), static_cast<uint64_t>(j), component);
       };
-      px += model.robot_position_noise * normal(0);
-      py += model.robot_position_noise * normal(1);
-      vx += model.robot_velocity_noise * normal(2);
-      vy += model.robot_velocity_noise * normal(3);
+      seen.x += model.robot_position_noise * normal(0);
+      seen.y += model.robot_position_noise * normal(1);
+      seen.vx += model.robot_velocity_noise * normal(2);
+      seen.vy += model.robot_velocity_noise * normal(3);
     }
-    add(px - state.x[i], py - state.y[i], vx, vy,
+    return seen;
+  };
+  auto add_robot = [&](Eigen::Index j) {
+    const Seen seen = observe(j);
+    add(seen.x - state.x[i], seen.y - state.y[i], seen.vx, seen.vy,
         model.robot_radius[i] + model.robot_radius[j] + model.clearance,
         Share(own, model.robot_responsibility[j]));
   };
-  if (model.robots_are_threats && model.index_neighbours) {
-    // The robots within range, in index order: the loop below's threats, found on the grid.
-    const Eigen::Index near = kernels::Neighbours(scratch.robot_index, state.x[i], state.y[i],
-                                                  range, i, scratch.neighbour);
-    for (Eigen::Index k = 0; k < near; ++k) add_robot(scratch.neighbour[k]);
-  } else if (model.robots_are_threats) {
-    for (Eigen::Index j = 0; j < model.n_robots; ++j) {
-      if (j != i) add_robot(j);
+  // Every robot that may be a threat: on the grid those within range, in index order or, when
+  // the caller orders them itself, in any.
+  auto visit_robots = [&](bool any_order, auto&& visit) {
+    if (model.index_neighbours) {
+      const Eigen::Index near =
+          any_order ? kernels::NeighboursInAnyOrder(scratch.robot_index, state.x[i], state.y[i],
+                                                    range, i, scratch.neighbour)
+                    : kernels::Neighbours(scratch.robot_index, state.x[i], state.y[i], range, i,
+                                          scratch.neighbour);
+      for (Eigen::Index k = 0; k < near; ++k) visit(scratch.neighbour[k]);
+    } else {
+      for (Eigen::Index j = 0; j < model.n_robots; ++j) {
+        if (j != i) visit(j);
+      }
     }
+  };
+  auto sees = [&](Eigen::Index j) {
+    return !limited || sight.Sees(state.x[j] - state.x[i], state.y[j] - state.y[i]);
+  };
+  if (model.robots_are_threats && max_robots <= 0) {
+    visit_robots(false, [&](Eigen::Index j) {
+      if (sees(j)) add_robot(j);
+    });
+  } else if (model.robots_are_threats) {
+    // The nearest max_robots by observed distance, ties to the lower index, chosen before their
+    // threats are written: what add_robot would keep, by add's own range test.
+    std::vector<std::pair<double, Eigen::Index>>& nearest = scratch.nearest_robots;
+    nearest.clear();
+    const auto keep = static_cast<size_t>(max_robots);
+    // A few kept (RVO2 keeps 10) stay sorted as they come, each rejected by one comparison with
+    // the farthest once the list is full; more are selected at the end.
+    const bool insert = keep <= kInsertNearestUpTo;
+    visit_robots(true, [&](Eigen::Index j) {
+      if (!sees(j)) return;
+      const Seen seen = observe(j);
+      const double rx = seen.x - state.x[i];
+      const double ry = seen.y - state.y[i];
+      const std::pair<double, Eigen::Index> entry{rx * rx + ry * ry, j};
+      if (!(entry.first < range2)) return;
+      if (!insert) {
+        nearest.push_back(entry);
+        return;
+      }
+      if (nearest.size() == keep) {
+        if (!(entry < nearest.back())) return;
+        nearest.pop_back();
+      }
+      nearest.insert(std::upper_bound(nearest.begin(), nearest.end(), entry), entry);
+    });
+    if (!insert && nearest.size() > keep) {
+      std::nth_element(nearest.begin(), nearest.begin() + max_robots, nearest.end());
+      nearest.resize(keep);
+    }
+    if (order == RobotOrder::kNearestFirst) {
+      if (!insert) std::sort(nearest.begin(), nearest.end());
+    } else {
+      std::sort(nearest.begin(), nearest.end(),
+                [](const auto& a, const auto& b) { return a.second < b.second; });
+    }
+    for (const auto& [d2, j] : nearest) add_robot(j);
   }
-  if (max_robots > 0) count = KeepNearestRobots(scratch, counts.obstacles, count, max_robots);
   counts.robots = count - counts.obstacles;
   return counts;
 }

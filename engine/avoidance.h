@@ -11,7 +11,8 @@
 namespace mrcov::engine {
 
 // The threats of one robot in the scratch threat arrays (threat_*): obstacles in
-// [0, obstacles), robots in [obstacles, obstacles + robots), each in index order.
+// [0, obstacles), robots in [obstacles, obstacles + robots), each in index order (the robots
+// nearest first when GatherThreats is asked for that order).
 struct ThreatCounts {
   Eigen::Index obstacles = 0;
   Eigen::Index robots = 0;
@@ -28,10 +29,13 @@ struct ThreatCounts {
 // the part of the avoidance robot i takes (RobotsDef::responsibility). Static obstacles come
 // after the moving ones, within `range` of their surfaces. When the model indexes
 // its robots, scratch.robot_index must hold x(k) on cells of at least `range`. With
-// `max_robots` > 0 only the nearest that many robots stay (ties in index order), still in index
-// order.
+// `max_robots` > 0 only the nearest that many robots stay, by observed distance with ties to the
+// lower index, in index order or, with RobotOrder::kNearestFirst, nearest first (RVO2's order of
+// neighbours).
+enum class RobotOrder { kIndex, kNearestFirst };
 ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
-                           double range, Eigen::Index max_robots = 0);
+                           double range, Eigen::Index max_robots = 0,
+                           RobotOrder order = RobotOrder::kIndex);
 
 // vo, rvo, hrvo: the sampled velocity obstacles.
 void AvoidSampled(const Model& model, State& state, Scratch& scratch);

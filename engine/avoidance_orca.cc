@@ -84,7 +84,8 @@ void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
     scratch.robot_index.Build(state.x, state.y, orca.neighbor_dist);
   }
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
-    const ThreatCounts threats = GatherThreats(model, state, scratch, i, orca.neighbor_dist);
+    const ThreatCounts threats = GatherThreats(model, state, scratch, i, orca.neighbor_dist,
+                                               orca.max_neighbors, RobotOrder::kNearestFirst);
     scratch.orca_lines.clear();
     AddBoundLines(model, state, i, scratch);
     const int bound_lines = static_cast<int>(scratch.orca_lines.size());
@@ -97,17 +98,7 @@ void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
       }
     }
     // The max_neighbors nearest robots, nearest first (ties in index order).
-    scratch.orca_order.clear();
     for (Eigen::Index t = threats.obstacles; t < threats.obstacles + threats.robots; ++t) {
-      const double d2 = scratch.threat_rel_x[t] * scratch.threat_rel_x[t] +
-                        scratch.threat_rel_y[t] * scratch.threat_rel_y[t];
-      scratch.orca_order.emplace_back(d2, t);
-    }
-    const auto keep = std::min(scratch.orca_order.size(), static_cast<size_t>(orca.max_neighbors));
-    std::partial_sort(scratch.orca_order.begin(), scratch.orca_order.begin() + keep,
-                      scratch.orca_order.end());
-    for (size_t k = 0; k < keep; ++k) {
-      const Eigen::Index t = scratch.orca_order[k].second;
       if (scratch.threat_share[t] > 0.0) {
         scratch.orca_lines.push_back(LineAgainst(model, state, scratch, i, t, orca.time_horizon));
       }

@@ -197,8 +197,9 @@ Scratch MakeScratch(const Model& model) {
   const auto lines = static_cast<size_t>(threats + model.bound.x.size());
   scratch.orca_lines.reserve(lines);
   scratch.orca_projected.reserve(lines);
-  scratch.orca_order.reserve(static_cast<size_t>(n));
-  if (model.max_neighbors > 0) scratch.nearest_robots.reserve(static_cast<size_t>(n));
+  if (model.max_neighbors > 0 || model.avoidance == AvoidanceMethod::kOptimalReciprocal) {
+    scratch.nearest_robots.reserve(static_cast<size_t>(n));
+  }
   scratch.density_now = model.density;
   if (model.index_neighbours) scratch.robot_index.Reserve(n);
   if (model.partition_route == kernels::Route::kIndexed) {

@@ -155,11 +155,10 @@ struct Scratch {
   Eigen::ArrayXd threat_vel_y;                       // same
   Eigen::ArrayXd threat_radius;                      // same
   Eigen::ArrayXd threat_share;                       // same
-  // orca: the half-planes of one robot, the fallback's projected lines, the robots by distance.
-  std::vector<kernels::OrcaLine> orca_lines;                // threats and bound edges at most
-  std::vector<kernels::OrcaLine> orca_projected;            // same
-  std::vector<std::pair<double, Eigen::Index>> orca_order;  // (n_robots - 1) at most
-  // GatherThreats's robot threats by distance, when it keeps only the nearest.
+  // orca: the half-planes of one robot, the fallback's projected lines.
+  std::vector<kernels::OrcaLine> orca_lines;      // threats and bound edges at most
+  std::vector<kernels::OrcaLine> orca_projected;  // same
+  // GatherThreats's candidate robots by distance, when it keeps only the nearest.
   std::vector<std::pair<double, Eigen::Index>> nearest_robots;  // (n_robots - 1) at most
   kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
   // The robots' bucket grid for the threat search and the contact check (when

@@ -105,8 +105,8 @@ void RobotIndex::Build(const Eigen::Ref<const Eigen::ArrayXd>& x_in,
   }
 }
 
-Index Neighbours(const RobotIndex& index, double qx, double qy, double r, Index skip,
-                 Eigen::Ref<Eigen::ArrayXi> out) {
+Index NeighboursInAnyOrder(const RobotIndex& index, double qx, double qy, double r, Index skip,
+                           Eigen::Ref<Eigen::ArrayXi> out) {
   const double r2 = r * r;
   const Index n = index.n_points;
   if (!(r2 > 0.0) || n == 0) return 0;  // nothing is nearer than 0 (or a NaN radius)
@@ -144,7 +144,14 @@ Index Neighbours(const RobotIndex& index, double qx, double qy, double r, Index 
       count += (dx * dx + dy * dy < r2) & (index.id[e] != skip) ? 1 : 0;
     }
   }
-  std::sort(found, found + count);
+  return count;
+}
+
+Index Neighbours(const RobotIndex& index, double qx, double qy, double r, Index skip,
+                 Eigen::Ref<Eigen::ArrayXi> out) {
+  const Index count = NeighboursInAnyOrder(index, qx, qy, r, skip, out);
+  // A scan of every point finds them in index order already.
+  if (!std::is_sorted(out.data(), out.data() + count)) std::sort(out.data(), out.data() + count);
   return count;
 }
 

@@ -74,4 +74,9 @@ struct RobotIndex {
 Eigen::Index Neighbours(const RobotIndex& index, double qx, double qy, double r, Eigen::Index skip,
                         Eigen::Ref<Eigen::ArrayXi> out);
 
+// The same set in no particular order (the grid's, or index order when the query scans every
+// point): for callers that order it themselves, e.g. nearest first, and need not pay the sort.
+Eigen::Index NeighboursInAnyOrder(const RobotIndex& index, double qx, double qy, double r,
+                                  Eigen::Index skip, Eigen::Ref<Eigen::ArrayXi> out);
+
 }  // namespace mrcov::kernels

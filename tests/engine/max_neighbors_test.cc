@@ -30,10 +30,11 @@ std::vector<std::pair<double, double>> RobotThreats(const Scratch& scratch,
   return threats;
 }
 
-// The `keep` nearest robots within `range` of robot i (ties in index order), in index order,
-// counted independently of the engine.
+// The `keep` nearest robots within `range` of robot i (ties in index order), in index order or
+// nearest first, counted independently of the engine.
 std::vector<std::pair<double, double>> NearestByHand(const Scenario& s, size_t i, double range,
-                                                     size_t keep) {
+                                                     size_t keep,
+                                                     RobotOrder order = RobotOrder::kIndex) {
   std::vector<std::pair<double, size_t>> near;
   for (size_t j = 0; j < s.robots.starts.size(); ++j) {
     const double dx = s.robots.starts[j][0] - s.robots.starts[i][0];
@@ -42,8 +43,10 @@ std::vector<std::pair<double, double>> NearestByHand(const Scenario& s, size_t i
   }
   std::sort(near.begin(), near.end());
   near.resize(std::min(near.size(), keep));
-  std::sort(near.begin(), near.end(),
-            [](const auto& a, const auto& b) { return a.second < b.second; });
+  if (order == RobotOrder::kIndex) {
+    std::sort(near.begin(), near.end(),
+              [](const auto& a, const auto& b) { return a.second < b.second; });
+  }
   std::vector<std::pair<double, double>> threats;
   for (const auto& [d2, j] : near) {
     threats.emplace_back(s.robots.starts[j][0] - s.robots.starts[i][0],
@@ -52,9 +55,9 @@ std::vector<std::pair<double, double>> NearestByHand(const Scenario& s, size_t i
   return threats;
 }
 
-// 60 robots scattered over the report's square (a fixed linear congruential sequence), no
+// `robots` robots scattered over the report's square (a fixed linear congruential sequence), no
 // obstacle: every robot has tens of robots within the safety margin.
-Scenario Crowd() {
+Scenario Crowd(int robots = 60) {
   Scenario s;
   s.obstacles.clear();
   s.robots.starts.clear();
@@ -63,22 +66,32 @@ Scenario Crowd() {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
     return static_cast<double>(state >> 11) * 0x1.0p-53;
   };
-  for (int i = 0; i < 60; ++i)
+  for (int i = 0; i < robots; ++i)
     s.robots.starts.push_back({0.5 + 9 * uniform(), 0.5 + 9 * uniform()});
   return s;
 }
 
-TEST(MaxNeighbors, GatherKeepsTheNearestRobotsInIndexOrder) {
-  const Scenario s = Crowd();
-  Rig rig(s);
-  for (const Eigen::Index keep : {1, 3, 10, 59, 100}) {
-    for (const Eigen::Index i : {0, 17, 59}) {
-      const ThreatCounts counts =
-          GatherThreats(rig.model, rig.state, rig.scratch, i, rig.model.safety_margin, keep);
-      EXPECT_EQ(RobotThreats(rig.scratch, counts),
-                NearestByHand(s, static_cast<size_t>(i), rig.model.safety_margin,
-                              static_cast<size_t>(keep)))
-          << "robot " << i << ", keep " << keep;
+// In index order and nearest first; caps on both sides of the few that are kept by insertion
+// (16), on the robots' loop (60 robots) and on their bucket grid (150).
+TEST(MaxNeighbors, GatherKeepsTheNearestRobotsInEitherOrder) {
+  for (const int robots : {60, 150}) {
+    const Scenario s = Crowd(robots);
+    Rig rig(s);
+    ASSERT_EQ(rig.model.index_neighbours, robots >= kIndexNeighboursFrom);
+    const double range = rig.model.safety_margin;
+    if (rig.model.index_neighbours) rig.scratch.robot_index.Build(rig.state.x, rig.state.y, range);
+    for (const RobotOrder order : {RobotOrder::kIndex, RobotOrder::kNearestFirst}) {
+      for (const Eigen::Index keep : {1, 3, 10, 16, 17, 59, 100}) {
+        for (const Eigen::Index i : {0, 17, 59}) {
+          const ThreatCounts counts =
+              GatherThreats(rig.model, rig.state, rig.scratch, i, range, keep, order);
+          EXPECT_EQ(
+              RobotThreats(rig.scratch, counts),
+              NearestByHand(s, static_cast<size_t>(i), range, static_cast<size_t>(keep), order))
+              << robots << " robots, robot " << i << ", keep " << keep << ", nearest first "
+              << (order == RobotOrder::kNearestFirst);
+        }
+      }
     }
   }
 }
@@ -96,10 +109,20 @@ TEST(MaxNeighbors, TiesGoToTheLowerIndex) {
   s.robots.starts.push_back({7, 5});
   s.robots.starts.push_back({3, 5});
   Rig rig(s);
-  const ThreatCounts counts = GatherThreats(rig.model, rig.state, rig.scratch, 0, 5.0, 3);
-  ASSERT_EQ(counts.robots, 3);
-  EXPECT_EQ(RobotThreats(rig.scratch, counts), NearestByHand(s, 0, 5.0, 3));
-  EXPECT_DOUBLE_EQ(rig.scratch.threat_rel_x[counts.obstacles], 1.0);  // robot 1, at angle 0
+  for (const Eigen::Index keep : {3, 20}) {  // by insertion and by selection
+    const ThreatCounts counts = GatherThreats(rig.model, rig.state, rig.scratch, 0, 5.0, keep);
+    ASSERT_EQ(counts.robots, std::min<Eigen::Index>(keep, 10));
+    EXPECT_EQ(RobotThreats(rig.scratch, counts), NearestByHand(s, 0, 5.0, keep));
+    EXPECT_DOUBLE_EQ(rig.scratch.threat_rel_x[counts.obstacles], 1.0);  // robot 1, at angle 0
+  }
+  // Nearest first: the eight at distance 1, then of robots 9 and 10 (both at distance 2) the
+  // lower index.
+  const ThreatCounts first =
+      GatherThreats(rig.model, rig.state, rig.scratch, 0, 5.0, 9, RobotOrder::kNearestFirst);
+  ASSERT_EQ(first.robots, 9);
+  EXPECT_EQ(RobotThreats(rig.scratch, first),
+            NearestByHand(s, 0, 5.0, 9, RobotOrder::kNearestFirst));
+  EXPECT_DOUBLE_EQ(rig.scratch.threat_rel_x[first.obstacles + 8], 2.0);  // robot 9, at (7, 5)
   // Without a cap every robot in range stays.
   EXPECT_EQ(GatherThreats(rig.model, rig.state, rig.scratch, 0, 5.0).robots, 10);
 }
