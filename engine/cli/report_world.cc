@@ -5,10 +5,12 @@
 #include <vector>
 
 #include "engine/cli/text_format.h"
+#include "engine/greater_test.h"
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
 #include "engine/io/reference_json.h"
+#include "engine/io/sweep_output.h"
 
 namespace mrcov::cli {
 namespace {
@@ -28,8 +30,7 @@ struct Tested {
 std::string SideLabel(const io::Reference& r, const io::ReferenceSide& side) {
   const std::string label =
       side.point < r.point_labels.size() ? r.point_labels[side.point] : std::string("?");
-  return label + " " + side.algorithm +
-         (side.robot >= 0 ? " robot " + std::to_string(side.robot + 1) : std::string());
+  return io::ComparisonSideLabel(label, side.algorithm, side.robot);
 }
 
 const io::ReferenceMetric& SideMetric(const io::Reference& r, const io::ReferenceComparison& c,
@@ -42,22 +43,22 @@ const io::ReferenceMetric& SideMetric(const io::Reference& r, const io::Referenc
 }
 
 // The one-sided test of H1 "a > b" that fits the comparison, as the study's summary.md picks it.
+// The sides' samples are looked up (and required) only for the unpaired tests, which read them.
 void Test(const io::Reference& r, Tested& t) {
   const io::ReferenceComparison& c = *t.comparison;
-  if (c.paired && c.counts) {
-    t.test = "Wilcoxon signed-rank (paired)";
-    t.p = engine::WilcoxonSignedRankGreater(c.differences);
-  } else if (c.paired) {
-    t.test = "paired t";
-    t.p = engine::PairedTGreater(c.difference);
-  } else if (c.counts) {
-    t.test = "Mann-Whitney U";
-    t.p = engine::MannWhitneyGreater(SideMetric(r, c, c.a).histogram,
-                                     SideMetric(r, c, c.b).histogram);
-  } else {
-    t.test = "Welch t";
-    t.p = engine::WelchGreater(SideMetric(r, c, c.a).sample, SideMetric(r, c, c.b).sample);
-  }
+  static const io::ReferenceMetric kUnread;
+  const io::ReferenceMetric& a = c.paired ? kUnread : SideMetric(r, c, c.a);
+  const io::ReferenceMetric& b = c.paired ? kUnread : SideMetric(r, c, c.b);
+  const engine::GreaterTestResult result = engine::TestGreater({.paired = c.paired,
+                                                                .counts = c.counts,
+                                                                .differences = c.differences,
+                                                                .difference = c.difference,
+                                                                .a_histogram = a.histogram,
+                                                                .a_summary = a.sample,
+                                                                .b_histogram = b.histogram,
+                                                                .b_summary = b.sample});
+  t.test = engine::GreaterTestName(result.kind);
+  t.p = result.p;
 }
 
 // Holm: the k p-values ascending, the i-th (from 0) holds at level / (k - i) while every

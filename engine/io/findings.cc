@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/greater_test.h"
 #include "engine/io/input_error.h"
 #include "engine/statistics.h"
 
@@ -139,39 +140,47 @@ Finding Greater(const std::string& id, const std::string& claim, const Lookup& l
                          " (declare it in the study file)",
                      "none");
   }
-  double effect = ma.sample.mean - mb.sample.mean;
-  double sd = std::hypot(ma.sample.sd, mb.sample.sd);
-  if (c && c->paired) {
-    f.runs = c->pairs;
-    effect = c->difference.mean;
-    sd = c->difference.sd;
-    if (counts) {
-      f.p = engine::WilcoxonSignedRankGreater(c->differences);
+  const bool paired = c && c->paired;
+  // The differences are read only by the paired tests.
+  static const ReferenceComparison kUnpaired;
+  const ReferenceComparison& comparison = paired ? *c : kUnpaired;
+  const engine::GreaterTestResult tested =
+      engine::TestGreater({.paired = paired,
+                           .counts = counts,
+                           .differences = comparison.differences,
+                           .difference = comparison.difference,
+                           .a_histogram = ma.histogram,
+                           .a_summary = ma.sample,
+                           .b_histogram = mb.histogram,
+                           .b_summary = mb.sample});
+  switch (tested.kind) {
+    case engine::GreaterTestKind::kWilcoxonSignedRank:
       f.test = "one-sided Wilcoxon signed-rank test on the per-seed differences of " + metric;
       f.why = std::string(kPairedWhy) + "; " + kCountsWhy;
-    } else {
-      f.p = engine::PairedTGreater(c->difference);
+      break;
+    case engine::GreaterTestKind::kPairedT:
       f.test = "one-sided paired t-test on the per-seed differences of " + metric;
       f.why = std::string(kPairedWhy) +
               "; a continuous metric over thousands of pairs: the mean difference is close to "
               "normal";
-    }
-  } else {
-    f.runs = std::min(ma.sample.n, mb.sample.n);
-    if (counts) {
+      break;
+    case engine::GreaterTestKind::kMannWhitney:
       if (ma.histogram.empty() || mb.histogram.empty()) {
         throw InputError(look.Study(a.study).file, "results", "histograms of " + metric,
                          "none (a summary older than the rank tests)");
       }
-      f.p = engine::MannWhitneyGreater(ma.histogram, mb.histogram);
       f.test = "one-sided Mann-Whitney U test of " + metric;
       f.why = std::string("unpaired: the two cells' runs have independent streams; ") + kCountsWhy;
-    } else {
-      f.p = engine::WelchGreater(ma.sample, mb.sample);
+      break;
+    case engine::GreaterTestKind::kWelch:
       f.test = "one-sided Welch t-test of " + metric;
       f.why = "unpaired: independent streams; a continuous metric over thousands of runs";
-    }
+      break;
   }
+  f.p = tested.p;
+  f.runs = paired ? c->pairs : std::min(ma.sample.n, mb.sample.n);
+  const double effect = paired ? c->difference.mean : ma.sample.mean - mb.sample.mean;
+  const double sd = paired ? c->difference.sd : std::hypot(ma.sample.sd, mb.sample.sd);
   f.holds = f.p.Below(level);
   f.evidence = Format("%.3g vs %.3g per run (n = %.0f); mean difference %.3g", ma.sample.mean,
                       mb.sample.mean, static_cast<double>(f.runs), effect);

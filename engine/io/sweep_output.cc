@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "engine/greater_test.h"
 #include "engine/hypothesis.h"
 #include "engine/io/files.h"
 #include "engine/io/provenance.h"
@@ -53,6 +54,12 @@ std::string PointLabel(const engine::Study& study, size_t point) {
     label += (a ? " " : "") + ShortName(study.axes[a]) + "=" + study.points[point].axis_values[a];
   }
   return label;
+}
+
+std::string ComparisonSideLabel(const std::string& point_label, const std::string& algorithm,
+                                int robot) {
+  return point_label + " " + algorithm +
+         (robot >= 0 ? " robot " + std::to_string(robot + 1) : std::string());
 }
 
 RunsWriter::RunsWriter(const std::string& folder, const engine::Study& study)
@@ -281,9 +288,8 @@ void WriteArray(std::ostream& out, size_t count, Element element) {
 }
 
 std::string SideLabel(const engine::Study& study, const engine::ComparisonSide& side) {
-  return PointLabel(study, side.point) + " " +
-         engine::AlgorithmName(study.algorithms[side.algorithm]) +
-         (side.robot >= 0 ? " robot " + std::to_string(side.robot + 1) : "");
+  return ComparisonSideLabel(PointLabel(study, side.point),
+                             engine::AlgorithmName(study.algorithms[side.algorithm]), side.robot);
 }
 
 // The declared comparisons with the one-sided test of "a > b" that fits them: on the per-seed
@@ -297,30 +303,28 @@ std::string ComparisonsMarkdown(const SweepReport& r) {
     const engine::Comparison& declared = r.study.comparisons[c];
     const engine::ComparisonResult& result = r.comparisons[c];
     const bool counts = engine::FindMetric(declared.metric, declared.a.robot >= 0)->counts;
-    const engine::MetricStats* a =
-        Cell(r, declared.a.point, declared.a.algorithm).Find(declared.metric, declared.a.robot);
-    const engine::MetricStats* b =
-        Cell(r, declared.b.point, declared.b.algorithm).Find(declared.metric, declared.b.robot);
-    std::string test;
-    engine::PValue p;
-    if (result.paired && counts) {
-      test = "Wilcoxon signed-rank (paired)";
-      p = engine::WilcoxonSignedRankGreater(result.differences);
-    } else if (result.paired) {
-      test = "paired t";
-      p = engine::PairedTGreater(SummaryOf(result.difference));
-    } else if (counts) {
-      test = "Mann-Whitney U";
-      p = engine::MannWhitneyGreater(engine::HistogramOf(a->histogram),
-                                     engine::HistogramOf(b->histogram));
-    } else {
-      test = "Welch t";
-      p = engine::WelchGreater(SummaryOf(a->stats), SummaryOf(b->stats));
-    }
+    // The sides' samples are read only by the unpaired tests: a paired comparison's cell need
+    // not record the metric (one that does not apply there leaves no pairs).
+    static const engine::MetricStats kUnread;
+    auto side = [&](const engine::ComparisonSide& at) -> const engine::MetricStats& {
+      return result.paired ? kUnread
+                           : *Cell(r, at.point, at.algorithm).Find(declared.metric, at.robot);
+    };
+    const engine::MetricStats& a = side(declared.a);
+    const engine::MetricStats& b = side(declared.b);
+    const engine::GreaterTestResult tested =
+        engine::TestGreater({.paired = result.paired,
+                             .counts = counts,
+                             .differences = result.differences,
+                             .difference = SummaryOf(result.difference),
+                             .a_histogram = engine::HistogramOf(a.histogram),
+                             .a_summary = SummaryOf(a.stats),
+                             .b_histogram = engine::HistogramOf(b.histogram),
+                             .b_summary = SummaryOf(b.stats)});
     out += "| " + declared.metric + " | " + SideLabel(r.study, declared.a) + " | " +
            SideLabel(r.study, declared.b) + " | " + std::to_string(result.pairs) + " | " +
-           (result.pairs ? Fixed(result.difference.mean(), 4) : std::string("-")) + " | " + test +
-           " | " + engine::FormatPValue(p) + " |\n";
+           (result.pairs ? Fixed(result.difference.mean(), 4) : std::string("-")) + " | " +
+           engine::GreaterTestName(tested.kind) + " | " + engine::FormatPValue(tested.p) + " |\n";
   }
   return out;
 }

@@ -73,6 +73,11 @@ struct SweepReport {
 
 // The label of a grid point, e.g. "aggressiveness=5" ("reference" without axes).
 std::string PointLabel(const engine::Study& study, size_t point);
+// The label of one side of a comparison in the comparisons tables (a study's page, REPORT.md),
+// from its point's label, its algorithm's name and its 0-based robot (-1: a whole-run metric):
+// "aggressiveness=5 modified robot 2".
+std::string ComparisonSideLabel(const std::string& point_label, const std::string& algorithm,
+                                int robot);
 
 nlohmann::json SummaryJson(const SweepReport& report);
 // SummaryJson(report).dump(2) and a newline, written element by element of "points" and
