@@ -1,11 +1,13 @@
-// Avoidance layer: each method's decision time against the number of neighbours, and ORCA on a
-// 1000-agent circle (RVO2's Circle example at 1000 agents), one thread.
+// Avoidance layer: each method's decision time against the number of neighbours, and ORCA on
+// two 1000-agent navigation runs, one thread: a circle (RVO2's Circle example at 1000 agents)
+// and a dense swap.
 //
 // Decision: robot 0 at the centre of `neighbours` robots evenly on a ring of radius 3 moving
 // toward it (a crowd every neighbour of which is a threat); engine::Avoid decides for every
-// robot, and the time is per robot decision (robot-step). Circle: whole engine::Steps of the
-// navigation run; counters give the whole step and the avoidance stage alone per agent-step,
-// for comparison with RVO2's doStep (neighbour search, computeNewVelocity, update).
+// robot, and the time is per robot decision (robot-step). Circle and dense swap: whole
+// engine::Steps of the navigation run; counters give the whole step and the avoidance stage
+// alone per agent-step, for comparison with RVO2's doStep (neighbour search,
+// computeNewVelocity, update).
 
 #include <benchmark/benchmark.h>
 
@@ -73,14 +75,17 @@ BENCHMARK(Decision)
     ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2, 5, 10, 20, 50}})
     ->ArgNames({"method", "neighbours"});
 
-// RVO2's Circle at 1000 agents: radius 1.5, spacing about 3.8 on a circle of radius 600.
-engine::Scenario Circle1000() {
-  constexpr int kAgents = 1000;
+// RVO2's agent parameters of its Circle example, radius 1.5 and v_max 2, for 1000 agents going
+// to `goals` from `starts` in a bound far enough not to matter.
+engine::Scenario OrcaNavigation(double half_side) {
   engine::Scenario s;
-  s.bound = {{-700, -700}, {-700, 700}, {700, 700}, {700, -700}};
+  s.bound = {{-half_side, -half_side},
+             {-half_side, half_side},
+             {half_side, half_side},
+             {half_side, -half_side}};
   s.dt = 0.25;
-  s.iterations = 5000;
-  s.density = {engine::DensityComponent{.mean = {0, 0}, .sigma = {700, 700}}};
+  s.iterations = 5000;  // the circle takes about 4800 steps at the preferred speed
+  s.density = {engine::DensityComponent{.mean = {0, 0}, .sigma = {half_side, half_side}}};
   s.samples.grid_cells = {4, 4};
   s.obstacles.clear();
   s.patrol.enabled = false;
@@ -88,11 +93,6 @@ engine::Scenario Circle1000() {
   s.robots.speed_max = 2;
   s.robots.starts.clear();
   s.task.kind = engine::TaskKind::kNavigation;
-  for (int i = 0; i < kAgents; ++i) {
-    const double angle = 2.0 * std::numbers::pi * i / kAgents;
-    s.robots.starts.push_back({600 * std::cos(angle), 600 * std::sin(angle)});
-    s.task.goals.push_back({-600 * std::cos(angle), -600 * std::sin(angle)});
-  }
   s.task.preferred_jitter = 1e-4;
   s.avoidance.method = engine::AvoidanceMethod::kOptimalReciprocal;
   s.avoidance.clearance = 0;
@@ -101,15 +101,53 @@ engine::Scenario Circle1000() {
   return s;
 }
 
-void OrcaCircle1000(benchmark::State& bench_state) {
-  const engine::Model model = engine::Compile(Circle1000(), engine::Algorithm::kModified);
+// RVO2's Circle at 1000 agents: spacing about 3.8 on a circle of radius 600, each agent going to
+// the antipodal point.
+engine::Scenario Circle1000() {
+  constexpr int kAgents = 1000;
+  engine::Scenario s = OrcaNavigation(700);
+  for (int i = 0; i < kAgents; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / kAgents;
+    s.robots.starts.push_back({600 * std::cos(angle), 600 * std::sin(angle)});
+    s.task.goals.push_back({-600 * std::cos(angle), -600 * std::sin(angle)});
+  }
+  return s;
+}
+
+// A dense swap of 1000 agents: two blocks of 25 columns by 20 rows, centres 4 apart (a gap of one
+// radius between neighbours), 20 apart at the middle, each agent going to its mirror image in
+// the other block: the two blocks meet head-on and every agent has its ten nearest neighbours
+// within neighborDist for most of the run.
+engine::Scenario DenseSwap1000() {
+  constexpr int kColumns = 25;
+  constexpr int kRows = 20;
+  constexpr double kSpacing = 4.0;
+  constexpr double kInnerEdge = 10.0;
+  engine::Scenario s = OrcaNavigation(400);
+  s.iterations = 1000;  // the blocks meet after 10 steps and are still jammed at 1000
+  for (double side : {-1.0, 1.0}) {
+    for (int c = 0; c < kColumns; ++c) {
+      for (int r = 0; r < kRows; ++r) {
+        const double x = side * (kInnerEdge + kSpacing * c);
+        const double y = kSpacing * (r - 0.5 * (kRows - 1));
+        s.robots.starts.push_back({x, y});
+        s.task.goals.push_back({-x, y});
+      }
+    }
+  }
+  return s;
+}
+
+// Whole engine::Steps of a navigation run, restarted when it ends (outside the timing).
+void StepsOf(benchmark::State& bench_state, const engine::Scenario& scenario) {
+  const engine::Model model = engine::Compile(scenario, engine::Algorithm::kModified);
   engine::State state = engine::MakeState(model, 1);
   engine::Scratch scratch = engine::MakeScratch(model);
   engine::PartitionAndGoals(model, state, scratch);
   engine::StageProfile profile;
   for (auto _ : bench_state) {
     engine::Step(model, state, scratch, &profile);
-    if (state.k == model.iterations) {
+    if (state.k == model.iterations || state.all_arrived_iteration >= 0) {
       bench_state.PauseTiming();
       state = engine::MakeState(model, 1);
       engine::PartitionAndGoals(model, state, scratch);
@@ -124,7 +162,12 @@ void OrcaCircle1000(benchmark::State& bench_state) {
   for (double s : profile.seconds) total += s;
   bench_state.counters["step_us_per_agent_step"] = 1e6 * total / agent_steps;
 }
+
+void OrcaCircle1000(benchmark::State& bench_state) { StepsOf(bench_state, Circle1000()); }
 BENCHMARK(OrcaCircle1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void OrcaDenseSwap1000(benchmark::State& bench_state) { StepsOf(bench_state, DenseSwap1000()); }
+BENCHMARK(OrcaDenseSwap1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace mrcov::bench

@@ -165,11 +165,17 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
         nearest.push_back(entry);
         return;
       }
-      if (nearest.size() == keep) {
-        if (!(entry < nearest.back())) return;
-        nearest.pop_back();
+      if (nearest.size() < keep) {
+        nearest.push_back(entry);
+      } else if (entry < nearest.back()) {
+        nearest.back() = entry;
+      } else {
+        return;
       }
-      nearest.insert(std::upper_bound(nearest.begin(), nearest.end(), entry), entry);
+      // Down to its place from the end: most candidates that get in are far ones.
+      for (auto at = nearest.end() - 1; at != nearest.begin() && entry < *(at - 1); --at) {
+        std::swap(*at, *(at - 1));
+      }
     });
     if (!insert && nearest.size() > keep) {
       std::nth_element(nearest.begin(), nearest.begin() + max_robots, nearest.end());
