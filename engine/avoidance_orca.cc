@@ -1,10 +1,11 @@
 // Stage 5 for orca: Optimal Reciprocal Collision Avoidance with the semantics of RVO2's
-// computeNewVelocity (kernels/orca.h). Each robot builds one half-plane per obstacle within
-// neighbor_dist (horizon time_horizon_obst) and per robot among its max_neighbors nearest within
-// neighbor_dist (horizon time_horizon), nearest first as RVO2 orders them, and takes the
-// velocity of the linear program. The bound's edges come first and are held when the program is
-// infeasible (RVO2's obstacle lines); the obstacles never avoid back, and their lines are
-// ordinary lines, relaxed with the robots' when they cannot all be met.
+// computeNewVelocity (kernels/orca.h). Each robot builds one half-plane per moving obstacle
+// and per robot among its max_neighbors nearest within neighbor_dist (horizon time_horizon for
+// both: a moving obstacle is an agent with a velocity, as RVO2 would simulate it), robots nearest
+// first as RVO2 orders them, one per static shape (horizon time_horizon_obst, RVO2's obstacles),
+// and takes the velocity of the linear program. The bound's edges come first and are held when the
+// program is infeasible (RVO2's obstacle lines); the obstacles never avoid back, and their lines
+// are ordinary lines, relaxed with the robots' when they cannot all be met.
 
 #include <algorithm>
 #include <cmath>
@@ -93,8 +94,7 @@ void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
     const int fixed_lines = static_cast<int>(scratch.orca_lines.size());
     for (Eigen::Index t = 0; t < threats.obstacles - threats.static_obstacles; ++t) {
       if (scratch.threat_share[t] > 0.0) {
-        scratch.orca_lines.push_back(
-            LineAgainst(model, state, scratch, i, t, orca.time_horizon_obst));
+        scratch.orca_lines.push_back(LineAgainst(model, state, scratch, i, t, orca.time_horizon));
       }
     }
     // The max_neighbors nearest robots, nearest first (ties in index order).

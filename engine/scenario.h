@@ -230,8 +230,8 @@ inline constexpr AvoidanceMethod kEveryAvoidanceMethod[] = {
 struct OrcaDef {
   double neighbor_dist = 15.0;     // robots and obstacles within this centre distance count
   int max_neighbors = 10;          // the nearest this many robots among them
-  double time_horizon = 5.0;       // against robots, time units
-  double time_horizon_obst = 5.0;  // against obstacles, which never avoid back
+  double time_horizon = 5.0;       // against robots and moving obstacles, time units
+  double time_horizon_obst = 5.0;  // against static obstacles (RVO2's obstacles)
 
   bool operator==(const OrcaDef&) const = default;
 };

@@ -130,6 +130,26 @@ TEST(Responsibility, RvoAgainstTheReportsObstacleIsVo) {
   EXPECT_EQ(a.robot_y, b.robot_y);
 }
 
+// orca sees a moving obstacle as an agent with a velocity: its line has the agents' horizon,
+// time_horizon, and time_horizon_obst (the static shapes') leaves a world without shapes alone.
+// The report's scenario with the robots not threats, so that its obstacle makes every line.
+TEST(OrcaHorizons, AMovingObstacleTakesTheAgentsHorizon) {
+  Scenario s;
+  s.avoidance.method = AvoidanceMethod::kOptimalReciprocal;
+  s.avoidance.robots_are_threats = false;
+  Scenario other_obst = s;
+  other_obst.avoidance.orca.time_horizon_obst = 1.0;
+  Scenario other_agents = s;
+  other_agents.avoidance.orca.time_horizon = 1.0;
+  Trace base, obst, agents;
+  engine::Run(Compile(s, Algorithm::kModified), 3, &base);
+  engine::Run(Compile(other_obst, Algorithm::kModified), 3, &obst);
+  engine::Run(Compile(other_agents, Algorithm::kModified), 3, &agents);
+  EXPECT_EQ(base.robot_x, obst.robot_x);
+  EXPECT_EQ(base.robot_y, obst.robot_y);
+  EXPECT_NE(base.robot_x, agents.robot_x);
+}
+
 class CoverageMethod : public testing::TestWithParam<AvoidanceMethod> {};
 
 // Every method on the report's scenario at aggressiveness 1, 100 seeds: finite runs (Run throws
