@@ -168,10 +168,7 @@ int RunCommand(const std::vector<std::string>& args) {
     options.push_back("--trace");
   }
   if (json_path) {
-    nlohmann::json j = io::RunSummaryToJson(summary, true);
-    j["algorithm"] = engine::AlgorithmName(algorithm);
-    j["scenario"] = io::ScenarioToJson(scenario);
-    outputs.emplace_back(*json_path, j.dump(2) + "\n");
+    outputs.emplace_back(*json_path, io::RunJson(summary, algorithm, scenario).dump(2) + "\n");
     options.push_back("--json");
   }
   if (plot_dir) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/io/scenario_json.h"
+
 namespace mrcov::io {
 namespace {
 
@@ -55,6 +57,14 @@ nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing
     j["compute_seconds"] = s.compute_seconds;
     j["decision_seconds"] = s.decision_seconds;
   }
+  return j;
+}
+
+nlohmann::json RunJson(const engine::RunSummary& summary, engine::Algorithm algorithm,
+                       const engine::Scenario& scenario) {
+  nlohmann::json j = RunSummaryToJson(summary, true);
+  j["algorithm"] = engine::AlgorithmName(algorithm);
+  j["scenario"] = ScenarioToJson(scenario);
   return j;
 }
 

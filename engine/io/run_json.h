@@ -10,4 +10,9 @@ namespace mrcov::io {
 // Every field of the summary; `include_timing` adds compute_seconds, which is not a result.
 nlohmann::json RunSummaryToJson(const engine::RunSummary& summary, bool include_timing);
 
+// What `mrcov run --json` writes and the Python module's run returns: the summary with its
+// timing, the algorithm's name and the scenario run.
+nlohmann::json RunJson(const engine::RunSummary& summary, engine::Algorithm algorithm,
+                       const engine::Scenario& scenario);
+
 }  // namespace mrcov::io

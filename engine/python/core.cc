@@ -117,10 +117,8 @@ py::tuple Run(const std::string& scenario_text_or_file, bool is_file, const std:
       throw io::InputError(source + ": " + e.what());
     }
   }
-  nlohmann::json j = io::RunSummaryToJson(summary, true);
-  j["algorithm"] = engine::AlgorithmName(algorithm);
-  j["scenario"] = io::ScenarioToJson(scenario);
-  return py::make_tuple(j.dump(), trace ? py::object(TraceArrays(recorded)) : py::none());
+  return py::make_tuple(io::RunJson(summary, algorithm, scenario).dump(),
+                        trace ? py::object(TraceArrays(recorded)) : py::none());
 }
 
 // A study (its file, or its JSON text named `source`) swept in process: runs.csv's header and
