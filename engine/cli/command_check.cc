@@ -18,6 +18,7 @@
 #include "engine/io/input_error.h"
 #include "engine/io/reference_json.h"
 #include "engine/io/sweep_output.h"
+#include "engine/study_totals.h"
 #include "engine/sweep.h"
 
 namespace mrcov::cli {
@@ -88,14 +89,12 @@ int CheckCommand(const std::vector<std::string>& args) {
   study.base_seed = ref.base_seed + static_cast<uint64_t>(ref.seed_count);
 
   const std::vector<engine::Model> models = engine::CompileStudy(study);
-  std::vector<engine::Aggregate> cells = engine::EmptyCells(study);
+  engine::StudyTotals totals(study);  // no comparisons: a.changes dropped them
   Progress progress(study.name);
   engine::SweepOptions options;
   options.threads = a.threads;
   options.stop = StopOnInterrupt();
-  options.on_result = [&](const engine::JobResult& r) {
-    cells[r.index.point * study.algorithms.size() + r.index.algorithm].Add(r.summary);
-  };
+  options.on_result = [&](const engine::JobResult& r) { totals.Add(r); };
   options.on_progress = [&](size_t done, size_t total) { progress.Update(done, total); };
   const engine::SweepOutcome outcome = engine::RunSweep(study, models, options);
   if (!outcome.missing.empty()) {
@@ -114,7 +113,8 @@ int CheckCommand(const std::vector<std::string>& args) {
     for (size_t alg = 0; alg < study.algorithms.size(); ++alg) {
       const char* algorithm = engine::AlgorithmName(study.algorithms[alg]);
       const io::ReferenceCell& ref_cell = *ref.Find(p, algorithm);
-      for (const engine::MetricStats& m : cells[p * study.algorithms.size() + alg].metrics()) {
+      for (const engine::MetricStats& m :
+           totals.cells[p * study.algorithms.size() + alg].metrics()) {
         const io::ReferenceMetric* r = ref_cell.Find(m.name, m.robot);
         if (!r || r->sample.n == 0 || m.stats.count() == 0) continue;
         pairs.push_back({io::PointLabel(study, p) + " " + algorithm + " " + m.name +
