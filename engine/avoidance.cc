@@ -80,17 +80,28 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
   const Sight sight = limited ? SightOf(model, state, i) : Sight{};
   const Eigen::Index first_track =
       model.obstacle_observation == ObstacleObservation::kPerRobot ? i * model.n_obstacles : 0;
-  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
-    if (!state.obstacle_active[o]) continue;
+  auto add_obstacle = [&](Eigen::Index o) {
     if (limited &&
         !sight.Sees(state.obstacle_x[o] - state.x[i], state.obstacle_y[o] - state.y[i])) {
-      continue;
+      return;
     }
     const Eigen::Index t = first_track + o;
     add(state.observed_x[t] - state.x[i], state.observed_y[t] - state.y[i],
         state.estimated_velocity_x[t], state.estimated_velocity_y[t],
         model.robot_radius[i] + model.obstacle_radius[o] + model.clearance,
         Share(own, model.obstacle_responsibility[o]));
+  };
+  if (scratch.obstacles_indexed) {
+    // The active obstacles observed within range, in index order: the loop's, by add's test.
+    const Eigen::Index near = kernels::Neighbours(scratch.obstacle_index, state.x[i], state.y[i],
+                                                  range, -1, scratch.near_obstacle);
+    for (Eigen::Index k = 0; k < near; ++k) {
+      add_obstacle(scratch.indexed_obstacle[scratch.near_obstacle[k]]);
+    }
+  } else {
+    for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+      if (state.obstacle_active[o]) add_obstacle(o);
+    }
   }
   ThreatCounts counts;
   if (!model.static_obstacles.empty())
@@ -191,6 +202,27 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
   }
   counts.robots = count - counts.obstacles;
   return counts;
+}
+
+void IndexThreats(const Model& model, const State& state, Scratch& scratch, double range) {
+  if (model.robots_are_threats && model.index_neighbours) {
+    scratch.robot_index.Build(state.x, state.y, range);
+  }
+  scratch.obstacles_indexed = false;
+  if (!model.index_obstacles) return;
+  Eigen::Index count = 0;
+  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+    if (!state.obstacle_active[o]) continue;
+    // The grid needs finite coordinates; add's test would keep a NaN, so the loop takes it.
+    if (!std::isfinite(state.observed_x[o]) || !std::isfinite(state.observed_y[o])) return;
+    scratch.indexed_obstacle_x[count] = state.observed_x[o];
+    scratch.indexed_obstacle_y[count] = state.observed_y[o];
+    scratch.indexed_obstacle[count] = static_cast<int>(o);
+    ++count;
+  }
+  scratch.obstacle_index.Build(scratch.indexed_obstacle_x.head(count),
+                               scratch.indexed_obstacle_y.head(count), range);
+  scratch.obstacles_indexed = true;
 }
 
 void Avoid(const Model& model, State& state, Scratch& scratch) {

@@ -27,8 +27,8 @@ struct ThreatCounts {
 // (position and estimated velocity), then other robots (positions and last velocities) when
 // model.robots_are_threats. Relative positions p_B - x_i; radius r_i + r_B + clearance; share
 // the part of the avoidance robot i takes (RobotsDef::responsibility). Static obstacles come
-// after the moving ones, within `range` of their surfaces. When the model indexes
-// its robots, scratch.robot_index must hold x(k) on cells of at least `range`. With
+// after the moving ones, within `range` of their surfaces. IndexThreats(range) must have been
+// called for this step's state. With
 // `max_robots` > 0 only the nearest that many robots stay, by observed distance with ties to the
 // lower index, in index order or, with RobotOrder::kNearestFirst, nearest first (RVO2's order of
 // neighbours).
@@ -36,6 +36,11 @@ enum class RobotOrder { kIndex, kNearestFirst };
 ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
                            double range, Eigen::Index max_robots = 0,
                            RobotOrder order = RobotOrder::kIndex);
+
+// Builds the bucket grids GatherThreats queries for this step's threats within `range`: the
+// robots' (model.index_neighbours, robots being threats) and the observed obstacles'
+// (model.index_obstacles). Allocates nothing.
+void IndexThreats(const Model& model, const State& state, Scratch& scratch, double range);
 
 // vo, rvo, hrvo: the sampled velocity obstacles.
 void AvoidSampled(const Model& model, State& state, Scratch& scratch);

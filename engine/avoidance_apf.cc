@@ -33,9 +33,7 @@ double Push(const Model& model, double gap) {
 }  // namespace
 
 void AvoidPotentialField(const Model& model, State& state, Scratch& scratch) {
-  if (model.robots_are_threats && model.index_neighbours) {
-    scratch.robot_index.Build(state.x, state.y, model.safety_margin);
-  }
+  IndexThreats(model, state, scratch, model.safety_margin);
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     const ThreatCounts threats =
         GatherThreats(model, state, scratch, i, model.safety_margin, model.max_neighbors);

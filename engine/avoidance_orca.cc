@@ -81,9 +81,7 @@ void AddStaticLines(const Model& model, const State& state, Scratch& scratch, Ei
 
 void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
   const OrcaDef& orca = model.orca;
-  if (model.robots_are_threats && model.index_neighbours) {
-    scratch.robot_index.Build(state.x, state.y, orca.neighbor_dist);
-  }
+  IndexThreats(model, state, scratch, orca.neighbor_dist);
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     const ThreatCounts threats = GatherThreats(model, state, scratch, i, orca.neighbor_dist,
                                                orca.max_neighbors, RobotOrder::kNearestFirst);

@@ -326,9 +326,7 @@ Eigen::Index NearestFreeCandidate(const Model& model, const State& state, Scratc
 }  // namespace
 
 void AvoidSampled(const Model& model, State& state, Scratch& scratch) {
-  if (model.robots_are_threats && model.index_neighbours) {
-    scratch.robot_index.Build(state.x, state.y, model.safety_margin);
-  }
+  IndexThreats(model, state, scratch, model.safety_margin);
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     const SampledThreats threats = SampledThreatsOf(model, state, scratch, i);
     if (threats.obstacles + threats.robots == 0) continue;

@@ -267,6 +267,8 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   m.history_length =
       s.sensing.velocity_estimator == VelocityEstimator::kLeastSquares ? s.sensing.window : 2;
   CompileSensingLimits(s, m);
+  m.index_obstacles = m.n_obstacles >= kIndexObstaclesFrom &&
+                      m.obstacle_observation == ObstacleObservation::kShared;
 
   const Scenario preset = ApplyAlgorithm(s, algorithm);
   m.patrol_enabled = preset.patrol.enabled;

@@ -24,6 +24,12 @@ namespace mrcov::engine {
 // all-pairs loop is faster (1.5 against 1.0 G pairs/s), at 500 the grid (12 against 1.2 G).
 inline constexpr Eigen::Index kIndexNeighboursFrom = 100;
 
+// From this many obstacles on, observed in common (sensing.obstacle_observation "shared"), the
+// threat search takes the obstacles within range from a bucket grid of their observed positions
+// instead of looping over all of them for each robot: 100 obstacles cost a 1000-robot orca step
+// about a fifth of its avoidance in the loop (bench_scale).
+inline constexpr Eigen::Index kIndexObstaclesFrom = 32;
+
 // Grid samples with their weights, computed once and never changed.
 struct WeightedSamples {
   Eigen::ArrayXd x;       // (n_samples)
@@ -69,6 +75,9 @@ struct Model {
   // of looping over all pairs: both give the same robots in the same order (see
   // kernels/robot_index.h), so this changes the speed only. On from kIndexNeighboursFrom robots.
   bool index_neighbours = false;
+  // Likewise for the obstacles in the threat search (the same obstacles in the same order): on
+  // from kIndexObstaclesFrom obstacles observed in common.
+  bool index_obstacles = false;
   Eigen::ArrayXd start_x;  // (n_robots)
   Eigen::ArrayXd start_y;  // (n_robots)
   double speed_max = 0.0;

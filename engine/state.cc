@@ -202,6 +202,14 @@ Scratch MakeScratch(const Model& model) {
   }
   scratch.density_now = model.density;
   if (model.index_neighbours) scratch.robot_index.Reserve(n);
+  if (model.index_obstacles) {
+    const Eigen::Index m = model.n_obstacles;
+    scratch.indexed_obstacle_x.setZero(m);
+    scratch.indexed_obstacle_y.setZero(m);
+    scratch.indexed_obstacle.setZero(m);
+    scratch.near_obstacle.setZero(m);
+    scratch.obstacle_index.Reserve(m);
+  }
   if (model.partition_route == kernels::Route::kIndexed) {
     scratch.indexed.Reserve(n, kernels::MaxTileSlots(model.tile_size));
   }

@@ -164,6 +164,15 @@ struct Scratch {
   // The robots' bucket grid for the threat search and the contact check (when
   // model.index_neighbours), and the indices a query returns.
   kernels::RobotIndex robot_index;
+  // The active obstacles' observed positions and indices, in index order, on their bucket grid
+  // (model.index_obstacles), and the entries a query returns. obstacles_indexed: the grid holds
+  // this step's observations (not when one of them is not finite: the loop takes those).
+  Eigen::ArrayXd indexed_obstacle_x;  // (n_obstacles) when model.index_obstacles, else empty
+  Eigen::ArrayXd indexed_obstacle_y;  // same
+  Eigen::ArrayXi indexed_obstacle;    // same
+  Eigen::ArrayXi near_obstacle;       // same
+  kernels::RobotIndex obstacle_index;
+  bool obstacles_indexed = false;
   kernels::IndexedScratch indexed;  // the indexed partition's buffers (model.partition_route)
   Eigen::ArrayXi neighbour;         // (n_robots)
   Eigen::ArrayXd obstacle_step;     // (n_obstacles) how far each obstacle moved in the step

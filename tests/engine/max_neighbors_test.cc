@@ -79,7 +79,7 @@ TEST(MaxNeighbors, GatherKeepsTheNearestRobotsInEitherOrder) {
     Rig rig(s);
     ASSERT_EQ(rig.model.index_neighbours, robots >= kIndexNeighboursFrom);
     const double range = rig.model.safety_margin;
-    if (rig.model.index_neighbours) rig.scratch.robot_index.Build(rig.state.x, rig.state.y, range);
+    IndexThreats(rig.model, rig.state, rig.scratch, range);
     for (const RobotOrder order : {RobotOrder::kIndex, RobotOrder::kNearestFirst}) {
       for (const Eigen::Index keep : {1, 3, 10, 16, 17, 59, 100}) {
         for (const Eigen::Index i : {0, 17, 59}) {

@@ -1,8 +1,14 @@
-// The robots' bucket grid in the threat search and the contact check changes the speed only:
-// a many-robot run gives the same results, bit for bit, with the grid and with the all-pairs
-// loops.
+// The robots' bucket grid in the threat search and the contact check, and the obstacles' in
+// the threat search, change the speed only: a run gives the same results, bit for bit, with the
+// grids and with the loops.
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <string>
 
 #include "engine/rng.h"
 #include "engine/run.h"
@@ -45,6 +51,78 @@ TEST(NeighbourIndex, SameRunWithAndWithoutTheGrid) {
     EXPECT_EQ(a.path_length, b.path_length) << "seed " << seed;
     EXPECT_EQ(a.min_separation, b.min_separation) << "seed " << seed;
     EXPECT_EQ(a.final_objective, b.final_objective) << "seed " << seed;
+  }
+}
+
+// 40 obstacles (the first from which the threat search indexes them), half of the report's
+// line_jitter kind that stop and go inactive when their paths leave the bound, a quarter
+// bouncing, a quarter random walks; 12 robots among them.
+Scenario ManyObstacles(AvoidanceMethod method) {
+  Scenario s;
+  s.iterations = 150;
+  s.avoidance.method = method;
+  s.obstacles.clear();
+  Rng rng(7, Stream::kSamples);
+  for (int o = 0; o < 40; ++o) {
+    ObstacleDef obstacle;
+    obstacle.radius = 0.2;
+    obstacle.start = {0.5 + 9.0 * rng.Uniform(), 0.5 + 9.0 * rng.Uniform()};
+    const double angle = 2.0 * std::numbers::pi * rng.Uniform();
+    obstacle.velocity = {0.08 * std::cos(angle), 0.08 * std::sin(angle)};
+    if (o % 4 == 1) obstacle.motion = ObstacleMotion::kBounce;
+    if (o % 4 == 3) obstacle.motion = ObstacleMotion::kRandomWalk;
+    s.obstacles.push_back(obstacle);
+  }
+  s.robots.starts.clear();
+  for (int i = 0; i < 12; ++i) {
+    s.robots.starts.push_back({1.0 + 8.0 * rng.Uniform(), 1.0 + 8.0 * rng.Uniform()});
+  }
+  return s;
+}
+
+TEST(ObstacleIndex, OnFromThirtyTwoObstaclesObservedInCommon) {
+  EXPECT_TRUE(Compile(ManyObstacles(AvoidanceMethod::kVelocityObstacle), Algorithm::kModified)
+                  .index_obstacles);
+  Scenario fewer = ManyObstacles(AvoidanceMethod::kVelocityObstacle);
+  fewer.obstacles.resize(kIndexObstaclesFrom - 1);
+  EXPECT_FALSE(Compile(fewer, Algorithm::kModified).index_obstacles);
+  Scenario own = ManyObstacles(AvoidanceMethod::kVelocityObstacle);
+  own.sensing.obstacle_observation = ObstacleObservation::kPerRobot;
+  EXPECT_FALSE(Compile(own, Algorithm::kModified).index_obstacles);
+}
+
+// Every method, with unlimited and with limited sight: the same run with the obstacles' grid as
+// with the loop over them, while obstacles leave the bound and go inactive.
+TEST(ObstacleIndex, SameRunWithAndWithoutTheGrid) {
+  for (const AvoidanceMethod method : kEveryAvoidanceMethod) {
+    if (method == AvoidanceMethod::kNone) continue;
+    for (const bool limited : {false, true}) {
+      Scenario s = ManyObstacles(method);
+      if (limited) {
+        s.sensing.range = 1.5;
+        s.sensing.field_of_view = 180.0;
+      }
+      Model indexed = Compile(s, Algorithm::kModified);
+      ASSERT_TRUE(indexed.index_obstacles);
+      Model looped = indexed;
+      looped.index_obstacles = false;
+      Trace a, b;
+      engine::Run(indexed, 3, &a);
+      engine::Run(looped, 3, &b);
+      const std::string where = "method " + std::to_string(static_cast<int>(method)) +
+                                (limited ? ", limited sight" : ", unlimited sight");
+      const auto last_row = a.obstacle_active.end() - static_cast<std::ptrdiff_t>(a.n_obstacles);
+      EXPECT_LT(std::count(last_row, a.obstacle_active.end(), 1), a.n_obstacles)
+          << where << ": obstacles must leave for the inactive ones to be skipped";
+      EXPECT_EQ(a.robot_x, b.robot_x) << where;
+      EXPECT_EQ(a.robot_y, b.robot_y) << where;
+      // The obstacles matter: without avoidance the robots move otherwise.
+      Scenario blind = s;
+      blind.avoidance.method = AvoidanceMethod::kNone;
+      Trace c;
+      engine::Run(Compile(blind, Algorithm::kModified), 3, &c);
+      EXPECT_NE(a.robot_x, c.robot_x) << where;
+    }
   }
 }
 
