@@ -269,6 +269,7 @@ Model Compile(const Scenario& s, Algorithm algorithm, const Model* like) {
   CompileSensingLimits(s, m);
   m.index_obstacles = m.n_obstacles >= kIndexObstaclesFrom &&
                       m.obstacle_observation == ObstacleObservation::kShared;
+  m.index_obstacle_contacts = m.n_obstacles >= kIndexObstaclesFrom;
 
   const Scenario preset = ApplyAlgorithm(s, algorithm);
   m.patrol_enabled = preset.patrol.enabled;

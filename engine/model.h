@@ -24,10 +24,11 @@ namespace mrcov::engine {
 // all-pairs loop is faster (1.5 against 1.0 G pairs/s), at 500 the grid (12 against 1.2 G).
 inline constexpr Eigen::Index kIndexNeighboursFrom = 100;
 
-// From this many obstacles on, observed in common (sensing.obstacle_observation "shared"), the
-// threat search takes the obstacles within range from a bucket grid of their observed positions
-// instead of looping over all of them for each robot: 100 obstacles cost a 1000-robot orca step
-// about a fifth of its avoidance in the loop (bench_scale).
+// From this many obstacles on, the contact check and (obstacles observed in common,
+// sensing.obstacle_observation "shared") the threat search take the obstacles near each robot
+// from a bucket grid instead of looping over all of them for each robot: 100 obstacles cost a
+// 1000-robot orca step about a fifth of its avoidance and half its contact check in the loops
+// (bench_scale).
 inline constexpr Eigen::Index kIndexObstaclesFrom = 32;
 
 // Grid samples with their weights, computed once and never changed.
@@ -78,6 +79,8 @@ struct Model {
   // Likewise for the obstacles in the threat search (the same obstacles in the same order): on
   // from kIndexObstaclesFrom obstacles observed in common.
   bool index_obstacles = false;
+  // And in the contact check, from kIndexObstaclesFrom obstacles however observed.
+  bool index_obstacle_contacts = false;
   Eigen::ArrayXd start_x;  // (n_robots)
   Eigen::ArrayXd start_y;  // (n_robots)
   double speed_max = 0.0;

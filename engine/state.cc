@@ -202,7 +202,7 @@ Scratch MakeScratch(const Model& model) {
   }
   scratch.density_now = model.density;
   if (model.index_neighbours) scratch.robot_index.Reserve(n);
-  if (model.index_obstacles) {
+  if (model.index_obstacles || model.index_obstacle_contacts) {
     const Eigen::Index m = model.n_obstacles;
     scratch.indexed_obstacle_x.setZero(m);
     scratch.indexed_obstacle_y.setZero(m);

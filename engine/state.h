@@ -164,10 +164,12 @@ struct Scratch {
   // The robots' bucket grid for the threat search and the contact check (when
   // model.index_neighbours), and the indices a query returns.
   kernels::RobotIndex robot_index;
-  // The active obstacles' observed positions and indices, in index order, on their bucket grid
-  // (model.index_obstacles), and the entries a query returns. obstacles_indexed: the grid holds
-  // this step's observations (not when one of them is not finite: the loop takes those).
-  Eigen::ArrayXd indexed_obstacle_x;  // (n_obstacles) when model.index_obstacles, else empty
+  // From kIndexObstaclesFrom obstacles on, a bucket grid of obstacles with their indices, in
+  // index order, and the entries a query returns: the active obstacles' observed positions for
+  // the threat search (model.index_obstacles; obstacles_indexed while the grid holds this
+  // step's observations, not when one of them is not finite: the loop takes those), then the
+  // true positions of those that count for contact, for the contact check.
+  Eigen::ArrayXd indexed_obstacle_x;  // (n_obstacles) with either index, else empty
   Eigen::ArrayXd indexed_obstacle_y;  // same
   Eigen::ArrayXi indexed_obstacle;    // same
   Eigen::ArrayXi near_obstacle;       // same

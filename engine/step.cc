@@ -75,6 +75,25 @@ bool FarFromObstacle(const Model& model, const State& state, const Scratch& scra
   return dx * dx + dy * dy > needed * needed;
 }
 
+// With model.index_obstacle_contacts, the true positions at k + 1 of the obstacles that count
+// for contact (active, or colliding after their exit) on the obstacles' bucket grid, for
+// Measure; false without (Measure loops over them).
+bool IndexObstaclesThatCount(const Model& model, const State& state, Scratch& scratch) {
+  if (!model.index_obstacle_contacts) return false;
+  scratch.obstacles_indexed = false;  // the grid no longer holds the observations
+  Eigen::Index count = 0;
+  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+    if (!state.obstacle_active[o] && !model.obstacle_collides_after_exit[o]) continue;
+    scratch.indexed_obstacle_x[count] = state.obstacle_x[o];
+    scratch.indexed_obstacle_y[count] = state.obstacle_y[o];
+    scratch.indexed_obstacle[count] = static_cast<int>(o);
+    ++count;
+  }
+  scratch.obstacle_index.Build(scratch.indexed_obstacle_x.head(count),
+                               scratch.indexed_obstacle_y.head(count));
+  return true;
+}
+
 // Navigation: who is within the goal tolerance at k.
 void MeasureArrivals(const Model& model, State& state) {
   const double tolerance2 = model.goal_tolerance * model.goal_tolerance;
@@ -329,18 +348,21 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
   if (indexed) scratch.robot_index.Build(state.x, state.y, search);
   // How far each obstacle moved in the step: with the robot's own move, it bounds how near a
   // pair came during it, so that pairs too far apart to change any metric are skipped.
+  double largest_step = 0.0;
   for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
     scratch.obstacle_step[o] = std::hypot(state.obstacle_x[o] - state.previous_obstacle_x[o],
                                           state.obstacle_y[o] - state.previous_obstacle_y[o]);
+    largest_step = std::max(largest_step, scratch.obstacle_step[o]);
   }
+  const bool obstacle_grid = IndexObstaclesThatCount(model, state, scratch);
+  const double largest_radius = obstacle_grid ? model.obstacle_radius.maxCoeff() : 0.0;
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     bool in_collision = false;
     bool swept_collision = false;
     const double robot_step =
         std::hypot(state.x[i] - state.previous_x[i], state.y[i] - state.previous_y[i]);
-    for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
-      if (!state.obstacle_active[o] && !model.obstacle_collides_after_exit[o]) continue;
-      if (FarFromObstacle(model, state, scratch, i, o, robot_step)) continue;
+    auto measure = [&](Eigen::Index o) {
+      if (FarFromObstacle(model, state, scratch, i, o, robot_step)) return;
       swept_collision =
           swept_collision ||
           SweptContact(state.previous_obstacle_x[o] - state.previous_x[i],
@@ -352,6 +374,25 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
           model.robot_radius[i] - model.obstacle_radius[o];
       state.min_separation[i] = std::min(state.min_separation[i], gap);
       in_collision = in_collision || gap < 0.0;
+    };
+    // The obstacles FarFromObstacle may keep are within its largest `needed` of the robot; the
+    // metrics are a minimum and two ors, the same in any order. Until the robot's first
+    // measurement (min_separation infinite) every obstacle is measured.
+    const double smallest = state.min_separation[i];
+    if (obstacle_grid && std::isfinite(smallest)) {
+      const double reach = model.robot_radius[i] + largest_radius;
+      const double needed =
+          std::max(smallest + reach, reach + robot_step + largest_step) * (1.0 + 1e-9) + 1e-9;
+      const Eigen::Index near =
+          kernels::NeighboursInAnyOrder(scratch.obstacle_index, state.x[i], state.y[i],
+                                        needed * (1.0 + 1e-6) + 1e-9, -1, scratch.near_obstacle);
+      for (Eigen::Index k = 0; k < near; ++k) {
+        measure(scratch.indexed_obstacle[scratch.near_obstacle[k]]);
+      }
+    } else {
+      for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
+        if (state.obstacle_active[o] || model.obstacle_collides_after_exit[o]) measure(o);
+      }
     }
     state.collisions[i] += in_collision ? 1 : 0;
     state.events[i] += (in_collision && !state.in_collision[i]) ? 1 : 0;

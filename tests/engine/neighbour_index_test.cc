@@ -91,9 +91,11 @@ TEST(ObstacleIndex, OnFromThirtyTwoObstaclesObservedInCommon) {
   EXPECT_FALSE(Compile(own, Algorithm::kModified).index_obstacles);
 }
 
-// Every method, with unlimited and with limited sight: the same run with the obstacles' grid as
-// with the loop over them, while obstacles leave the bound and go inactive.
+// Every method, with unlimited and with limited sight: the same run and the same contact metrics
+// with the obstacles' grids as with the loops over them, while obstacles leave the bound and go
+// inactive.
 TEST(ObstacleIndex, SameRunWithAndWithoutTheGrid) {
+  int total_collisions = 0;
   for (const AvoidanceMethod method : kEveryAvoidanceMethod) {
     if (method == AvoidanceMethod::kNone) continue;
     for (const bool limited : {false, true}) {
@@ -104,11 +106,13 @@ TEST(ObstacleIndex, SameRunWithAndWithoutTheGrid) {
       }
       Model indexed = Compile(s, Algorithm::kModified);
       ASSERT_TRUE(indexed.index_obstacles);
+      ASSERT_TRUE(indexed.index_obstacle_contacts);
       Model looped = indexed;
       looped.index_obstacles = false;
+      looped.index_obstacle_contacts = false;
       Trace a, b;
-      engine::Run(indexed, 3, &a);
-      engine::Run(looped, 3, &b);
+      const RunSummary on_grid = engine::Run(indexed, 3, &a);
+      const RunSummary in_loop = engine::Run(looped, 3, &b);
       const std::string where = "method " + std::to_string(static_cast<int>(method)) +
                                 (limited ? ", limited sight" : ", unlimited sight");
       const auto last_row = a.obstacle_active.end() - static_cast<std::ptrdiff_t>(a.n_obstacles);
@@ -116,6 +120,13 @@ TEST(ObstacleIndex, SameRunWithAndWithoutTheGrid) {
           << where << ": obstacles must leave for the inactive ones to be skipped";
       EXPECT_EQ(a.robot_x, b.robot_x) << where;
       EXPECT_EQ(a.robot_y, b.robot_y) << where;
+      // The contact check's metrics, bit for bit (the avoidance keeps robots clear of the
+      // obstacles it sees, so collisions come with limited sight).
+      EXPECT_EQ(on_grid.collisions, in_loop.collisions) << where;
+      EXPECT_EQ(on_grid.events, in_loop.events) << where;
+      EXPECT_EQ(on_grid.swept_collisions, in_loop.swept_collisions) << where;
+      EXPECT_EQ(on_grid.min_separation, in_loop.min_separation) << where;
+      if (limited) total_collisions += on_grid.total_collisions;
       // The obstacles matter: without avoidance the robots move otherwise.
       Scenario blind = s;
       blind.avoidance.method = AvoidanceMethod::kNone;
@@ -124,6 +135,7 @@ TEST(ObstacleIndex, SameRunWithAndWithoutTheGrid) {
       EXPECT_NE(a.robot_x, c.robot_x) << where;
     }
   }
+  EXPECT_GT(total_collisions, 0) << "collisions must happen for the contact check to be tested";
 }
 
 }  // namespace
