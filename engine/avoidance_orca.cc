@@ -3,8 +3,9 @@
 // neighbor_dist (horizon time_horizon_obst) and per robot among its max_neighbors nearest within
 // neighbor_dist (horizon time_horizon), nearest first as RVO2 orders them, and takes the
 // velocity of the linear program. The bound's edges come first and are held when the program is
-// infeasible (RVO2's obstacle lines); the obstacles never avoid back, and their lines are
-// ordinary lines, relaxed with the robots' when they cannot all be met.
+// infeasible (RVO2's obstacle lines); the obstacles' lines are ordinary lines, relaxed with the
+// robots' when they cannot all be met (an obstacle of responsibility above 0 avoids back, by
+// its own ORCA in engine/obstacle_avoidance.cc).
 
 #include <algorithm>
 #include <cmath>

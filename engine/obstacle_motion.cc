@@ -1,7 +1,8 @@
 // Stage 7: the obstacles' motion (docs/model.md, section 9). DecideObstacles computes every
 // obstacle's position at k + 1 from the state at k, before the robots move, so that a model
 // that reacts to the robots (the pursuer) sees x(k) as the robots' own decisions do;
-// MoveObstacles commits the decisions after the robots' move.
+// MoveObstacles commits the decisions after the robots' move. An obstacle of responsibility
+// above 0 then takes ORCA's velocity against the robots instead (engine/obstacle_avoidance.h).
 
 #include "engine/obstacle_motion.h"
 
@@ -10,6 +11,7 @@
 #include <numbers>
 
 #include "engine/model.h"
+#include "engine/obstacle_avoidance.h"
 #include "engine/state.h"
 #include "engine/step.h"
 #include "kernels/polygon.h"
@@ -149,6 +151,25 @@ void Reflect(const kernels::ConvexPolygon& bound, double ax, double ay, Proposal
   kernels::ProjectInto(bound, p.x, p.y);  // a corner's rounding, or a step longer than the bound
 }
 
+// A reactive obstacle's avoided step in place of its model's: only where it goes changes. Its
+// model's own state (the walk's velocity, the unicycle's heading, the corner the waypoints head
+// for) keeps the course the model set, and the model's next step starts from the avoided point;
+// line_jitter's nominal line starts again there, as after a bounce.
+void AvoidRobots(const Model& model, const State& state, Scratch& scratch, Eigen::Index o,
+                 ObstacleMotion motion, double t, ObstacleMotionState& s, Proposal& p) {
+  const kernels::Vec2d preferred{(p.x - s.reference_x[o]) / model.dt,
+                                 (p.y - s.reference_y[o]) / model.dt};
+  kernels::Vec2d chosen;
+  if (!ObstacleAvoidsRobots(model, state, scratch, o, preferred, chosen)) return;
+  p.x = s.reference_x[o] + chosen.x * model.dt;
+  p.y = s.reference_y[o] + chosen.y * model.dt;
+  if (motion == ObstacleMotion::kLineJitter) {
+    s.anchor_x[o] = p.x;
+    s.anchor_y[o] = p.y;
+    s.anchor_time[o] = t;
+  }
+}
+
 // The rectangle is a torus: leaving one edge re-enters at the opposite one.
 void Wrap(const ObstacleMotionModel& m, Proposal& p) {
   p.x = m.box_x0 + std::fmod(p.x - m.box_x0, m.box_width);
@@ -159,7 +180,7 @@ void Wrap(const ObstacleMotionModel& m, Proposal& p) {
 
 }  // namespace
 
-void DecideObstacles(const Model& model, State& state) {
+void DecideObstacles(const Model& model, State& state, Scratch& scratch) {
   const ObstacleMotionModel& m = model.obstacle_motion;
   ObstacleMotionState& s = state.obstacle_motion;
   const double t = (state.k + 1) * model.dt;
@@ -169,6 +190,8 @@ void DecideObstacles(const Model& model, State& state) {
     s.next_reference_x[o] = s.reference_x[o];
     s.next_reference_y[o] = s.reference_y[o];
     s.next_active[o] = state.obstacle_active[o];
+    s.next_applied_velocity_x[o] = s.applied_velocity_x[o];
+    s.next_applied_velocity_y[o] = s.applied_velocity_y[o];
     if (!state.obstacle_active[o]) continue;
     const ObstacleMotion motion = m.motion[static_cast<size_t>(o)];
     Proposal p;
@@ -192,6 +215,12 @@ void DecideObstacles(const Model& model, State& state) {
         p = Waypoints(m, s, o, model.dt);
         break;
     }
+    if (model.obstacle_responsibility[o] > 0.0) {
+      AvoidRobots(model, state, scratch, o, motion, t, s, p);
+    }
+    // The step as taken, before a wrap carries it across the torus.
+    double taken_x = p.x;
+    double taken_y = p.y;
     if (!kernels::Contains(model.bound, p.x, p.y)) {
       switch (m.at_bound[static_cast<size_t>(o)]) {
         case ObstacleAtBound::kStop:
@@ -203,6 +232,8 @@ void DecideObstacles(const Model& model, State& state) {
           break;
         case ObstacleAtBound::kBounce:
           Reflect(model.bound, s.reference_x[o], s.reference_y[o], p);
+          taken_x = p.x;
+          taken_y = p.y;
           break;
         case ObstacleAtBound::kWrap:
           Wrap(m, p);
@@ -218,6 +249,8 @@ void DecideObstacles(const Model& model, State& state) {
     }
     s.velocity_x[o] = p.vx;
     s.velocity_y[o] = p.vy;
+    s.next_applied_velocity_x[o] = (taken_x - s.reference_x[o]) / model.dt;
+    s.next_applied_velocity_y[o] = (taken_y - s.reference_y[o]) / model.dt;
     s.next_reference_x[o] = p.x;
     s.next_reference_y[o] = p.y;
     double nx = 0.0;
@@ -242,6 +275,8 @@ void MoveObstacles(const Model& model, State& state) {
     state.obstacle_y[o] = s.next_y[o];
     s.reference_x[o] = s.next_reference_x[o];
     s.reference_y[o] = s.next_reference_y[o];
+    s.applied_velocity_x[o] = s.next_applied_velocity_x[o];
+    s.applied_velocity_y[o] = s.next_applied_velocity_y[o];
     if (!s.next_active[o]) {
       state.obstacle_active[o] = false;
       state.obstacle_exit_iteration[o] = state.k + 1;
@@ -311,6 +346,10 @@ ObstacleMotionState MakeObstacleMotionState(const Model& model, uint64_t seed) {
                             &s.next_y, &s.next_reference_x, &s.next_reference_y}) {
     a->resize(n);
   }
+  for (Eigen::ArrayXd* a : {&s.applied_velocity_x, &s.applied_velocity_y,
+                            &s.next_applied_velocity_x, &s.next_applied_velocity_y}) {
+    a->resize(n);
+  }
   s.waypoint.setZero(n);
   s.next_active.setConstant(n, true);
   s.rng.reserve(static_cast<size_t>(n));
@@ -324,6 +363,8 @@ ObstacleMotionState MakeObstacleMotionState(const Model& model, uint64_t seed) {
     s.velocity_x[o] = model.obstacle_velocity_x[o];
     s.velocity_y[o] = model.obstacle_velocity_y[o];
     s.heading[o] = std::atan2(s.velocity_y[o], s.velocity_x[o]);
+    s.applied_velocity_x[o] = s.next_applied_velocity_x[o] = s.velocity_x[o];
+    s.applied_velocity_y[o] = s.next_applied_velocity_y[o] = s.velocity_y[o];
   }
   return s;
 }

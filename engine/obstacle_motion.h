@@ -54,6 +54,13 @@ struct ObstacleMotionState {
   Eigen::ArrayXd next_reference_x;                    // (n_obstacles)
   Eigen::ArrayXd next_reference_y;                    // (n_obstacles)
   Eigen::Array<bool, Eigen::Dynamic, 1> next_active;  // (n_obstacles)
+  // The velocity of the obstacle's last step, noise-free: (r(k) - r(k-1)) / dt, across the
+  // torus for a wrap; the model's velocity at k = 0. A reactive obstacle's own velocity in its
+  // ORCA lines (engine/obstacle_avoidance.h).
+  Eigen::ArrayXd applied_velocity_x;       // (n_obstacles)
+  Eigen::ArrayXd applied_velocity_y;       // (n_obstacles)
+  Eigen::ArrayXd next_applied_velocity_x;  // (n_obstacles) decided with next_x
+  Eigen::ArrayXd next_applied_velocity_y;  // (n_obstacles)
 };
 
 struct Model;

@@ -130,9 +130,10 @@ struct ObstacleDef {
   // Whether contact with the obstacle still counts after its nominal path has left the bound
   // and it has stopped; MODEL.md calls it "no longer a threat", so by default it is gone.
   bool collides_after_exit = false;
-  // Its share of a pairwise avoidance (see RobotsDef::responsibility). Obstacles follow their
-  // path and never avoid, so a robot assumes this share of the work is done by the obstacle:
-  // 0, the report's obstacle, leaves all of it to the robot.
+  // Its share of a pairwise avoidance (see RobotsDef::responsibility): a robot assumes this
+  // share of the work is done by the obstacle, and above 0 the obstacle does it, avoiding the
+  // robots with ORCA (engine/obstacle_avoidance.h); 0, the report's obstacle, never avoids and
+  // leaves all of it to the robot.
   double responsibility = 0.0;
   // How it moves and what it does at the bound; each model reads only its own parameters.
   ObstacleMotion motion = ObstacleMotion::kLineJitter;
@@ -231,7 +232,7 @@ struct OrcaDef {
   double neighbor_dist = 15.0;     // robots and obstacles within this centre distance count
   int max_neighbors = 10;          // the nearest this many robots among them
   double time_horizon = 5.0;       // against robots, time units
-  double time_horizon_obst = 5.0;  // against obstacles, which never avoid back
+  double time_horizon_obst = 5.0;  // against obstacles (reactive ones avoid back at time_horizon)
 
   bool operator==(const OrcaDef&) const = default;
 };

@@ -410,7 +410,7 @@ void Step(const Model& model, State& state, Scratch& scratch, StageProfile* prof
     state.avoidance_seconds += std::chrono::duration<double>(Clock::now() - start).count();
   }
   lap(Stage::kAvoid);
-  DecideObstacles(model, state);
+  DecideObstacles(model, state, scratch);
   lap(Stage::kObstacle);
   Move(model, state, scratch);
   lap(Stage::kMove);

@@ -41,8 +41,9 @@ void Move(const Model& model, State& state, Scratch& scratch);
 // the robot stays at (from_x, from_y), which is inside.
 void ConfineMove(const Model& model, double from_x, double from_y, double& x, double& y);
 // 7. Obstacles move by their motion models (engine/obstacle_motion.cc): each one's step is
-// decided from the state at k, the robots' x(k) among it, before the robots move ...
-void DecideObstacles(const Model& model, State& state);
+// decided from the state at k, the robots' x(k) among it, before the robots move (an obstacle
+// of responsibility above 0 avoids the robots, with scratch's orca buffers) ...
+void DecideObstacles(const Model& model, State& state, Scratch& scratch);
 // ... and committed after them, with the exits it decided.
 void MoveObstacles(const Model& model, State& state);
 // 8. Collisions, separations and path lengths at k + 1.

@@ -67,6 +67,12 @@ std::vector<Variant> Variants() {
   }
   crowded.iterations = 100;
   variants.push_back({"two obstacles, 50 robots", crowded});
+  // Obstacles that avoid the robots themselves (their ORCA lines and nearest robots).
+  Scenario reactive = crowded;
+  reactive.obstacles[0].responsibility = 1.0;
+  reactive.obstacles[1].responsibility = 0.5;
+  reactive.obstacles[1].motion = ObstacleMotion::kRandomWalk;
+  variants.push_back({"two reactive obstacles, 50 robots", reactive});
   Scenario many;
   many.robots.radius = 0.3;
   many.robots.starts.clear();

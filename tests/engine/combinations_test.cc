@@ -1,6 +1,7 @@
-// Every avoidance method x kinematics x obstacle motion model x sensing, in one world with
-// static obstacles: each combination validates, runs a short run with nothing non-finite, and
-// keeps every robot inside the bound and out of the static obstacles at every iteration.
+// Every avoidance method x kinematics x obstacle motion model x sensing, with the obstacles
+// passive or reactive, in one world with static obstacles: each combination validates, runs a
+// short run with nothing non-finite, and keeps every robot inside the bound and out of the
+// static obstacles at every iteration.
 
 #include <gtest/gtest.h>
 
@@ -21,7 +22,7 @@ constexpr ObstacleMotion kMotions[] = {ObstacleMotion::kLineJitter, ObstacleMoti
                                        ObstacleMotion::kPursuer,    ObstacleMotion::kWaypoints};
 
 Scenario Combination(AvoidanceMethod method, KinematicsModel kinematics, ObstacleMotion motion,
-                     bool limited_sensing) {
+                     bool limited_sensing, bool reactive = false) {
   Scenario s;
   s.iterations = 40;
   s.samples.grid_cells = {24, 24};
@@ -35,6 +36,8 @@ Scenario Combination(AvoidanceMethod method, KinematicsModel kinematics, Obstacl
     obstacle.velocity = {0.3, 0.1 * (o + 1)};
     obstacle.aggressiveness = 5.0;
     if (motion == ObstacleMotion::kWaypoints) obstacle.waypoints = {{1, 4}, {8, 4}, {8, 8}};
+    // Reactive obstacles avoid the robots themselves, one taking all of it, one half.
+    if (reactive) obstacle.responsibility = o == 0 ? 1.0 : 0.5;
     s.obstacles.push_back(obstacle);
   }
   StaticObstacleDef disc;
@@ -61,12 +64,15 @@ TEST(CombinationsTest, EveryMethodKinematicsMotionAndSensingRunsFiniteAndInside)
   for (AvoidanceMethod method : kEveryAvoidanceMethod) {
     for (KinematicsModel kinematics : {KinematicsModel::kHolonomic, KinematicsModel::kUnicycle}) {
       for (ObstacleMotion motion : kMotions) {
-        for (bool limited : {false, true}) {
-          const Scenario s = Combination(method, kinematics, motion, limited);
+        for (int variant = 0; variant < 4; ++variant) {
+          const bool limited = variant % 2 == 1;
+          const bool reactive = variant >= 2;
+          const Scenario s = Combination(method, kinematics, motion, limited, reactive);
           const std::string name = "method " + std::to_string(static_cast<int>(method)) +
                                    ", kinematics " + std::to_string(static_cast<int>(kinematics)) +
                                    ", motion " + std::to_string(static_cast<int>(motion)) +
-                                   (limited ? ", limited sensing" : "");
+                                   (limited ? ", limited sensing" : "") +
+                                   (reactive ? ", reactive obstacles" : "");
           const std::optional<Problem> problem = Validate(s);
           ASSERT_FALSE(problem) << name << ": " << problem->path << " " << problem->found;
           const Model model = Compile(s, Algorithm::kModified);
@@ -97,7 +103,7 @@ TEST(CombinationsTest, EveryMethodKinematicsMotionAndSensingRunsFiniteAndInside)
       }
     }
   }
-  EXPECT_EQ(runs, 6 * 2 * 6 * 2);
+  EXPECT_EQ(runs, 6 * 2 * 6 * 4);
 }
 
 }  // namespace

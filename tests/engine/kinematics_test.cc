@@ -48,7 +48,7 @@ void RunByStages(const Model& model, AfterAvoid after_avoid, AfterStep after_ste
     Patrol(model, state, scratch);
     Avoid(model, state, scratch);
     after_avoid(state, scratch);
-    DecideObstacles(model, state);
+    DecideObstacles(model, state, scratch);
     Move(model, state, scratch);
     MoveObstacles(model, state);
     ++state.k;

@@ -32,8 +32,9 @@ Scenario Alone(ObstacleMotion motion,
 
 // The obstacles alone: `steps` decisions and moves, the robots where they are.
 void MoveOnly(const Model& model, State& state, int steps) {
+  Scratch scratch = MakeScratch(model);
   for (int k = 0; k < steps; ++k) {
-    DecideObstacles(model, state);
+    DecideObstacles(model, state, scratch);
     MoveObstacles(model, state);
     ++state.k;
   }

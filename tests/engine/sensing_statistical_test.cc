@@ -18,11 +18,12 @@ double VelocityError(VelocityEstimator estimator, uint64_t seed) {
   s.sensing.velocity_estimator = estimator;
   const Model model = Compile(s, Algorithm::kModified);
   State state = MakeState(model, seed);
+  Scratch scratch = MakeScratch(model);
   Sense(model, state);
   double sum2 = 0.0;
   int count = 0;
   for (int k = 1; k <= 150; ++k) {
-    DecideObstacles(model, state);
+    DecideObstacles(model, state, scratch);
     MoveObstacles(model, state);
     ++state.k;
     Sense(model, state);

@@ -274,7 +274,7 @@ TEST(Sensing, VelocityNoiseIsAddedToTheEstimate) {
   double sum2 = 0;
   const int count = 150;
   for (int k = 0; k < count; ++k) {
-    DecideObstacles(t.model, t.state);
+    DecideObstacles(t.model, t.state, t.scratch);
     MoveObstacles(t.model, t.state);
     ++t.state.k;
     Sense(t.model, t.state);

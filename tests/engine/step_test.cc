@@ -193,7 +193,7 @@ TEST(MoveObstacles, NominalPathUntilItLeavesTheBound) {
   Rig t(s);
   for (int k = 0; k < 80; ++k) {
     t.state.k = k;
-    DecideObstacles(t.model, t.state);
+    DecideObstacles(t.model, t.state, t.scratch);
     MoveObstacles(t.model, t.state);
     if (k + 1 <= 72) {
       ASSERT_TRUE(t.state.obstacle_active[0]) << "k + 1 = " << k + 1;
@@ -219,7 +219,7 @@ TEST(MoveObstacles, NoiseIsFreshEachIteration) {
   int n = 0;
   for (int k = 0; k < 800; ++k) {
     t.state.k = k;
-    DecideObstacles(t.model, t.state);
+    DecideObstacles(t.model, t.state, t.scratch);
     MoveObstacles(t.model, t.state);
     ASSERT_TRUE(t.state.obstacle_active[0]);
     sum2 += std::pow(t.state.obstacle_x[0] - (1.0 + 0.01 * (k + 1)), 2);
