@@ -3,9 +3,10 @@
 // and per robot among its max_neighbors nearest within neighbor_dist (horizon time_horizon for
 // both: a moving obstacle is an agent with a velocity, as RVO2 would simulate it), robots nearest
 // first as RVO2 orders them, one per static shape (horizon time_horizon_obst, RVO2's obstacles),
-// and takes the velocity of the linear program. The bound's edges come first and are held when the
-// program is infeasible (RVO2's obstacle lines); the obstacles never avoid back, and their lines
-// are ordinary lines, relaxed with the robots' when they cannot all be met.
+// and takes the velocity of the linear program. The bound's edges come first and are held when
+// the program is infeasible (RVO2's obstacle lines); the obstacles' lines are ordinary lines,
+// relaxed with the robots' when they cannot all be met (an obstacle of responsibility above 0
+// avoids back, by its own ORCA in engine/obstacle_avoidance.cc).
 
 #include <algorithm>
 #include <cmath>
