@@ -75,6 +75,78 @@ void Decide(std::vector<Tested>& tests) {
   }
 }
 
+// A comparison's columns from its metric to its verdict, as both tables of the section print them.
+std::string Columns(const io::Reference& r, const Tested& t) {
+  const io::ReferenceComparison& c = *t.comparison;
+  return c.metric + " | " + SideLabel(r, c.a) + " | " + SideLabel(r, c.b) + " | " +
+         std::to_string(c.pairs) + " | " +
+         (c.pairs > 0 ? Fixed(c.difference.mean, 4) : std::string("-")) + " | " + t.test + " | " +
+         engine::FormatPValue(t.p) + " | " + (t.holds ? "**holds**" : "not shown") + " |\n";
+}
+
+// The distinct values of `values`, in their first order, joined by ", ".
+std::string Distinct(const std::vector<std::string>& values) {
+  std::vector<std::string> seen;
+  std::string text;
+  for (const std::string& v : values) {
+    if (std::find(seen.begin(), seen.end(), v) != seen.end()) continue;
+    text += (seen.empty() ? "" : ", ") + v;
+    seen.push_back(v);
+  }
+  return text;
+}
+
+// `items` as prose: "a", "a and b", "a, b and c".
+std::string Listed(const std::vector<std::string>& items) {
+  std::string text;
+  for (size_t i = 0; i < items.size(); ++i) {
+    text += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  }
+  return text;
+}
+
+size_t Holding(const std::vector<Tested>& tests) {
+  return static_cast<size_t>(
+      std::count_if(tests.begin(), tests.end(), [](const Tested& t) { return t.holds; }));
+}
+
+// The subsection of the suite studies/many_obstacles.json: one row per comparison of its
+// studies, whose references are `suite`.
+std::string ManyObstaclesSubsection(const std::vector<io::Reference>& suite,
+                                    const std::vector<Tested>& tests) {
+  std::vector<std::string> models, counts, seeds, commits;
+  for (const char* model : kManyObstaclesModels) models.push_back(std::string("\"") + model + "\"");
+  for (int count : kManyObstaclesCounts) counts.push_back(std::to_string(count));
+  for (const io::Reference& r : suite) {
+    seeds.push_back(std::to_string(r.seed_count));
+    commits.push_back(r.commit);
+  }
+  std::vector<Tested> own;
+  for (const Tested& t : tests) {
+    for (const io::Reference& r : suite) {
+      if (t.study == r.study) own.push_back(t);
+    }
+  }
+  std::string md =
+      std::string("\n### ") + kManyObstaclesSuite + "\n\n`studies/" + kManyObstaclesSuite +
+      ".json`, a suite of one study per obstacle motion model (" + Listed(models) +
+      "; docs/model.md) and count (" + Listed(counts) +
+      " obstacles): the report's coverage scenario among the obstacles under vo and "
+      "orca, each study declaring the one comparison the literature review's order "
+      "of the methods gives, H1 total_collisions of vo > total_collisions of orca. " +
+      std::to_string(suite.size()) + " studies, " + Distinct(seeds) + " seeds per point, commit " +
+      Distinct(commits) + ". H1 holds in " + std::to_string(Holding(own)) + " of their " +
+      std::to_string(own.size()) + " comparisons.\n\n";
+  md += "| study | metric | a | b | pairs | mean a - b | test | p | H1 (Holm, level " +
+        Fixed(kFamilyLevel, 2) + ") |\n|---|---|---|---|---:|---:|---|---:|---|\n";
+  for (const io::Reference& r : suite) {
+    for (const Tested& t : own) {
+      if (t.study == r.study) md += "| " + r.study + " | " + Columns(r, t);
+    }
+  }
+  return md;
+}
+
 }  // namespace
 
 std::string WorldSection(const std::string& folder) {
@@ -87,26 +159,37 @@ std::string WorldSection(const std::string& folder) {
     const nlohmann::json summary = io::ParseJson(io::ReadFile(file), file);
     descriptions.push_back(summary.at("study").value("description", std::string()));
   }
-  if (references.empty()) return "";
+  std::vector<io::Reference> suite;
+  for (const char* model : kManyObstaclesModels) {
+    for (int count : kManyObstaclesCounts) {
+      const std::string file = folder + "/world/" + kManyObstaclesSuite + "/" + model + "_" +
+                               std::to_string(count) + ".json";
+      if (std::filesystem::exists(file)) suite.push_back(io::LoadReference(file));
+    }
+  }
+  if (references.empty() && suite.empty()) return "";
   std::vector<Tested> tests;
-  for (const io::Reference& r : references) {
-    for (const io::ReferenceComparison& c : r.comparisons) {
-      tests.push_back({r.study, &c, "", {}, false});
-      Test(r, tests.back());
+  for (const std::vector<io::Reference>* group : {&references, &suite}) {
+    for (const io::Reference& r : *group) {
+      for (const io::ReferenceComparison& c : r.comparisons) {
+        tests.push_back({r.study, &c, "", {}, false});
+        Test(r, tests.back());
+      }
     }
   }
   Decide(tests);
 
   std::string md =
       "## The world beyond the report\n\n"
-      "Static obstacles, unicycle kinematics and limited, noisy sensing (docs/model.md), each a "
-      "study of `studies/` whose declared comparisons are tested here, each one-sided with H1 "
+      "Static obstacles, unicycle kinematics, limited, noisy sensing and many moving obstacles "
+      "(docs/model.md), each a study (or a suite of studies) of `studies/` whose declared "
+      "comparisons are tested here, each one-sided with H1 "
       "\"a > b\" by the test its row names (on the per-seed differences a - b where both sides "
       "share their seeds: Wilcoxon's signed-rank test for counts, the paired t-test otherwise; "
       "docs/statistics.md). The " +
       std::to_string(tests.size()) +
       " tests are one family, decided by Holm's step-down procedure at level " +
-      Fixed(kFamilyLevel, 2) + ".\n";
+      Fixed(kFamilyLevel, 2) + "; H1 holds in " + std::to_string(Holding(tests)) + " of them.\n";
   for (size_t s = 0; s < references.size(); ++s) {
     const io::Reference& r = references[s];
     md += "\n### " + r.study + "\n\n" + descriptions[s] + " " + std::to_string(r.seed_count) +
@@ -114,15 +197,10 @@ std::string WorldSection(const std::string& folder) {
     md += "| metric | a | b | pairs | mean a - b | test | p | H1 (Holm, level " +
           Fixed(kFamilyLevel, 2) + ") |\n|---|---|---|---:|---:|---|---:|---|\n";
     for (const Tested& t : tests) {
-      if (t.study != r.study) continue;
-      const io::ReferenceComparison& c = *t.comparison;
-      md += "| " + c.metric + " | " + SideLabel(r, c.a) + " | " + SideLabel(r, c.b) + " | " +
-            std::to_string(c.pairs) + " | " +
-            (c.pairs > 0 ? Fixed(c.difference.mean, 4) : std::string("-")) + " | " + t.test +
-            " | " + engine::FormatPValue(t.p) + " | " + (t.holds ? "**holds**" : "not shown") +
-            " |\n";
+      if (t.study == r.study) md += "| " + Columns(r, t);
     }
   }
+  if (!suite.empty()) md += ManyObstaclesSubsection(suite, tests);
   return md;
 }
 

@@ -1,7 +1,9 @@
 // `mrcov check` against the committed reference statistics: every shipped study passes, and a
 // small change of a model parameter is reported. The rerun uses fresh seeds (after the
 // reference's) and a Bonferroni bound for a family-wise false-alarm rate of 1e-3, so a
-// correct engine fails the first test with probability about 1e-3 per study.
+// correct engine fails the first test with probability about 1e-3 per study. The suite
+// studies/many_obstacles.json is checked study by study against its references in
+// results/reference/world/many_obstacles/, with a family-wise rate of 1e-3 over the whole suite.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -9,6 +11,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "engine/cli/report_world.h"
 
 namespace {
 
@@ -52,6 +57,38 @@ TEST_P(CheckAgainstReference, Passes) {
 INSTANTIATE_TEST_SUITE_P(ShippedStudies, CheckAgainstReference,
                          ::testing::Values("existing_vs_modified", "aggressiveness",
                                            "start_position", "iterations", "safety_margin"));
+
+// The suite's studies, "<model>_<count>", as the report reads their references.
+std::vector<std::string> ManyObstaclesStudies() {
+  std::vector<std::string> studies;
+  for (const char* model : mrcov::cli::kManyObstaclesModels) {
+    for (int count : mrcov::cli::kManyObstaclesCounts) {
+      studies.push_back(std::string(model) + "_" + std::to_string(count));
+    }
+  }
+  return studies;
+}
+
+class CheckAgainstManyObstaclesReference : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CheckAgainstManyObstaclesReference, Passes) {
+  const std::string suite = mrcov::cli::kManyObstaclesSuite;
+  const std::string study = suite + "/" + GetParam();
+  const std::string reference = Reference("world/" + study);
+  ASSERT_TRUE(std::filesystem::exists(reference)) << "missing " << reference;
+  // 100 fresh seeds per point; each study's alpha is the suite's 1e-3 split over its studies
+  // (Bonferroni), so a correct engine fails some study of the suite with probability <= 1e-3.
+  char alpha[32];
+  std::snprintf(alpha, sizeof alpha, "%.6g",
+                1e-3 / static_cast<double>(ManyObstaclesStudies().size()));
+  const Result r = RunMrcov("check " + Study(study) + " --reference " + reference +
+                            " --seeds 100 --alpha " + alpha);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no metric moved"), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(ManyObstacles, CheckAgainstManyObstaclesReference,
+                         ::testing::ValuesIn(ManyObstaclesStudies()));
 
 // The clearance moved by 0.05 (0.25 -> 0.3): robots keep further from the obstacle, which
 // must show as moved statistics and exit code 1.
