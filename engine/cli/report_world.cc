@@ -144,6 +144,22 @@ std::string ManyObstaclesSubsection(const std::vector<io::Reference>& suite,
       if (t.study == r.study) md += "| " + r.study + " | " + Columns(r, t);
     }
   }
+  // Where every seed gives the same difference, the pairs are one outcome repeated: the test
+  // counts them as independent evidence, which the reader should know.
+  std::vector<std::string> constant, constant_holding;
+  for (const Tested& t : own) {
+    if (t.comparison->pairs < 2 || t.comparison->difference.sd != 0) continue;
+    constant.push_back(t.study);
+    if (t.holds) constant_holding.push_back(t.study);
+  }
+  if (!constant.empty()) {
+    md += "\nIn " + std::to_string(constant.size()) + " of these comparisons (" + Listed(constant) +
+          ") every seed gave the same difference a - b (standard deviation 0): their pairs repeat "
+          "one value of a - b, so their p-values" +
+          (constant_holding.empty() ? std::string()
+                                    : " and the \"holds\" of " + Listed(constant_holding)) +
+          " speak for that one value, not for a variation between runs.\n";
+  }
   return md;
 }
 
