@@ -1,11 +1,16 @@
 // `mrcov report`: results/REPORT.md is what the command writes from the committed references
 // (so the two cannot drift apart), the Follow-ups section appears exactly when a follow-up
-// study's reference is present, and a missing report study is refused.
+// study's reference is present, and a missing report study is refused. The world section's
+// counts are its tables' rows, with or without the many_obstacles suite's references.
 
 #include <gtest/gtest.h>
 
+#include <iterator>
+#include <regex>
+#include <sstream>
 #include <string>
 
+#include "engine/cli/report_world.h"
 #include "tests/cli/process.h"
 
 namespace mrcov {
@@ -59,6 +64,70 @@ TEST(ReportCommand, FollowUpsOnlyWithTheirReferenceAndEveryReportStudyRequired) 
   ASSERT_EQ(p.exit_code, 0) << p.err;
   EXPECT_EQ(without.find("## Follow-ups"), std::string::npos);
   EXPECT_NE(without.find("## Findings"), std::string::npos);
+}
+
+// The section "The world beyond the report" of `report`.
+std::string WorldSection(const std::string& report) {
+  const size_t from = report.find("## The world beyond the report");
+  if (from == std::string::npos) return "";
+  return report.substr(from, report.find("\n## ", from + 1) - from);
+}
+
+// The section's rows: one per tested comparison, each ending in its verdict.
+struct Rows {
+  int tests = 0, holding = 0;
+};
+
+Rows CountRows(const std::string& section) {
+  Rows rows;
+  std::istringstream lines(section);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.ends_with("| **holds** |")) ++rows.tests, ++rows.holding;
+    if (line.ends_with("| not shown |")) ++rows.tests;
+  }
+  return rows;
+}
+
+// The prose's counts: "The N tests are one family ...; H1 holds in K of them."
+Rows CountsSaid(const std::string& section) {
+  std::smatch m;
+  const std::regex said("The ([0-9]+) tests are one family[^;]*; H1 holds in ([0-9]+) of them\\.");
+  if (!std::regex_search(section, m, said)) return {-1, -1};
+  return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
+TEST(ReportCommand, WorldSectionCountsItsRowsWithAndWithoutTheSuite) {
+  const fs::path dir = test::TestDirectory();
+  test::Process p;
+  const std::string with = WorldSection(Report(kReferences, dir, &p));
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const Rows rows = CountRows(with);
+  EXPECT_EQ(CountsSaid(with).tests, rows.tests) << with;
+  EXPECT_EQ(CountsSaid(with).holding, rows.holding) << with;
+  ASSERT_NE(with.find("### many_obstacles"), std::string::npos) << with;
+  for (const char* model : cli::kManyObstaclesModels) {
+    for (int count : cli::kManyObstaclesCounts) {
+      const std::string study = std::string(model) + "_" + std::to_string(count);
+      EXPECT_NE(with.find("\n| " + study +
+                          " | total_collisions | method=\"vo\" modified | "
+                          "method=\"orca\" modified | "),
+                std::string::npos)
+          << study << " has no row";
+    }
+  }
+
+  const fs::path references = dir / "reference";
+  fs::copy(kReferences, references, fs::copy_options::recursive);
+  fs::remove_all(references / "world" / cli::kManyObstaclesSuite);
+  const std::string without = WorldSection(Report(references, dir, &p));
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_EQ(without.find("### many_obstacles"), std::string::npos) << without;
+  const Rows fewer = CountRows(without);
+  EXPECT_EQ(CountsSaid(without).tests, fewer.tests) << without;
+  EXPECT_EQ(CountsSaid(without).holding, fewer.holding) << without;
+  const int suite_studies =
+      static_cast<int>(std::size(cli::kManyObstaclesModels) * std::size(cli::kManyObstaclesCounts));
+  EXPECT_EQ(rows.tests - fewer.tests, suite_studies);
 }
 
 }  // namespace
