@@ -16,9 +16,6 @@
 namespace mrcov::engine {
 namespace {
 
-// GatherThreats keeps up to this many nearest robots by insertion into a sorted list.
-constexpr size_t kInsertNearestUpTo = 16;
-
 // The part of a pairwise avoidance a robot of responsibility `own` takes against a partner of
 // responsibility `other`: own / (own + other), 0 when it takes none.
 double Share(double own, double other) { return own > 0.0 ? own / (own + other) : 0.0; }
@@ -159,46 +156,16 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
   } else if (model.robots_are_threats) {
     // The nearest max_robots by observed distance, ties to the lower index, chosen before their
     // threats are written: what add_robot would keep, by add's own range test.
-    std::vector<std::pair<double, Eigen::Index>>& nearest = scratch.nearest_robots;
-    nearest.clear();
-    const auto keep = static_cast<size_t>(max_robots);
-    // A few kept (RVO2 keeps 10) stay sorted as they come, each rejected by one comparison with
-    // the farthest once the list is full; more are selected at the end.
-    const bool insert = keep <= kInsertNearestUpTo;
+    NearestRobots nearest(scratch.nearest_robots, static_cast<size_t>(max_robots));
     visit_robots(true, [&](Eigen::Index j) {
       if (!sees(j)) return;
       const Seen seen = observe(j);
       const double rx = seen.x - state.x[i];
       const double ry = seen.y - state.y[i];
-      const std::pair<double, Eigen::Index> entry{rx * rx + ry * ry, j};
-      if (!(entry.first < range2)) return;
-      if (!insert) {
-        nearest.push_back(entry);
-        return;
-      }
-      if (nearest.size() < keep) {
-        nearest.push_back(entry);
-      } else if (entry < nearest.back()) {
-        nearest.back() = entry;
-      } else {
-        return;
-      }
-      // Down to its place from the end: most candidates that get in are far ones.
-      for (auto at = nearest.end() - 1; at != nearest.begin() && entry < *(at - 1); --at) {
-        std::swap(*at, *(at - 1));
-      }
+      const double d2 = rx * rx + ry * ry;
+      if (d2 < range2) nearest.Offer(d2, j);
     });
-    if (!insert && nearest.size() > keep) {
-      std::nth_element(nearest.begin(), nearest.begin() + max_robots, nearest.end());
-      nearest.resize(keep);
-    }
-    if (order == RobotOrder::kNearestFirst) {
-      if (!insert) std::sort(nearest.begin(), nearest.end());
-    } else {
-      std::sort(nearest.begin(), nearest.end(),
-                [](const auto& a, const auto& b) { return a.second < b.second; });
-    }
-    for (const auto& [d2, j] : nearest) add_robot(j);
+    for (const auto& [d2, j] : nearest.Finish(order)) add_robot(j);
   }
   counts.robots = count - counts.obstacles;
   return counts;

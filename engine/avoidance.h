@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "engine/model.h"
+#include "engine/nearest_robots.h"
 #include "engine/state.h"
 
 namespace mrcov::engine {
@@ -32,7 +33,6 @@ struct ThreatCounts {
 // `max_robots` > 0 only the nearest that many robots stay, by observed distance with ties to the
 // lower index, in index order or, with RobotOrder::kNearestFirst, nearest first (RVO2's order of
 // neighbours).
-enum class RobotOrder { kIndex, kNearestFirst };
 ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
                            double range, Eigen::Index max_robots = 0,
                            RobotOrder order = RobotOrder::kIndex);

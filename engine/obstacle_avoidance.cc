@@ -5,10 +5,10 @@
 
 #include "engine/obstacle_avoidance.h"
 
-#include <algorithm>
 #include <cmath>
-#include <utility>
 #include <vector>
+
+#include "engine/nearest_robots.h"
 
 namespace mrcov::engine {
 
@@ -28,23 +28,19 @@ bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scrat
   const double ox = state.obstacle_x[o];
   const double oy = state.obstacle_y[o];
   const double range2 = orca.neighbor_dist * orca.neighbor_dist;
-  std::vector<std::pair<double, Eigen::Index>>& nearest = scratch.nearest_robots;
-  nearest.clear();
+  NearestRobots near(scratch.nearest_robots, static_cast<size_t>(orca.max_neighbors));
   for (Eigen::Index j = 0; j < model.n_robots; ++j) {
     const double rx = state.x[j] - ox;
     const double ry = state.y[j] - oy;
     const double d2 = rx * rx + ry * ry;
-    if (d2 < range2) nearest.push_back({d2, j});
+    if (d2 < range2) near.Offer(d2, j);
   }
-  if (nearest.empty()) return false;
   // Nearest first, ties to the lower index, as the robots' orca orders its neighbours.
-  const auto keep = std::min(nearest.size(), static_cast<size_t>(orca.max_neighbors));
-  std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(keep),
-                    nearest.end());
+  const std::vector<NearestRobots::Entry>& nearest = near.Finish(RobotOrder::kNearestFirst);
+  if (nearest.empty()) return false;
   const ObstacleMotionState& s = state.obstacle_motion;
   scratch.orca_lines.clear();
-  for (size_t n = 0; n < keep; ++n) {
-    const Eigen::Index j = nearest[n].second;
+  for (const auto& [d2, j] : nearest) {
     kernels::AgentPair pair;
     pair.rel_position = {state.x[j] - ox, state.y[j] - oy};
     pair.velocity_a = {s.applied_velocity_x[o], s.applied_velocity_y[o]};
