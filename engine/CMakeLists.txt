@@ -1,5 +1,5 @@
 # Engine core: model, state, step, avoidance, metrics, rng. Kernels and Eigen only.
-add_library(mrcov_engine STATIC aggregate.cc avoidance.cc avoidance_apf.cc avoidance_orca.cc avoidance_sampled.cc bootstrap.cc hypothesis.cc kinematics.cc metrics.cc model.cc nominal_path.cc obstacle_avoidance.cc obstacle_motion.cc resources.cc run.cc state.cc
+add_library(mrcov_engine STATIC aggregate.cc avoidance.cc avoidance_apf.cc avoidance_orca.cc avoidance_sampled.cc bootstrap.cc collision_rows.cc hypothesis.cc kinematics.cc metrics.cc model.cc nominal_path.cc obstacle_avoidance.cc obstacle_motion.cc resources.cc run.cc state.cc
                                 statistics.cc
                                 step.cc validate.cc)
 # Sensing beyond the shared observation: range, field of view, per-robot tracks, the Kalman filter.

@@ -4,13 +4,19 @@
 
 namespace mrcov::engine {
 
-Aggregate::Aggregate(int n_robots, const Scenario& scenario) : n_robots_(n_robots) {
+Aggregate::Aggregate(int n_robots, const Scenario& scenario, RobotMetrics robot_metrics)
+    : n_robots_(n_robots) {
+  // What the study keeps of the per-robot metrics first, then the whole-run metrics.
   for (const MetricDefinition& m : Metrics()) {
-    if (!m.per_robot || !MetricApplies(m, scenario)) continue;
-    for (int i = 0; i < n_robots; ++i) metrics_.push_back({m.name, i, m.counts, &m, {}, {}});
+    if (!MetricApplies(m, scenario)) continue;
+    if (robot_metrics == RobotMetrics::kPerRobot && m.per_robot) {
+      for (int i = 0; i < n_robots; ++i) metrics_.push_back({m.name, i, m.counts, &m, {}, {}});
+    } else if (robot_metrics == RobotMetrics::kOverRobots && m.over_robots) {
+      metrics_.push_back({m.name, -1, m.counts, &m, {}, {}});
+    }
   }
   for (const MetricDefinition& m : Metrics()) {
-    if (!m.per_robot && MetricApplies(m, scenario))
+    if (!m.per_robot && !m.over_robots && MetricApplies(m, scenario))
       metrics_.push_back({m.name, -1, m.counts, &m, {}, {}});
   }
   total_collisions_ = static_cast<size_t>(Find("total_collisions") - metrics_.data());

@@ -10,6 +10,7 @@
 #include "engine/metrics.h"
 #include "engine/run.h"
 #include "engine/statistics.h"
+#include "engine/study.h"
 
 namespace mrcov::engine {
 
@@ -29,8 +30,9 @@ Histogram HistogramOf(const std::map<int64_t, int64_t>& counts);
 class Aggregate {
  public:
   // The metrics that apply to runs of `scenario` (MetricApplies); by default the reference
-  // scenario's.
-  explicit Aggregate(int n_robots, const Scenario& scenario = Scenario{});
+  // scenario's. The per-robot metrics robot by robot, or their statistics over robots alone.
+  explicit Aggregate(int n_robots, const Scenario& scenario = Scenario{},
+                     RobotMetrics robot_metrics = RobotMetrics::kPerRobot);
 
   // Runs must be added in job order for results that do not depend on scheduling.
   void Add(const RunSummary& run);

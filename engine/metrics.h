@@ -22,11 +22,33 @@ struct MetricDefinition {
   // Whether the metric describes runs of `scenario` (a task's own metrics, a feature's): the
   // outputs of other scenarios leave it out, absent rather than zero. nullptr: every scenario.
   bool (*applies)(const Scenario& scenario) = nullptr;
+  // A whole-run statistic of a per-robot metric over the run's robots (OverRobots): listed in
+  // place of the per-robot values when a study asks for RobotMetrics::kOverRobots.
+  bool over_robots = false;
 };
+
+// What a per-robot metric says about the robots of one run as a whole, over the robots that
+// have a value (a robot that never met an obstacle has no separation): their sum, their mean,
+// the smallest, the median, the 90th percentile and the largest. Percentiles interpolate
+// linearly between the sorted values. Written "<metric>_robots_<statistic>".
+enum class OverRobots { kSum, kMean, kMin, kMedian, kP90, kMax };
+inline constexpr int kOverRobotsStatistics = 6;
+const char* OverRobotsName(OverRobots statistic);
+
+// Fills run.over_robots from its per-robot values: every run's summary carries them, and the
+// whole-run metrics built from per-robot ones (a total, a smallest) read them, so that a run
+// read back from a study that keeps no per-robot columns has every whole-run metric.
+void SummariseOverRobots(RunSummary& run);
+
+// The index of the per-robot metric `name` in Metrics() (per-robot metrics come first), or -1.
+int PerRobotMetricIndex(const std::string& name);
+// How many per-robot metrics there are: run.over_robots has this many x kOverRobotsStatistics.
+size_t PerRobotMetricCount();
 
 bool MetricApplies(const MetricDefinition& metric, const Scenario& scenario);
 
-// Per-robot metrics first, then the whole-run metrics. "min_separation", "path_length" and
+// Per-robot metrics first, then the whole-run metrics, then each per-robot metric's
+// statistics over robots. "min_separation", "path_length" and
 // "robot_min_gap" are both: per robot, and over the whole run (the smallest, the sum, the
 // smallest).
 std::span<const MetricDefinition> Metrics();

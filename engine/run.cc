@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "engine/metrics.h"
 #include "engine/state.h"
 
 namespace mrcov::engine {
@@ -153,6 +154,7 @@ RunSummary Run(const Model& model, uint64_t seed, Trace* trace, StageProfile* pr
   }
   if (!model.navigation) CheckFinite(state, seed, "objective", state.objective);
   RunSummary summary = Summarise(model, state, seed);
+  SummariseOverRobots(summary);
   summary.decision_seconds =
       state.avoidance_seconds / (static_cast<double>(model.iterations) * model.n_robots);
   summary.compute_seconds =

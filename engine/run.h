@@ -52,6 +52,9 @@ struct RunSummary {
   std::vector<int> wall_contacts;
   std::vector<int> static_overlaps;
   std::vector<double> min_static_gap;
+  // Each per-robot metric's statistics over the robots (engine/metrics.h, OverRobots), row-major
+  // (per-robot metric, statistic); NaN where no robot has a value.
+  std::vector<double> over_robots;
 };
 
 // Per-iteration record, rows k = 0..K, flattened row-major: entry (k, i) of a per-robot field

@@ -28,6 +28,12 @@ inline const char* StreamsName(Streams streams) {
   return streams == Streams::kCommon ? "common" : "independent";
 }
 
+// What a study's outputs keep of the per-robot metrics (docs/studies.md): each robot's values
+// (runs.csv columns "<metric>_<robot>", a row per robot in the tables), or only their statistics
+// over the robots of each run (OverRobots, columns "<metric>_robots_<statistic>"), which stay
+// readable at a thousand robots. The whole-run metrics are the same either way.
+enum class RobotMetrics { kPerRobot, kOverRobots };
+
 // One side of a comparison: a cell of the study (point, algorithm) and, for a per-robot
 // metric, the robot.
 struct ComparisonSide {
@@ -52,6 +58,7 @@ struct Study {
   uint64_t base_seed = 0;
   int seed_count = 0;
   Streams streams = Streams::kCommon;
+  RobotMetrics robot_metrics = RobotMetrics::kPerRobot;
   std::vector<std::string> axes;   // (n_axes) scenario paths that vary, e.g. "iterations"
   std::vector<StudyPoint> points;  // the product of the axis groups, first group outermost
   std::vector<Comparison> comparisons;

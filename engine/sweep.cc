@@ -70,7 +70,8 @@ std::vector<Aggregate> EmptyCells(const Study& study) {
   std::vector<Aggregate> cells;
   for (const StudyPoint& point : study.points) {
     for (size_t a = 0; a < study.algorithms.size(); ++a) {
-      cells.emplace_back(static_cast<int>(point.scenario.robots.starts.size()), point.scenario);
+      cells.emplace_back(static_cast<int>(point.scenario.robots.starts.size()), point.scenario,
+                         study.robot_metrics);
     }
   }
   return cells;
@@ -92,6 +93,9 @@ const RunMemo::Runs* RunMemo::RunsOf(const Model& model) const {
 
 void RunMemo::Add(const Model& model, uint64_t run_seed, const RunSummary& summary) {
   if (runs_ >= kMaxRuns) return;
+  // Read back from a study that keeps its per-robot metrics only over robots, a run has lost
+  // each robot's values, which a later study may want.
+  if (summary.collisions.empty()) return;
   Entry* entry = nullptr;
   for (const std::unique_ptr<Entry>& e : entries_) {
     if (e->algorithm == model.algorithm && e->scenario == model.scenario) entry = e.get();

@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 
+#include "engine/collision_rows.h"
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
@@ -73,39 +74,45 @@ std::string SummaryTables(const plot::SweepData& d) {
   std::string out = "<p>" + std::to_string(d.seed_count) +
                     " seeds per column. Means ± 95% confidence half-widths (Student t); "
                     "fractions with 95% exact (Clopper-Pearson) intervals.</p>\n";
-  auto robot_table = [&](const std::string& title, auto cell) {
+  std::vector<engine::CollisionRow> rows =
+      engine::CollisionRows(d.cells.empty() ? 0 : d.cells[0].n_robots, d.robot_metrics);
+  rows.push_back({"Total", "total", "total_collisions", -1});  // the robots first, the total last
+  auto robot_table = [&](const std::string& title, const std::vector<engine::CollisionRow>& shown,
+                         auto cell) {
     out += "<h3>" + Escape(title) + "</h3>\n" + header("Robot");
-    const int n_robots = d.cells.empty() ? 0 : d.cells[0].n_robots;
-    for (int i = 0; i <= n_robots; ++i) {
-      const int robot = i < n_robots ? i : -1;  // robots first, the total last
-      out += "<tr><th>" +
-             (robot < 0 ? std::string("Total") : "Robot " + std::to_string(robot + 1)) + "</th>";
+    for (const engine::CollisionRow& row : shown) {
+      out += "<tr><th>" + Escape(row.label) + "</th>";
       for (const plot::SweepCell& c : d.cells) {
-        out += "<td>" +
-               Escape(cell(robot < 0 ? c.Find("total_collisions") : c.Find("collisions", robot))) +
-               "</td>";
+        out += "<td>" + Escape(cell(c.Find(row.metric, row.robot))) + "</td>";
       }
       out += "</tr>\n";
     }
     out += "</table>\n";
   };
-  robot_table("Collisions per robot (iterations in contact with an obstacle)",
-              [](const plot::CellMetric* m) { return MeanCell(m, 2); });
-  robot_table("Runs with at least one collision (fraction)", FractionCell);
+  robot_table(d.robot_metrics == engine::RobotMetrics::kPerRobot
+                  ? "Collisions per robot (iterations in contact with an obstacle)"
+                  : "Collisions over the robots of a run (iterations in contact with an obstacle)",
+              rows, [](const plot::CellMetric* m) { return MeanCell(m, 2); });
+  // Over robots a fraction of runs for the total alone: the runs where any robot collided.
+  robot_table("Runs with at least one collision (fraction)",
+              d.robot_metrics == engine::RobotMetrics::kPerRobot
+                  ? rows
+                  : std::vector<engine::CollisionRow>{rows.back()},
+              FractionCell);
   out += "<h3>Run metrics</h3>\n" + header("Metric");
   const struct {
     const char* label;
     const char* name;
     int decimals;
-  } rows[] = {{"collision events (total)", "total_events", 2},
-              {"robots in collision", "robots_in_collision", 2},
-              {"min separation to an obstacle (surface gap)", "min_separation", 3},
-              {"path length (all robots)", "path_length", 1},
-              {"final position error", "final_position_error", 4},
-              {"final objective H", "final_objective", 4},
-              {"coverage complete (fraction)", "coverage_complete", 3},
-              {"completion iteration (complete runs)", "completion_iteration", 1}};
-  for (const auto& row : rows) {
+  } run_rows[] = {{"collision events (total)", "total_events", 2},
+                  {"robots in collision", "robots_in_collision", 2},
+                  {"min separation to an obstacle (surface gap)", "min_separation", 3},
+                  {"path length (all robots)", "path_length", 1},
+                  {"final position error", "final_position_error", 4},
+                  {"final objective H", "final_objective", 4},
+                  {"coverage complete (fraction)", "coverage_complete", 3},
+                  {"completion iteration (complete runs)", "completion_iteration", 1}};
+  for (const auto& row : run_rows) {
     out += std::string("<tr><th>") + row.label + "</th>";
     for (const plot::SweepCell& c : d.cells) {
       out += "<td>" + Escape(MeanCell(c.Find(row.name), row.decimals)) + "</td>";
@@ -311,6 +318,13 @@ StudySummary ReadStudySummary(const std::string& file) {
   Guarded(file, [&] {
     d.study = summary.head.at("study").at("name").get<std::string>();
     d.axes = summary.head.at("study").at("axes").get<std::vector<std::string>>();
+    const std::string robot_metrics =
+        summary.head.at("study").value("robot_metrics", std::string("per_robot"));
+    if (robot_metrics != "per_robot" && robot_metrics != "over_robots") {
+      throw io::InputError(file, "study.robot_metrics", "\"per_robot\" or \"over_robots\"",
+                           "\"" + robot_metrics + "\"");
+    }
+    if (robot_metrics == "over_robots") d.robot_metrics = engine::RobotMetrics::kOverRobots;
     d.seed_count = reference.seed_count;
     d.algorithms = reference.algorithms;
     d.point_labels = std::move(labels);

@@ -160,6 +160,13 @@ std::vector<engine::Comparison> ReadComparisons(const json& node, const std::str
     // The per-robot form when side a names a robot.
     const bool per_robot =
         node[c].contains("a") && node[c]["a"].is_object() && node[c]["a"].contains("robot");
+    if (per_robot && study.robot_metrics == engine::RobotMetrics::kOverRobots) {
+      throw InputError(file, where + ".a.robot",
+                       "no robot: the study keeps its per-robot metrics only over robots "
+                       "(robot_metrics \"over_robots\"), compare e.g. \"" +
+                           metric + "_robots_max\"",
+                       Describe(node[c]["a"]["robot"]));
+    }
     if (!engine::FindMetric(metric, per_robot)) {
       throw InputError(file, where + ".metric",
                        per_robot ? "a per-robot metric (side a names a robot)"

@@ -6,6 +6,7 @@
 
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
+#include "engine/metrics.h"
 
 namespace mrcov::io {
 namespace {
@@ -38,36 +39,37 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
     has_unicycle_ = has_unicycle_ || engine::IsUnicycle(p.scenario);
     has_world_limits_ = has_world_limits_ || engine::HasWorldLimits(p.scenario);
   }
+  over_robots_ = study.robot_metrics == engine::RobotMetrics::kOverRobots;
+  // A per-robot field's columns: one per robot, or one per statistic over the robots.
+  auto robot_columns = [&](const std::string& field) {
+    if (over_robots_) {
+      for (int s = 0; s < engine::kOverRobotsStatistics; ++s) {
+        header_ += "," + field + "_robots_" + engine::OverRobotsName(engine::OverRobots(s));
+      }
+    } else {
+      for (size_t i = 1; i <= max_robots_; ++i) header_ += "," + field + "_" + std::to_string(i);
+    }
+  };
   header_ = "point";
   for (const std::string& axis : study.axes) header_ += "," + CsvField(axis);
   header_ += ",algorithm,seed,run_seed";
-  for (const char* field : kPerRobotFields) {
-    for (size_t i = 1; i <= max_robots_; ++i) {
-      header_ += std::string(",") + field + "_" + std::to_string(i);
-    }
-  }
+  for (const char* field : kPerRobotFields) robot_columns(field);
   header_ += ",total_collisions,total_events,robots_in_collision,final_position_error";
   // Each task's own columns only when the study has a point of that task.
   if (has_coverage_) header_ += ",final_objective,coverage_complete,completion_iteration";
   header_ += ",obstacle_exit_iteration";
   if (has_navigation_) {
-    for (size_t i = 1; i <= max_robots_; ++i) header_ += ",arrival_iteration_" + std::to_string(i);
+    robot_columns("arrival_iteration");
     header_ += ",all_arrived_iteration";
-    for (size_t i = 1; i <= max_robots_; ++i) header_ += ",path_ratio_" + std::to_string(i);
+    robot_columns("path_ratio");
   }
   if (has_world_limits_) {
     for (const char* field : {"wall_contacts", "static_overlaps", "min_static_gap"}) {
-      for (size_t i = 1; i <= max_robots_; ++i) {
-        header_ += std::string(",") + field + "_" + std::to_string(i);
-      }
+      robot_columns(field);
     }
   }
   // The kinematics' columns only when the study has a point of unicycle robots.
-  if (has_unicycle_) {
-    for (size_t i = 1; i <= max_robots_; ++i) {
-      header_ += ",tracking_error_" + std::to_string(i);
-    }
-  }
+  if (has_unicycle_) robot_columns("tracking_error");
   columns_ = SplitCsvLine(header_);
   header_ += "\n";
 }
@@ -80,7 +82,19 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
   }
   row += std::string(",") + engine::AlgorithmName(study_.algorithms[r.index.algorithm]) + "," +
          std::to_string(r.index.seed_index) + "," + std::to_string(r.run_seed);
-  auto per_robot = [&](const auto& values) {
+  // Each robot's value, or the statistics over robots of the per-robot metric `field` (empty
+  // where the point has no such metric, as each robot's columns are).
+  auto per_robot = [&](const auto& values, const char* field) {
+    if (over_robots_) {
+      const bool applies = RobotMetricApplies(r.index.point, field);
+      const auto first =
+          static_cast<size_t>(engine::PerRobotMetricIndex(field)) * engine::kOverRobotsStatistics;
+      for (int k = 0; k < engine::kOverRobotsStatistics; ++k) {
+        row += ",";
+        if (applies) row += FormatDouble(s.over_robots.at(first + static_cast<size_t>(k)));
+      }
+      return;
+    }
     for (size_t i = 0; i < max_robots_; ++i) {
       row += ",";
       if (i < values.size()) {
@@ -92,16 +106,16 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
       }
     }
   };
-  per_robot(s.collisions);
-  per_robot(s.events);
-  per_robot(s.robot_contacts);
-  per_robot(s.min_separation);
-  per_robot(s.path_length);
-  per_robot(s.robot_min_gap);
-  per_robot(s.swept_collisions);
-  per_robot(s.swept_robot_contacts);
-  per_robot(s.heading_change);
-  per_robot(s.mean_squared_acceleration);
+  per_robot(s.collisions, "collisions");
+  per_robot(s.events, "events");
+  per_robot(s.robot_contacts, "robot_contacts");
+  per_robot(s.min_separation, "min_separation");
+  per_robot(s.path_length, "path_length");
+  per_robot(s.robot_min_gap, "robot_min_gap");
+  per_robot(s.swept_collisions, "swept_collisions");
+  per_robot(s.swept_robot_contacts, "swept_robot_contacts");
+  per_robot(s.heading_change, "heading_change");
+  per_robot(s.mean_squared_acceleration, "mean_squared_acceleration");
   const bool navigation = IsNavigation(r.index.point);
   row += "," + std::to_string(s.total_collisions) + "," + std::to_string(s.total_events) + "," +
          std::to_string(s.robots_in_collision) + "," + FormatDouble(s.final_position_error);
@@ -112,18 +126,24 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
   }
   row += "," + std::to_string(s.obstacle_exit_iteration);
   if (has_navigation_) {
-    per_robot(s.arrival_iteration);  // empty for coverage points
+    per_robot(s.arrival_iteration, "arrival_iteration");  // empty for coverage points
     row += ",";
     if (navigation) row += std::to_string(s.all_arrived_iteration);
-    per_robot(s.path_ratio);  // empty for coverage points
+    per_robot(s.path_ratio, "path_ratio");  // empty for coverage points
   }
   if (has_world_limits_) {  // empty for points without world limits
-    per_robot(s.wall_contacts);
-    per_robot(s.static_overlaps);
-    per_robot(s.min_static_gap);
+    per_robot(s.wall_contacts, "wall_contacts");
+    per_robot(s.static_overlaps, "static_overlaps");
+    per_robot(s.min_static_gap, "min_static_gap");
   }
-  if (has_unicycle_) per_robot(s.tracking_error);  // empty for holonomic points
+  if (has_unicycle_) per_robot(s.tracking_error, "tracking_error");  // empty for holonomic points
   return row + "\n";
+}
+
+bool RunsCsv::RobotMetricApplies(size_t point, const char* field) const {
+  const engine::MetricDefinition& metric =
+      engine::Metrics()[static_cast<size_t>(engine::PerRobotMetricIndex(field))];
+  return engine::MetricApplies(metric, study_.points[point].scenario);
 }
 
 bool RunsCsv::HasWorldLimits(size_t point) const {
@@ -199,8 +219,21 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   };
   engine::RunSummary& s = r.summary;
   s.seed = r.run_seed;
-  auto per_robot = [&](auto& values) {
+  if (over_robots_) {
+    s.over_robots.assign(engine::PerRobotMetricCount() * engine::kOverRobotsStatistics,
+                         std::numeric_limits<double>::quiet_NaN());
+  }
+  // Each robot's values, or the statistics over robots of the per-robot metric `field`.
+  auto per_robot = [&](auto& values, const char* field) {
     using T = typename std::decay_t<decltype(values)>::value_type;
+    if (over_robots_) {
+      const auto first =
+          static_cast<size_t>(engine::PerRobotMetricIndex(field)) * engine::kOverRobotsStatistics;
+      for (int k = 0; k < engine::kOverRobotsStatistics; ++k) {
+        s.over_robots[first + static_cast<size_t>(k)] = next(double{});
+      }
+      return;
+    }
     for (size_t i = 0; i < max_robots_; ++i) {
       if (i < n) {
         values.push_back(next(T{}));
@@ -209,16 +242,16 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
       }
     }
   };
-  per_robot(s.collisions);
-  per_robot(s.events);
-  per_robot(s.robot_contacts);
-  per_robot(s.min_separation);
-  per_robot(s.path_length);
-  per_robot(s.robot_min_gap);
-  per_robot(s.swept_collisions);
-  per_robot(s.swept_robot_contacts);
-  per_robot(s.heading_change);
-  per_robot(s.mean_squared_acceleration);
+  per_robot(s.collisions, "collisions");
+  per_robot(s.events, "events");
+  per_robot(s.robot_contacts, "robot_contacts");
+  per_robot(s.min_separation, "min_separation");
+  per_robot(s.path_length, "path_length");
+  per_robot(s.robot_min_gap, "robot_min_gap");
+  per_robot(s.swept_collisions, "swept_collisions");
+  per_robot(s.swept_robot_contacts, "swept_robot_contacts");
+  per_robot(s.heading_change, "heading_change");
+  per_robot(s.mean_squared_acceleration, "mean_squared_acceleration");
   s.total_collisions = next(int{});
   s.total_events = next(int{});
   s.robots_in_collision = next(int{});
@@ -235,22 +268,24 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   }
   s.obstacle_exit_iteration = next(int{});
   if (has_navigation_ && navigation) {
-    per_robot(s.arrival_iteration);
+    per_robot(s.arrival_iteration, "arrival_iteration");
     s.all_arrived_iteration = next(int{});
-    per_robot(s.path_ratio);
+    per_robot(s.path_ratio, "path_ratio");
   } else if (has_navigation_) {
-    at += 2 * max_robots_ + 1;  // empty: checked by formatting the row again
+    at += 2 * RobotColumns() + 1;  // empty: checked by formatting the row again
   }
   if (has_world_limits_ && HasWorldLimits(r.index.point)) {
-    per_robot(s.wall_contacts);
-    per_robot(s.static_overlaps);
-    per_robot(s.min_static_gap);
+    per_robot(s.wall_contacts, "wall_contacts");
+    per_robot(s.static_overlaps, "static_overlaps");
+    per_robot(s.min_static_gap, "min_static_gap");
   } else if (has_world_limits_) {
-    at += 3 * max_robots_;  // empty: checked by formatting the row again
+    at += 3 * RobotColumns();  // empty: checked by formatting the row again
   }
   if (has_unicycle_ && engine::IsUnicycle(study_.points[r.index.point].scenario)) {
-    per_robot(s.tracking_error);
+    per_robot(s.tracking_error, "tracking_error");
   }
+  // Each robot's values read back: the statistics over them follow, as a run's do.
+  if (!over_robots_) engine::SummariseOverRobots(s);
   const std::vector<std::string> timing = SplitCsvLine(timing_line);
   if (timing.size() != 5) {
     throw InputError(timing_where, "(row)", "5 fields", std::to_string(timing.size()));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/metrics.h"
 #include "engine/study.h"
 #include "engine/sweep.h"
 
@@ -29,6 +30,11 @@ class RunsCsv {
                           const std::string& timing_line, const std::string& timing_where) const;
 
  private:
+  bool RobotMetricApplies(size_t point, const char* field) const;
+  // The columns of one per-robot field: a robot's each, or the statistics over robots.
+  size_t RobotColumns() const {
+    return over_robots_ ? static_cast<size_t>(engine::kOverRobotsStatistics) : max_robots_;
+  }
   bool HasWorldLimits(size_t point) const;
   bool IsNavigation(size_t point) const;
 
@@ -37,6 +43,7 @@ class RunsCsv {
   bool has_navigation_ = false;  // some point navigates: its columns are there
   size_t max_robots_ = 0;        // columns per per-robot field: the widest point's robot count
   bool has_unicycle_ = false;    // some point's robots are unicycles: their columns are there
+  bool over_robots_ = false;     // the per-robot fields' statistics over robots, not each robot's
   // Some point has static obstacles or keeps bodies inside: the world limits' columns.
   bool has_world_limits_ = false;
   std::string header_;

@@ -219,6 +219,9 @@ engine::Study StudyFromText(const std::string& text, const std::string& file,
   }
 
   ReadAlgorithms(r, file, study);
+  if (r.ReadChoice("robot_metrics", {"per_robot", "over_robots"}) == 1) {
+    study.robot_metrics = engine::RobotMetrics::kOverRobots;
+  }
   {
     JsonReader seeds = r.Object("seeds");
     int count = 1000;

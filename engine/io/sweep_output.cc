@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "engine/collision_rows.h"
 #include "engine/greater_test.h"
 #include "engine/hypothesis.h"
 #include "engine/io/files.h"
@@ -217,6 +218,10 @@ nlohmann::json SummaryHead(const SweepReport& r) {
                 {"file", study.file},
                 {"sha256", study.file_sha256},
                 {"axes", study.axes}};
+  // Absent when each robot's values are kept, as before the choice existed.
+  if (study.robot_metrics == engine::RobotMetrics::kOverRobots) {
+    j["study"]["robot_metrics"] = "over_robots";
+  }
   j["seeds"] = {{"count", study.seed_count},
                 {"base", study.base_seed},
                 {"streams", engine::StreamsName(study.streams)}};
@@ -428,33 +433,39 @@ std::string SummaryMarkdown(const SweepReport& r) {
     return Fixed(m->stats.nonzero() / static_cast<double>(m->stats.count()), 3) + " [" +
            Fixed(f.low, 3) + ", " + Fixed(f.high, 3) + "]";
   };
-  auto robot_table = [&](const std::string& title, auto cell) {
+  std::vector<engine::CollisionRow> rows =
+      engine::CollisionRows(Cell(r, 0, 0).n_robots(), study.robot_metrics);
+  rows.push_back({"Total", "total", "total_collisions", -1});  // the robots first, the total last
+  auto robot_table = [&](const std::string& title, const std::vector<engine::CollisionRow>& shown,
+                         auto cell) {
     out += "\n## " + title + "\n" + header("Robot");
-    const int n_robots = Cell(r, 0, 0).n_robots();
-    for (int i = 0; i <= n_robots; ++i) {
-      const int robot = i < n_robots ? i : -1;  // robots first, the total last
-      out +=
-          "| " + (robot < 0 ? std::string("Total") : "Robot " + std::to_string(robot + 1)) + " |";
+    for (const engine::CollisionRow& row : shown) {
+      out += "| " + row.label + " |";
       for (size_t p = 0; p < n_points; ++p) {
         for (size_t a = 0; a < n_algorithms; ++a) {
-          const engine::Aggregate& c = Cell(r, p, a);
-          out += " " + cell(robot < 0 ? c.Find("total_collisions") : c.Find("collisions", robot)) +
-                 " |";
+          out += " " + cell(Cell(r, p, a).Find(row.metric, row.robot)) + " |";
         }
       }
       out += "\n";
     }
   };
-  robot_table("Collisions per robot (iterations in contact with an obstacle)",
-              [&](const engine::MetricStats* m) { return mean_cell(m, 2); });
-  robot_table("Runs with at least one collision (fraction)", fraction_cell);
+  robot_table(study.robot_metrics == engine::RobotMetrics::kPerRobot
+                  ? "Collisions per robot (iterations in contact with an obstacle)"
+                  : "Collisions over the robots of a run (iterations in contact with an obstacle)",
+              rows, [&](const engine::MetricStats* m) { return mean_cell(m, 2); });
+  // Over robots a fraction of runs for the total alone: the runs where any robot collided.
+  robot_table("Runs with at least one collision (fraction)",
+              study.robot_metrics == engine::RobotMetrics::kPerRobot
+                  ? rows
+                  : std::vector<engine::CollisionRow>{rows.back()},
+              fraction_cell);
 
   out += "\n## Run metrics\n" + header("Metric");
   const struct {
     const char* label;
     const char* name;
     int decimals;
-  } rows[] = {
+  } run_rows[] = {
       {"collision events (total)", "total_events", 2},
       {"robots in collision", "robots_in_collision", 2},
       {"min separation to an obstacle (surface gap)", "min_separation", 3},
@@ -472,7 +483,7 @@ std::string SummaryMarkdown(const SweepReport& r) {
       {"body across the wall (iterations, total)", "total_wall_contacts", 2},
       {"body over a static obstacle (iterations, total)", "total_static_overlaps", 2},
       {"min gap to a static obstacle (surface gap)", "min_static_gap", 3}};
-  for (const auto& row : rows) {
+  for (const auto& row : run_rows) {
     // A metric of the other task is in no cell: no row (absent, not zero).
     bool any = false;
     for (size_t p = 0; p < n_points && !any; ++p) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "engine/collision_rows.h"
 #include "engine/plot/chart.h"
 #include "engine/plot/palette.h"
 #include "engine/plot/scale.h"
@@ -350,6 +351,10 @@ std::string CollisionHistogramsSvg(const SweepData& data) {
 std::string CollisionsPerRobotSvg(const SweepData& data) {
   int n_robots = 0;
   for (const SweepCell& cell : data.cells) n_robots = std::max(n_robots, cell.n_robots);
+  const bool per_robot = data.robot_metrics == engine::RobotMetrics::kPerRobot;
+  const std::vector<engine::CollisionRow> rows =
+      engine::CollisionRows(n_robots, data.robot_metrics);
+  const auto n_bars = static_cast<int>(rows.size());
   const size_t n_columns = data.cells.size();
   const double bar = 14.0;
   // Wide enough for the bars and for the column's label (about 6.6 pixels a character).
@@ -357,14 +362,16 @@ std::string CollisionsPerRobotSvg(const SweepData& data) {
   for (const std::string& label : data.point_labels) longest = std::max(longest, label.size());
   for (const std::string& label : data.algorithms) longest = std::max(longest, label.size());
   const double group =
-      std::max(bar * std::max(1, n_robots) + 28.0, 6.6 * static_cast<double>(longest) + 16.0);
+      std::max(bar * std::max(1, n_bars) + 28.0, 6.6 * static_cast<double>(longest) + 16.0);
   const Box area{90.0, 64.0, std::max(360.0, group * static_cast<double>(n_columns)), 300.0};
-  const double width = area.right() + 130.0;
+  const double width = area.right() + (per_robot ? 130.0 : 200.0);
   const double height = 440.0;
+  // A cell's bars: its robots', or every statistic's.
+  auto bars_of = [&](const SweepCell& cell) { return per_robot ? cell.n_robots : n_bars; };
   double y_max = 0.0;
   for (const SweepCell& cell : data.cells) {
-    for (int i = 0; i < cell.n_robots; ++i) {
-      const CellMetric* m = cell.Find("collisions", i);
+    for (int i = 0; i < bars_of(cell); ++i) {
+      const CellMetric* m = cell.Find(rows[i].metric, rows[i].robot);
       if (!m || m->n == 0) continue;
       y_max = std::max(y_max, std::isfinite(m->ci_high) ? m->ci_high : m->mean);
     }
@@ -373,7 +380,8 @@ std::string CollisionsPerRobotSvg(const SweepData& data) {
   const Frame frame = MakeFrame(area, {0.0, area.width}, ValueDomain(0.0, y_max));
   Element svg = SvgRoot(width, height);
   svg.Attr("class", "sweep-figure per-robot");
-  svg.Add(Title("Collisions per robot", 0.5 * width, 24, Subtitle(data)));
+  svg.Add(Title(per_robot ? "Collisions per robot" : "Collisions over the robots of a run",
+                0.5 * width, 24, Subtitle(data)));
   std::vector<XTick> ticks;
   for (size_t c = 0; c < n_columns; ++c) {
     const SweepCell& cell = data.cells[c];
@@ -388,16 +396,20 @@ std::string CollisionsPerRobotSvg(const SweepData& data) {
   ElementWriter bars(Element("g").Attr("class", "bars"));  // bar by bar
   for (size_t c = 0; c < n_columns; ++c) {
     const SweepCell& cell = data.cells[c];
-    const double left = (c + 0.5) * column_width - 0.5 * bar * cell.n_robots;
-    for (int i = 0; i < cell.n_robots; ++i) {
-      const CellMetric* m = cell.Find("collisions", i);
+    const double left = (c + 0.5) * column_width - 0.5 * bar * bars_of(cell);
+    for (int i = 0; i < bars_of(cell); ++i) {
+      const CellMetric* m = cell.Find(rows[i].metric, rows[i].robot);
       if (!m || m->n == 0 || !std::isfinite(m->mean)) continue;
       const double x0 = left + bar * i;
       const double top = frame.Y(m->mean);
       Element g("g");
-      g.Attr("class", "robot-bar")
-          .Attr("data-robot", std::to_string(i + 1))
-          .Attr("data-point", std::to_string(cell.point))
+      g.Attr("class", "robot-bar");
+      if (per_robot) {
+        g.Attr("data-robot", std::to_string(i + 1));
+      } else {
+        g.Attr("data-metric", rows[i].metric);
+      }
+      g.Attr("data-point", std::to_string(cell.point))
           .Attr("data-algorithm", data.algorithms[cell.algorithm]);
       g.Add(Element("rect")
                 .Attr("x", frame.X(x0) + 1.0)
@@ -414,9 +426,8 @@ std::string CollisionsPerRobotSvg(const SweepData& data) {
   }
   out.AddWritten(bars.Finish());
   std::vector<LegendEntry> legend;
-  for (int i = 0; i < n_robots; ++i) {
-    legend.push_back(
-        {"robot " + std::to_string(i + 1), SeriesColour(static_cast<size_t>(i)), Symbol::kSwatch});
+  for (int i = 0; i < n_bars; ++i) {
+    legend.push_back({rows[i].legend, SeriesColour(static_cast<size_t>(i)), Symbol::kSwatch});
   }
   out.Add(Legend(legend, area.right() + 16, area.top + 8));
   return out.Finish();
@@ -449,10 +460,18 @@ void DrawSweepFigures(const SweepData& data, const std::function<void(NamedFigur
   figure({"collision_histograms",
           "Distribution of total collisions per run, one panel per grid point and algorithm.",
           CollisionHistogramsSvg(data)});
-  figure({"collisions_per_robot",
-          "Mean collisions per robot with 95% confidence whiskers, grouped by grid point and "
-          "algorithm (the report's per-robot tables).",
-          CollisionsPerRobotSvg(data)});
+  if (data.robot_metrics == engine::RobotMetrics::kPerRobot) {
+    figure({"collisions_per_robot",
+            "Mean collisions per robot with 95% confidence whiskers, grouped by grid point and "
+            "algorithm (the report's per-robot tables).",
+            CollisionsPerRobotSvg(data)});
+  } else {
+    figure({"collisions_over_robots",
+            "The mean, median, 90th percentile and largest of a run's collisions over its "
+            "robots, averaged over the runs, with 95% confidence whiskers, grouped by grid "
+            "point and algorithm.",
+            CollisionsPerRobotSvg(data)});
+  }
 }
 
 std::vector<NamedFigure> SweepFigures(const SweepData& data) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/plot/figures.h"
+#include "engine/study.h"
 
 namespace mrcov::plot {
 
@@ -48,6 +49,8 @@ struct SweepData {
   std::vector<std::string> point_labels;              // (n_points) e.g. "aggressiveness=5"
   std::vector<std::string> algorithms;                // e.g. "existing", "modified"
   int seed_count = 0;
+  // Whether the cells hold each robot's collisions or their statistics over robots.
+  engine::RobotMetrics robot_metrics = engine::RobotMetrics::kPerRobot;
   std::vector<SweepCell> cells;  // (n_points * n_algorithms), point-major
 
   size_t n_points() const { return point_labels.size(); }
@@ -80,11 +83,13 @@ std::string MetricAgainstAxisSvg(const SweepData& data, const SweepMetric& metri
 std::string CollisionHistogramsSvg(const SweepData& data);
 
 // Mean collisions per robot with 95% CI whiskers: a group per column (point x algorithm), a
-// bar (class "robot-bar") per robot.
+// bar (class "robot-bar") per robot, or, when the study keeps its per-robot metrics only over
+// robots, per statistic over robots (engine/collision_rows.h).
 std::string CollisionsPerRobotSvg(const SweepData& data);
 
 // Every sweep figure: the key metrics against every axis (named "<metric>_vs_<axis>", or
-// "<metric>" without axes), then "collision_histograms" and "collisions_per_robot".
+// "<metric>" without axes), then "collision_histograms" and "collisions_per_robot" (or
+// "collisions_over_robots").
 std::vector<NamedFigure> SweepFigures(const SweepData& data);
 // The same figures, in the same order, each handed to `figure` as soon as it is drawn: a study
 // of thousands of points has figures of megabytes each.

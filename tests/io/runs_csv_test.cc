@@ -10,7 +10,10 @@
 #include <limits>
 #include <string>
 
+#include "engine/aggregate.h"
+#include "engine/io/files.h"
 #include "engine/io/input_error.h"
+#include "engine/metrics.h"
 
 namespace mrcov::io {
 namespace {
@@ -175,6 +178,78 @@ TEST(RunsCsvTest, TrackingErrorColumnsOfUnicyclePointsReadBack) {
                   "timing.csv:2");
     EXPECT_EQ(csv.Row(read), row);
     EXPECT_EQ(read.summary.tracking_error, written.summary.tracking_error);
+  }
+}
+
+}  // namespace
+}  // namespace mrcov::io
+
+namespace mrcov::io {
+namespace {
+
+// A study that keeps its per-robot metrics only over robots: six columns per per-robot field
+// whatever the robots, every row read back as written, and the read-back runs aggregate to the
+// same cells as the runs themselves.
+TEST(RunsCsvTest, OverRobotsColumnsReadBackAndAggregateAlike) {
+  engine::Study study = TwoPointStudy();
+  study.robot_metrics = engine::RobotMetrics::kOverRobots;
+  study.points.resize(3);
+  study.points[2].axis_values = {"\"navigating unicycles\""};
+  study.points[2].scenario.task.kind = engine::TaskKind::kNavigation;
+  study.points[2].scenario.robots.kinematics.model = engine::KinematicsModel::kUnicycle;
+  const RunsCsv csv(study);
+  const std::string& header = csv.Header();
+  EXPECT_EQ(header.find("collisions_1"), std::string::npos);
+  EXPECT_NE(header.find(",collisions_robots_sum,collisions_robots_mean,collisions_robots_min,"
+                        "collisions_robots_median,collisions_robots_p90,collisions_robots_max,"),
+            std::string::npos);
+  EXPECT_NE(header.find(",tracking_error_robots_max\n"), std::string::npos);
+  // As wide at 500 robots as at 5.
+  engine::Study wide = study;
+  wide.points[0].scenario.robots.starts.resize(500);
+  EXPECT_EQ(RunsCsv(wide).Header(), header);
+
+  for (size_t point = 0; point < study.points.size(); ++point) {
+    const engine::Scenario& scenario = study.points[point].scenario;
+    const int robots = static_cast<int>(scenario.robots.starts.size());
+    engine::Aggregate from_runs(robots, scenario, engine::RobotMetrics::kOverRobots);
+    engine::Aggregate read_back(robots, scenario, engine::RobotMetrics::kOverRobots);
+    for (size_t job = 0; job < engine::JobCount(study); ++job) {
+      engine::JobResult written = ResultOf(study, job);
+      if (written.index.point != point) continue;
+      SCOPED_TRACE("job " + std::to_string(job));
+      engine::RunSummary& s = written.summary;
+      if (scenario.task.kind == engine::TaskKind::kNavigation) {
+        s.navigation = true;
+        s.arrival_iteration.assign(static_cast<size_t>(robots), 7);
+        s.arrival_iteration[0] = -1;
+        s.all_arrived_iteration = -1;
+        s.path_ratio.assign(static_cast<size_t>(robots), 1.25);
+        for (int i = 0; i < robots; ++i) s.tracking_error.push_back(0.5 + i);
+      }
+      engine::SummariseOverRobots(s);
+      const std::string row = csv.Row(written);
+      const engine::JobResult read =
+          csv.Parse(job, WithoutNewline(row), "runs.csv:2", WithoutNewline(csv.TimingRow(written)),
+                    "timing.csv:2");
+      EXPECT_EQ(csv.Row(read), row);
+      EXPECT_TRUE(read.summary.collisions.empty());  // each robot's values are not kept
+      from_runs.Add(s);
+      read_back.Add(read.summary);
+    }
+    ASSERT_EQ(from_runs.metrics().size(), read_back.metrics().size());
+    for (size_t m = 0; m < from_runs.metrics().size(); ++m) {
+      const engine::MetricStats& a = from_runs.metrics()[m];
+      const engine::MetricStats& b = read_back.metrics()[m];
+      EXPECT_EQ(a.name, b.name);
+      EXPECT_EQ(a.stats.count(), b.stats.count()) << a.name;
+      if (a.stats.count() > 0) {
+        // The same bits (a mean of infinities is NaN in both).
+        EXPECT_EQ(FormatDouble(a.stats.mean()), FormatDouble(b.stats.mean())) << a.name;
+        EXPECT_EQ(FormatDouble(a.stats.min()), FormatDouble(b.stats.min())) << a.name;
+      }
+    }
+    EXPECT_NE(from_runs.Find("total_swept_collisions"), nullptr);
   }
 }
 

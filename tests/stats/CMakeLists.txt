@@ -1,6 +1,6 @@
 # Statistics tests: streaming statistics against two-pass references, quantiles and intervals
 # against high-precision values and their defining identities.
-mrcov_test(stats_test statistics_test.cc aggregate_test.cc)
+mrcov_test(stats_test statistics_test.cc aggregate_test.cc over_robots_test.cc)
 # The hypothesis tests against scipy and mpmath (hypothesis_reference.txt, written by
 # hypothesis_reference.py) and the identities of the p-value type and the power functions.
 mrcov_test(hypothesis_test hypothesis_test.cc)

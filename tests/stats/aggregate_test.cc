@@ -75,6 +75,7 @@ std::vector<RunSummary> MakeRuns(uint64_t seed, size_t n_runs, double objective_
     s.obstacle_exit_iteration =
         rng.Uniform() < 0.8 ? 200 + static_cast<int>(50 * rng.Uniform()) : -1;
     s.compute_seconds = 0.03 + 0.01 * rng.Uniform();
+    SummariseOverRobots(s);  // as engine::Run does: the whole-run totals read it
   }
   return runs;
 }

@@ -125,6 +125,63 @@ TEST(ShardCliTest, MergedShardsAreTheUnshardedSweepByteForByte) {
   }
 }
 
+// A study that keeps its per-robot metrics only over robots merges byte for byte too, and its
+// whole-run metrics are those of the same study keeping every robot's values.
+TEST(ShardCliTest, OverRobotsMergesAndKeepsEveryWholeRunMetric) {
+  const path base = test::TestDirectory();
+  const path each_dir = base / "each";
+  const path dir = base / "over";
+  test::fs::create_directories(each_dir);
+  test::fs::create_directories(dir);
+  test::WriteText(each_dir / "det.json", kStudy);
+  json over = json::parse(kStudy);
+  over["robot_metrics"] = "over_robots";
+  test::WriteText(dir / "det.json", over.dump());
+  const test::Process each = Mrcov(each_dir, {"sweep", (each_dir / "det.json").string(), "--out",
+                                              (each_dir / "whole").string()});
+  ASSERT_EQ(each.exit_code, 0) << each.err;
+  const test::Process whole =
+      Mrcov(dir, {"sweep", (dir / "det.json").string(), "--out", (dir / "whole").string()});
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const path expected = dir / "whole" / "det";
+  const std::string runs = test::ReadText(expected / "runs.csv");
+  EXPECT_EQ(runs.find("collisions_1"), std::string::npos);
+  EXPECT_NE(runs.find(",collisions_robots_p90,"), std::string::npos);
+  EXPECT_TRUE(test::fs::exists(expected / "figures" / "collisions_over_robots.svg"));
+  EXPECT_FALSE(test::fs::exists(expected / "figures" / "collisions_per_robot.svg"));
+
+  RunShards(dir, dir / "k3", 3, AllShards(3, true));
+  const test::Process merge =
+      Mrcov(dir, {"merge", (dir / "det.json").string(), "--out", (dir / "k3").string()});
+  ASSERT_EQ(merge.exit_code, 0) << merge.err;
+  EXPECT_EQ(test::ReadText(dir / "k3" / "det" / "runs.csv"), runs);
+  EXPECT_EQ(test::ReadText(dir / "k3" / "det" / "summary.md"),
+            test::ReadText(expected / "summary.md"));
+  EXPECT_EQ(SummaryWithoutRunInfo(dir / "k3" / "det").dump(),
+            SummaryWithoutRunInfo(expected).dump());
+
+  // Whole-run entries: the same in both, cell by cell.
+  const json a = SummaryWithoutRunInfo(each_dir / "whole" / "det");
+  const json b = SummaryWithoutRunInfo(expected);
+  ASSERT_EQ(a["results"].size(), b["results"].size());
+  size_t compared = 0;
+  for (size_t c = 0; c < a["results"].size(); ++c) {
+    std::vector<json> whole_run_a, whole_run_b;
+    for (const json& m : a["results"][c]["metrics"]) {
+      if (m["robot"].is_null()) whole_run_a.push_back(m);
+    }
+    for (const json& m : b["results"][c]["metrics"]) {
+      EXPECT_TRUE(m["robot"].is_null());
+      if (m["name"].get<std::string>().find("_robots_") == std::string::npos) {
+        whole_run_b.push_back(m);
+      }
+    }
+    EXPECT_EQ(json(whole_run_a).dump(), json(whole_run_b).dump()) << "cell " << c;
+    compared += whole_run_a.size();
+  }
+  EXPECT_GT(compared, 40u);
+}
+
 // The study folder holds nothing but the shards: no runs.csv, no summary, no page.
 void ExpectOnlyShards(const path& folder) {
   for (const std::string& name : test::Listing(folder)) {

@@ -225,6 +225,35 @@ TEST(Comparisons, BadComparisonsAreRefusedWithTheirPath) {
   }
 }
 
+// A study that keeps its per-robot metrics only over robots compares their statistics, and
+// refuses a comparison of one robot's values, which its outputs do not keep.
+TEST(Comparisons, OverRobotsComparesStatisticsNotRobots) {
+  const engine::Study study = StudyFrom(R"({"name": "x", "robot_metrics": "over_robots",
+    "algorithms": ["existing", "modified"],
+    "comparisons": [{"metric": "collisions_robots_max", "a": {"algorithm": "existing"},
+                     "b": {"algorithm": "modified"}}]})");
+  EXPECT_EQ(study.robot_metrics, engine::RobotMetrics::kOverRobots);
+  ASSERT_EQ(study.comparisons.size(), 1u);
+  EXPECT_EQ(study.comparisons[0].a.robot, -1);
+  try {
+    StudyFrom(R"({"name": "x", "robot_metrics": "over_robots",
+      "algorithms": ["existing", "modified"],
+      "comparisons": [{"metric": "collisions", "a": {"algorithm": "existing", "robot": 1},
+                       "b": {"algorithm": "modified", "robot": 1}}]})");
+    ADD_FAILURE() << "accepted a per-robot comparison";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.path(), "comparisons[0].a.robot");
+    EXPECT_NE(std::string(e.what()).find("collisions_robots_max"), std::string::npos) << e.what();
+  }
+  try {
+    StudyFrom(R"({"name": "x", "robot_metrics": "each"})");
+    ADD_FAILURE() << "accepted robot_metrics \"each\"";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.path(), "robot_metrics");
+  }
+  EXPECT_EQ(StudyFrom(R"({"name": "x"})").robot_metrics, engine::RobotMetrics::kPerRobot);
+}
+
 // A comparison stands for one per combination of the axes neither side names: the shipped
 // existing-against-modified comparison holds at every point of an axis added on the command
 // line, and a comparison across one axis at every value of another.
