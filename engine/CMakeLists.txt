@@ -27,7 +27,7 @@ target_compile_definitions(mrcov_io PRIVATE MRCOV_VERSION="${PROJECT_VERSION}")
 mrcov_precompile(mrcov_io <Eigen/Core> <nlohmann/json.hpp>)
 
 add_executable(mrcov cli/main.cc cli/arguments.cc cli/command_check.cc cli/command_plot.cc
-                     cli/command_report.cc cli/report_avoidance.cc cli/report_world.cc
+                     cli/command_report.cc cli/report_avoidance.cc cli/report_scale.cc cli/report_tests.cc cli/report_world.cc
                      cli/command_run.cc cli/command_sweep.cc cli/interrupt.cc cli/progress.cc
                      cli/study_arguments.cc cli/study_page.cc cli/launcher.cc)
 target_link_libraries(mrcov PRIVATE mrcov_io mrcov_plot)

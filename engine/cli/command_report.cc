@@ -11,6 +11,7 @@
 #include "engine/cli/arguments.h"
 #include "engine/cli/commands.h"
 #include "engine/cli/report_avoidance.h"
+#include "engine/cli/report_scale.h"
 #include "engine/cli/report_world.h"
 #include "engine/cli/text_format.h"
 #include "engine/io/files.h"
@@ -219,6 +220,7 @@ int ReportCommand(const std::vector<std::string>& args) {
   md += SharedRunsSection(studies);
   md += AvoidanceSection(folder);
   md += WorldSection(folder);
+  md += ScaleSection(folder);
 
   for (const ReportTable& t : kTables) {
     const io::Reference& ref = studies.at(t.study);

@@ -3,13 +3,15 @@
 // reference's) and a Bonferroni bound for a family-wise false-alarm rate of 1e-3, so a
 // correct engine fails the first test with probability about 1e-3 per study. The suite
 // studies/many_obstacles.json is checked study by study against its references in
-// results/reference/world/many_obstacles/, with a family-wise rate of 1e-3 over the whole suite.
+// results/reference/world/many_obstacles/, with a family-wise rate of 1e-3 over the whole suite,
+// and so are the scale suite's smaller studies against results/reference/scale/.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -89,6 +91,26 @@ TEST_P(CheckAgainstManyObstaclesReference, Passes) {
 
 INSTANTIATE_TEST_SUITE_P(ManyObstacles, CheckAgainstManyObstaclesReference,
                          ::testing::ValuesIn(ManyObstaclesStudies()));
+
+// The scale suite's studies up to 100 robots (the larger take seconds a run), each against its
+// reference in results/reference/scale/ at 100 fresh seeds, with a family-wise rate of 1e-3 over
+// the five (Bonferroni); their per-robot metrics are statistics over robots.
+constexpr int kCheckedScale[] = {5, 10, 20, 50, 100};
+
+class CheckAgainstScaleReference : public ::testing::TestWithParam<int> {};
+
+TEST_P(CheckAgainstScaleReference, Passes) {
+  const std::string study = "scale/robots_" + std::to_string(GetParam());
+  ASSERT_TRUE(std::filesystem::exists(Reference(study))) << "missing " << Reference(study);
+  char alpha[32];
+  std::snprintf(alpha, sizeof alpha, "%.6g", 1e-3 / static_cast<double>(std::size(kCheckedScale)));
+  const Result r = RunMrcov("check " + Study(study) + " --reference " + Reference(study) +
+                            " --seeds 100 --alpha " + alpha);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no metric moved"), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scale, CheckAgainstScaleReference, ::testing::ValuesIn(kCheckedScale));
 
 // The clearance moved by 0.05 (0.25 -> 0.3): robots keep further from the obstacle, which
 // must show as moved statistics and exit code 1.

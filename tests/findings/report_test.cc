@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "engine/cli/report_scale.h"
 #include "engine/cli/report_world.h"
 #include "tests/cli/process.h"
 
@@ -128,6 +129,46 @@ TEST(ReportCommand, WorldSectionCountsItsRowsWithAndWithoutTheSuite) {
   const int suite_studies =
       static_cast<int>(std::size(cli::kManyObstaclesModels) * std::size(cli::kManyObstaclesCounts));
   EXPECT_EQ(rows.tests - fewer.tests, suite_studies);
+}
+
+// The section on the scale suite: every size's two comparisons a row, its counts said as its rows
+// give them, and no section without the suite's references.
+TEST(ReportCommand, ScaleSectionCountsItsRowsAndGoesWithItsReferences) {
+  const fs::path dir = test::TestDirectory();
+  test::Process p;
+  const std::string report = Report(kReferences, dir, &p);
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const size_t from = report.find("## The report's scenario at scale");
+  ASSERT_NE(from, std::string::npos) << report;
+  const std::string section = report.substr(from, report.find("\n## ", from + 1) - from);
+  const Rows rows = CountRows(section);
+  EXPECT_EQ(CountsSaid(section).tests, rows.tests) << section;
+  EXPECT_EQ(CountsSaid(section).holding, rows.holding) << section;
+  EXPECT_EQ(rows.tests, 2 * static_cast<int>(std::size(cli::kScaleRobots))) << section;
+  for (int robots : cli::kScaleRobots) {
+    const std::string study = "robots_" + std::to_string(robots);
+    for (const char* method : {"vo", "orca"}) {
+      EXPECT_NE(section.find("\n| " + study + " | total_collisions | method=\"none\" " +
+                             "enabled=false modified | method=\"" + method +
+                             "\" enabled=true modified | "),
+                std::string::npos)
+          << study << " has no row against " << method;
+    }
+    // Three points per size in the table of what the number of robots changes.
+    size_t points = 0;
+    for (size_t at = section.find("\n| " + std::to_string(robots) + " | "); at != std::string::npos;
+         at = section.find("\n| " + std::to_string(robots) + " | ", at + 1))
+      ++points;
+    EXPECT_EQ(points, 3u) << robots << " robots";
+  }
+
+  const fs::path references = dir / "reference";
+  fs::copy(kReferences, references, fs::copy_options::recursive);
+  fs::remove_all(references / "scale");
+  const std::string without = Report(references, dir, &p);
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_EQ(without.find("## The report's scenario at scale"), std::string::npos);
+  EXPECT_EQ(without.substr(0, from), report.substr(0, from));  // the rest as it was
 }
 
 }  // namespace
