@@ -1,5 +1,6 @@
 #include "engine/cli/study_page.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,8 +25,17 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// A replay of a long run shows at most this many frames (the page holds one per column).
+// A replay of a long run shows at most this many frames (the page holds one per column), and at
+// most kReplayPositions robot and obstacle positions in all: a 1000-robot replay at 501 frames
+// would put 14 MB of positions in the page per column.
 constexpr int kReplayFrames = 501;
+constexpr int kReplayPositions = 100000;
+
+int ReplayFrames(const engine::Model& model) {
+  const auto bodies =
+      static_cast<int>(std::max<Eigen::Index>(1, model.n_robots + model.n_obstacles));
+  return std::clamp(kReplayPositions / bodies, 2, kReplayFrames);
+}
 
 std::string Escape(const std::string& text) { return plot::EscapeXml(text); }
 
@@ -270,8 +280,9 @@ void AddStudyPage(const std::string& folder, const StudySummary& summary, const 
     const engine::Trace trace = trace_of(c, model);
     html << "<section class=\"mrcov-study-replay\">\n<h3>"
          << Escape(d.point_labels[cell.point] + ", " + algorithm + ", seed index 0") << "</h3>\n"
-         << plot::ReplayFragment(
-                model, trace, "point" + std::to_string(cell.point) + "-" + algorithm, kReplayFrames)
+         << plot::ReplayFragment(model, trace,
+                                 "point" + std::to_string(cell.point) + "-" + algorithm,
+                                 ReplayFrames(model))
          << "</section>\n";
     previous = std::move(model);
   }

@@ -51,6 +51,28 @@ fs::path Sweep(const fs::path& dir) {
   return dir / "results" / "tiny";
 }
 
+// Many robots: the replay shows fewer frames, so that the page holds at most 100 000 robot and
+// obstacle positions per replay, while replays/ keeps every row of the run. 250 robots and one
+// obstacle over 451 rows: at most 100 000 / 251 = 398 frames, every second row and the last.
+TEST(StudyPage, ManyRobotsReplayFewerFrames) {
+  const fs::path dir = TestDirectory();
+  std::string starts;
+  for (int i = 0; i < 250; ++i) {
+    starts += std::string(i ? "," : "") + "[" + std::to_string(0.3 + 0.6 * (i % 16)) + "," +
+              std::to_string(0.3 + 0.6 * (i / 16)) + "]";
+  }
+  WriteText(dir / "crowd.json", R"({"name": "crowd", "algorithms": ["existing"],
+    "seeds": {"count": 1}, "robot_metrics": "over_robots",
+    "scenario": {"iterations": 450, "robots": {"starts": [)" +
+                                    starts + "]}}}");
+  const Process p = RunMrcov({"sweep", (dir / "crowd.json").string(), "--out", dir.string()}, dir);
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const std::string page = ReadText(dir / "crowd" / "index.html");
+  EXPECT_EQ(Count(page, "data-frames=\"226\""), 1u) << page.substr(0, 2000);
+  // A header and one line per row.
+  EXPECT_EQ(Count(ReadText(dir / "crowd" / "replays" / "point0_existing.csv"), "\n"), 1u + 451u);
+}
+
 TEST(StudyPage, SweepWritesReplaysFiguresAndPage) {
   const fs::path folder = Sweep(TestDirectory());
   EXPECT_EQ(Listing(folder / "replays"),
