@@ -11,11 +11,21 @@
 namespace mrcov::io {
 namespace {
 
-constexpr const char* kPerRobotFields[] = {"collisions",       "events",
-                                           "robot_contacts",   "min_separation",
-                                           "path_length",      "robot_min_gap",
-                                           "swept_collisions", "swept_robot_contacts",
-                                           "heading_change",   "mean_squared_acceleration"};
+// The per-robot fields that lead every row, in their columns' order, each with its name: `f`
+// (vector, name) for each. For the header, the rows written and the rows read back.
+template <typename Summary, typename F>
+void ForEachLeadingRobotField(Summary& s, F&& f) {
+  f(s.collisions, "collisions");
+  f(s.events, "events");
+  f(s.robot_contacts, "robot_contacts");
+  f(s.min_separation, "min_separation");
+  f(s.path_length, "path_length");
+  f(s.robot_min_gap, "robot_min_gap");
+  f(s.swept_collisions, "swept_collisions");
+  f(s.swept_robot_contacts, "swept_robot_contacts");
+  f(s.heading_change, "heading_change");
+  f(s.mean_squared_acceleration, "mean_squared_acceleration");
+}
 
 // Reads one field as T, whole.
 template <typename T>
@@ -53,7 +63,8 @@ RunsCsv::RunsCsv(const engine::Study& study) : study_(study) {
   header_ = "point";
   for (const std::string& axis : study.axes) header_ += "," + CsvField(axis);
   header_ += ",algorithm,seed,run_seed";
-  for (const char* field : kPerRobotFields) robot_columns(field);
+  const engine::RunSummary no_run;
+  ForEachLeadingRobotField(no_run, [&](const auto&, const char* field) { robot_columns(field); });
   header_ += ",total_collisions,total_events,robots_in_collision,final_position_error";
   // Each task's own columns only when the study has a point of that task.
   if (has_coverage_) header_ += ",final_objective,coverage_complete,completion_iteration";
@@ -106,16 +117,7 @@ std::string RunsCsv::Row(const engine::JobResult& r) const {
       }
     }
   };
-  per_robot(s.collisions, "collisions");
-  per_robot(s.events, "events");
-  per_robot(s.robot_contacts, "robot_contacts");
-  per_robot(s.min_separation, "min_separation");
-  per_robot(s.path_length, "path_length");
-  per_robot(s.robot_min_gap, "robot_min_gap");
-  per_robot(s.swept_collisions, "swept_collisions");
-  per_robot(s.swept_robot_contacts, "swept_robot_contacts");
-  per_robot(s.heading_change, "heading_change");
-  per_robot(s.mean_squared_acceleration, "mean_squared_acceleration");
+  ForEachLeadingRobotField(s, per_robot);
   const bool navigation = IsNavigation(r.index.point);
   row += "," + std::to_string(s.total_collisions) + "," + std::to_string(s.total_events) + "," +
          std::to_string(s.robots_in_collision) + "," + FormatDouble(s.final_position_error);
@@ -242,16 +244,7 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
       }
     }
   };
-  per_robot(s.collisions, "collisions");
-  per_robot(s.events, "events");
-  per_robot(s.robot_contacts, "robot_contacts");
-  per_robot(s.min_separation, "min_separation");
-  per_robot(s.path_length, "path_length");
-  per_robot(s.robot_min_gap, "robot_min_gap");
-  per_robot(s.swept_collisions, "swept_collisions");
-  per_robot(s.swept_robot_contacts, "swept_robot_contacts");
-  per_robot(s.heading_change, "heading_change");
-  per_robot(s.mean_squared_acceleration, "mean_squared_acceleration");
+  ForEachLeadingRobotField(s, per_robot);
   s.total_collisions = next(int{});
   s.total_events = next(int{});
   s.robots_in_collision = next(int{});
