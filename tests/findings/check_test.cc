@@ -1,8 +1,9 @@
 // `mrcov check` against the committed reference statistics: every shipped study passes, and a
 // small change of a model parameter is reported. The rerun uses fresh seeds (after the
 // reference's) and a Bonferroni bound for a family-wise false-alarm rate of 1e-3, so a
-// correct engine fails the first test with probability about 1e-3 per study. The suite
-// studies/many_obstacles.json is checked study by study against its references in
+// correct engine fails the first test with probability about 1e-3 per study. The studies of the
+// world beyond the report are checked against results/reference/world/, the suite
+// studies/many_obstacles.json study by study against its references in
 // results/reference/world/many_obstacles/, with a family-wise rate of 1e-3 over the whole suite,
 // and so are the scale suite's smaller studies against results/reference/scale/.
 
@@ -59,6 +60,26 @@ TEST_P(CheckAgainstReference, Passes) {
 INSTANTIATE_TEST_SUITE_P(ShippedStudies, CheckAgainstReference,
                          ::testing::Values("existing_vs_modified", "aggressiveness",
                                            "start_position", "iterations", "safety_margin"));
+
+// The studies of the world beyond the report, each against results/reference/world/<study>.json
+// at 100 fresh seeds per point, with a family-wise rate of 1e-3 over the three (Bonferroni).
+class CheckAgainstWorldReference : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CheckAgainstWorldReference, Passes) {
+  const std::string study = GetParam();
+  const std::string reference = Reference("world/" + study);
+  ASSERT_TRUE(std::filesystem::exists(reference)) << "missing " << reference;
+  char alpha[32];
+  std::snprintf(alpha, sizeof alpha, "%.6g",
+                1e-3 / static_cast<double>(std::size(mrcov::cli::kWorldStudies)));
+  const Result r = RunMrcov("check " + Study(study) + " --reference " + reference +
+                            " --seeds 100 --alpha " + alpha);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no metric moved"), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(World, CheckAgainstWorldReference,
+                         ::testing::ValuesIn(mrcov::cli::kWorldStudies));
 
 // The suite's studies, "<model>_<count>", as the report reads their references.
 std::vector<std::string> ManyObstaclesStudies() {
