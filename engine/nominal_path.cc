@@ -19,7 +19,8 @@ void Record(const State& state, NominalPath& path) {
 }  // namespace
 
 bool NominalPathApplies(const Model& model) {
-  return !model.navigation && model.sample_kind == SampleKind::kGrid &&
+  // Noisy starts make every seed's path its own.
+  return !model.navigation && model.start_noise == 0.0 && model.sample_kind == SampleKind::kGrid &&
          model.n_robots * (Eigen::Index{model.iterations} + 1) <= kNominalPathMaxEntries;
 }
 

@@ -52,6 +52,25 @@ void PlaceNavigationTask(const Model& model, uint64_t seed, State& state) {
   state.previous_y = state.y;
 }
 
+// Coverage: the starts of this run, moved by the task's start noise (the stream of a navigation
+// task's noise) and kept inside the bound and the world's limits, so that a study's seeds vary
+// where its robots begin even when nothing else in the run is random.
+void MoveCoverageStarts(const Model& model, uint64_t seed, State& state) {
+  Rng rng(seed, Stream::kTask);
+  for (Eigen::Index i = 0; i < model.n_robots; ++i) {
+    state.x[i] += model.start_noise * rng.Normal();
+    state.y[i] += model.start_noise * rng.Normal();
+    kernels::ProjectInto(model.bound, state.x[i], state.y[i]);
+    if (model.world_limits) {
+      ConfineMove(model, model.start_x[i], model.start_y[i], state.x[i], state.y[i]);
+    }
+  }
+  state.previous_x = state.x;
+  state.previous_y = state.y;
+  state.goal_x = state.x;
+  state.goal_y = state.y;
+}
+
 }  // namespace
 
 const Eigen::ArrayXi& SamplesInsideStatic(const Model& model, const State& state) {
@@ -89,7 +108,11 @@ State MakeState(const Model& model, uint64_t seed) {
   state.goal_y = model.start_y;
   state.velocity_x.setZero(n);
   state.velocity_y.setZero(n);
-  if (model.navigation) PlaceNavigationTask(model, seed, state);
+  if (model.navigation) {
+    PlaceNavigationTask(model, seed, state);
+  } else if (model.start_noise > 0.0) {
+    MoveCoverageStarts(model, seed, state);
+  }
   state.start_x = state.x;
   state.start_y = state.y;
 

@@ -472,6 +472,10 @@ std::optional<Problem> Validate(const Scenario& s) {
   c.NonNegative("task.goal_tolerance", task.goal_tolerance);
   c.NonNegative("task.start_noise", task.start_noise);
   c.NonNegative("task.goal_noise", task.goal_noise);
+  if (!c.problem && task.kind == TaskKind::kCoverage && task.goal_noise > 0.0) {
+    return Problem{"task.goal_noise", "0 with task.kind \"coverage\" (its goals are centroids)",
+                   Format(task.goal_noise)};
+  }
   c.NonNegative("task.preferred_jitter", task.preferred_jitter);
   if (c.problem) return c.problem;
   return ValidateStaticObstacles(s, bound);

@@ -37,8 +37,10 @@ std::string ManyObstaclesSubsection(const std::vector<io::Reference>& suite,
       std::string("\n### ") + kManyObstaclesSuite + "\n\n`studies/" + kManyObstaclesSuite +
       ".json`, a suite of one study per obstacle motion model (" + Listed(models) +
       "; docs/model.md) and count (" + Listed(counts) +
-      " obstacles): the report's coverage scenario among the obstacles under vo and "
-      "orca, each study declaring the one comparison the literature review's order "
+      " obstacles): the report's coverage scenario, its robots' starts moved by Gaussian "
+      "noise of 0.2 per axis and run (task.start_noise) so that every seed is a run of its "
+      "own, among the obstacles under vo and orca, each study declaring the one comparison the "
+      "literature review's order "
       "of the methods gives, H1 total_collisions of vo > total_collisions of orca. " +
       std::to_string(suite.size()) + " studies, " + Distinct(seeds) + " seeds per point, commit " +
       Distinct(commits) + ". H1 holds in " + std::to_string(Holding(own)) + " of their " +

@@ -77,6 +77,13 @@ TEST(NominalPath, AppliesToGridSamplesOnly) {
   EXPECT_FALSE(NominalPathApplies(Compile(s, Algorithm::kModified)));
 }
 
+// Noisy coverage starts give each seed a path of its own: no shared path.
+TEST(NominalPath, NotWithNoisyStarts) {
+  Scenario s;
+  s.task.start_noise = 0.1;
+  EXPECT_FALSE(NominalPathApplies(Compile(s, Algorithm::kExisting)));
+}
+
 TEST(NominalPathCache, ComputesOnceAndAgainAfterRelease) {
   const Model m = Compile(Scenario{}, Algorithm::kExisting);
   NominalPathCache cache;

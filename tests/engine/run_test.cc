@@ -199,6 +199,35 @@ TEST(Run, SeedIsIrrelevantWithoutNoise) {
   EXPECT_EQ(a.obstacle_x, b.obstacle_x);
 }
 
+// A coverage task's start noise: each seed its own starts, moved by about the noise, the same
+// for one seed, and nothing else random in the run; 0 leaves the starts as written.
+TEST(Run, CoverageStartNoiseMovesTheStartsPerSeed) {
+  Scenario s = Short();
+  s.obstacles[0].aggressiveness = 0;
+  s.task.start_noise = 0.05;
+  const Model m = Compile(s, Algorithm::kExisting);
+  Trace a, b, again;
+  engine::Run(m, 0, &a);
+  engine::Run(m, 1, &b);
+  engine::Run(m, 0, &again);
+  EXPECT_EQ(a.robot_x, again.robot_x);
+  const auto n = static_cast<size_t>(a.n_robots);
+  double largest = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    EXPECT_NE(a.robot_x[i], b.robot_x[i]) << i;
+    const double moved =
+        std::hypot(a.robot_x[i] - s.robots.starts[i][0], a.robot_y[i] - s.robots.starts[i][1]);
+    largest = std::max(largest, moved);
+    EXPECT_GT(moved, 0.0) << i;
+  }
+  EXPECT_LT(largest, 0.05 * 6.0);         // six sigma: a wrong scale, not chance, would fail this
+  EXPECT_EQ(a.obstacle_x, b.obstacle_x);  // the obstacle's noise is its own, still none
+  s.task.start_noise = 0.0;
+  Trace plain;
+  engine::Run(Compile(s, Algorithm::kExisting), 0, &plain);
+  for (size_t i = 0; i < n; ++i) EXPECT_EQ(plain.robot_x[i], s.robots.starts[i][0]) << i;
+}
+
 TEST(Run, SeedChangesTheNoisyObstacle) {
   Scenario s = Short();
   const Model m = Compile(s, Algorithm::kModified);

@@ -287,6 +287,8 @@ const Case kCases[] = {
        s.task.goals = {{5, 5}};
      },
      "task.goals", "no goals with task.kind \"coverage\" (its goals are centroids)", "1 goal"},
+    {"CoverageWithGoalNoise", [](Scenario& s) { s.task.goal_noise = 0.1; }, "task.goal_noise",
+     "0 with task.kind \"coverage\" (its goals are centroids)", "0.1"},
     {"GoalOutsideTheBound",
      [](Scenario& s) {
        s.task.kind = TaskKind::kNavigation;
