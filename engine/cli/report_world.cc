@@ -38,7 +38,7 @@ std::string ManyObstaclesSubsection(const std::vector<io::Reference>& suite,
       ".json`, a suite of one study per obstacle motion model (" + Listed(models) +
       "; docs/model.md) and count (" + Listed(counts) +
       " obstacles): the report's coverage scenario, its robots' starts moved by Gaussian "
-      "noise of 0.2 per axis and run (task.start_noise) so that every seed is a run of its "
+      "noise of 0.01 per axis and run (task.start_noise) so that every seed is a run of its "
       "own, among the obstacles under vo and orca, each study declaring the one comparison the "
       "literature review's order "
       "of the methods gives, H1 total_collisions of vo > total_collisions of orca. " +
