@@ -5,6 +5,8 @@ add_library(mrcov_engine STATIC aggregate.cc avoidance.cc avoidance_apf.cc avoid
 # Sensing beyond the shared observation: range, field of view, per-robot tracks, the Kalman filter.
 target_sources(mrcov_engine PRIVATE sensing.cc velocity_kalman.cc)
 target_sources(mrcov_engine PRIVATE static_obstacles.cc)
+# The robots' bucket grid, built once a step for every stage that queries it.
+target_sources(mrcov_engine PRIVATE robot_grid.cc)
 # The one-sided test of "a > b" that fits a comparison, for every table and finding.
 target_sources(mrcov_engine PRIVATE greater_test.cc)
 target_include_directories(mrcov_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "engine/obstacle_grid.h"
 #include "engine/rng.h"
+#include "engine/robot_grid.h"
 #include "engine/sensing.h"
 #include "engine/step.h"
 #include "kernels/robot_index.h"
@@ -88,7 +90,7 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
         model.robot_radius[i] + model.obstacle_radius[o] + model.clearance,
         Share(own, model.obstacle_responsibility[o]));
   };
-  if (scratch.obstacles_indexed) {
+  if (scratch.obstacle_grid_holds == ObstacleGridHolds::kObservations) {
     // The active obstacles observed within range, in index order: the loop's, by add's test.
     const Eigen::Index near = kernels::Neighbours(scratch.obstacle_index, state.x[i], state.y[i],
                                                   range, -1, scratch.near_obstacle);
@@ -172,24 +174,16 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
 }
 
 void IndexThreats(const Model& model, const State& state, Scratch& scratch, double range) {
-  if (model.robots_are_threats && model.index_neighbours) {
-    scratch.robot_index.Build(state.x, state.y, range);
+  if (model.robots_are_threats && model.index_neighbours) IndexRobots(model, state, scratch);
+  if (!model.index_obstacles) {
+    scratch.obstacle_grid_holds = ObstacleGridHolds::kNothing;
+    return;
   }
-  scratch.obstacles_indexed = false;
-  if (!model.index_obstacles) return;
-  Eigen::Index count = 0;
-  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
-    if (!state.obstacle_active[o]) continue;
-    // The grid needs finite coordinates; add's test would keep a NaN, so the loop takes it.
-    if (!std::isfinite(state.observed_x[o]) || !std::isfinite(state.observed_y[o])) return;
-    scratch.indexed_obstacle_x[count] = state.observed_x[o];
-    scratch.indexed_obstacle_y[count] = state.observed_y[o];
-    scratch.indexed_obstacle[count] = static_cast<int>(o);
-    ++count;
-  }
-  scratch.obstacle_index.Build(scratch.indexed_obstacle_x.head(count),
-                               scratch.indexed_obstacle_y.head(count), range);
-  scratch.obstacles_indexed = true;
+  // Not finite, an observation would pass add's test (a NaN does), so the loop takes it.
+  IndexObstacles(
+      model, scratch, state.observed_x, state.observed_y,
+      [&](Eigen::Index o) { return state.obstacle_active[o]; }, range,
+      ObstacleGridHolds::kObservations);
 }
 
 void Avoid(const Model& model, State& state, Scratch& scratch) {

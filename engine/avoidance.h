@@ -38,8 +38,8 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
                            RobotOrder order = RobotOrder::kIndex);
 
 // Builds the bucket grids GatherThreats queries for this step's threats within `range`: the
-// robots' (model.index_neighbours, robots being threats) and the observed obstacles'
-// (model.index_obstacles). Allocates nothing.
+// robots' (model.index_neighbours, robots being threats; engine/robot_grid.h, kept when it holds
+// x(k) already) and the observed obstacles' (model.index_obstacles). Allocates nothing.
 void IndexThreats(const Model& model, const State& state, Scratch& scratch, double range);
 
 // vo, rvo, hrvo: the sampled velocity obstacles.

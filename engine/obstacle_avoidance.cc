@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/nearest_robots.h"
+#include "kernels/robot_index.h"
 
 namespace mrcov::engine {
 
@@ -20,7 +21,8 @@ double ObstacleShare(const Model& model, Eigen::Index o, Eigen::Index j) {
   return own > 0.0 ? own / (own + other) : 0.0;
 }
 
-bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scratch, Eigen::Index o,
+bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scratch,
+                          const kernels::RobotIndex* robots, Eigen::Index o,
                           kernels::Vec2d preferred, kernels::Vec2d& chosen) {
   const OrcaDef& orca = model.orca;
   const double speed = std::hypot(preferred.x, preferred.y);
@@ -29,11 +31,21 @@ bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scrat
   const double oy = state.obstacle_y[o];
   const double range2 = orca.neighbor_dist * orca.neighbor_dist;
   NearestRobots near(scratch.nearest_robots, static_cast<size_t>(orca.max_neighbors));
-  for (Eigen::Index j = 0; j < model.n_robots; ++j) {
+  auto offer = [&](Eigen::Index j) {
     const double rx = state.x[j] - ox;
     const double ry = state.y[j] - oy;
     const double d2 = rx * rx + ry * ry;
     if (d2 < range2) near.Offer(d2, j);
+  };
+  // On the robots' grid (which holds x(k), see the header) the robots the test keeps, by the
+  // test itself, in an order the selection does not depend on; a position the grid cannot
+  // query from takes the loop.
+  if (robots != nullptr && std::isfinite(ox) && std::isfinite(oy)) {
+    const Eigen::Index found =
+        kernels::NeighboursInAnyOrder(*robots, ox, oy, orca.neighbor_dist, -1, scratch.neighbour);
+    for (Eigen::Index k = 0; k < found; ++k) offer(scratch.neighbour[k]);
+  } else {
+    for (Eigen::Index j = 0; j < model.n_robots; ++j) offer(j);
   }
   // Nearest first, ties to the lower index, as the robots' orca orders its neighbours.
   const std::vector<NearestRobots::Entry>& nearest = near.Finish(RobotOrder::kNearestFirst);

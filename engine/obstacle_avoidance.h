@@ -7,6 +7,7 @@
 #include "engine/model.h"
 #include "engine/state.h"
 #include "kernels/orca.h"
+#include "kernels/robot_index.h"
 
 namespace mrcov::engine {
 
@@ -16,8 +17,11 @@ namespace mrcov::engine {
 // ORCA's choice, no faster than `preferred`. Reads the state at k only: the robots' x(k) and
 // last velocities, the obstacle's p(k) and the velocity of its last step. Returns false, and
 // leaves `chosen` alone, when no robot is in range or `preferred` is 0 (nothing to change).
-// Uses scratch.nearest_robots, orca_lines and orca_projected.
-bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scratch, Eigen::Index o,
+// Uses scratch.nearest_robots, orca_lines and orca_projected. `robots`, when not null, is a
+// bucket grid over x(k) (engine/robot_grid.h) that the search queries instead of looping over
+// every robot, with the same choice (and scratch.neighbour for the query's answer).
+bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scratch,
+                          const kernels::RobotIndex* robots, Eigen::Index o,
                           kernels::Vec2d preferred, kernels::Vec2d& chosen);
 
 // The part of the avoidance of a pair that obstacle o takes against robot j: r_o / (r_o + r_j),

@@ -12,6 +12,7 @@
 
 #include "engine/model.h"
 #include "engine/obstacle_avoidance.h"
+#include "engine/robot_grid.h"
 #include "engine/state.h"
 #include "engine/step.h"
 #include "kernels/polygon.h"
@@ -155,12 +156,13 @@ void Reflect(const kernels::ConvexPolygon& bound, double ax, double ay, Proposal
 // model's own state (the walk's velocity, the unicycle's heading, the corner the waypoints head
 // for) keeps the course the model set, and the model's next step starts from the avoided point;
 // line_jitter's nominal line starts again there, as after a bounce.
-void AvoidRobots(const Model& model, const State& state, Scratch& scratch, Eigen::Index o,
-                 ObstacleMotion motion, double t, ObstacleMotionState& s, Proposal& p) {
+void AvoidRobots(const Model& model, const State& state, Scratch& scratch,
+                 const kernels::RobotIndex* robots, Eigen::Index o, ObstacleMotion motion, double t,
+                 ObstacleMotionState& s, Proposal& p) {
   const kernels::Vec2d preferred{(p.x - s.reference_x[o]) / model.dt,
                                  (p.y - s.reference_y[o]) / model.dt};
   kernels::Vec2d chosen;
-  if (!ObstacleAvoidsRobots(model, state, scratch, o, preferred, chosen)) return;
+  if (!ObstacleAvoidsRobots(model, state, scratch, robots, o, preferred, chosen)) return;
   p.x = s.reference_x[o] + chosen.x * model.dt;
   p.y = s.reference_y[o] + chosen.y * model.dt;
   if (motion == ObstacleMotion::kLineJitter) {
@@ -184,6 +186,12 @@ void DecideObstacles(const Model& model, State& state, Scratch& scratch) {
   const ObstacleMotionModel& m = model.obstacle_motion;
   ObstacleMotionState& s = state.obstacle_motion;
   const double t = (state.k + 1) * model.dt;
+  // The robots' grid over x(k) for the reactive obstacles' search, built at their first need.
+  const kernels::RobotIndex* robots = nullptr;
+  auto robots_at_k = [&]() -> const kernels::RobotIndex* {
+    if (robots == nullptr && model.index_neighbours) robots = &IndexRobots(model, state, scratch);
+    return robots;
+  };
   for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
     s.next_x[o] = state.obstacle_x[o];
     s.next_y[o] = state.obstacle_y[o];
@@ -216,7 +224,7 @@ void DecideObstacles(const Model& model, State& state, Scratch& scratch) {
         break;
     }
     if (model.obstacle_responsibility[o] > 0.0) {
-      AvoidRobots(model, state, scratch, o, motion, t, s, p);
+      AvoidRobots(model, state, scratch, robots_at_k(), o, motion, t, s, p);
     }
     // The step as taken, before a wrap carries it across the torus.
     double taken_x = p.x;

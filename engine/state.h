@@ -128,6 +128,11 @@ struct State {
 };
 
 // Buffers reused by every step.
+// What the obstacles' bucket grid of the scratch holds: nothing usable (not built, or a kept
+// obstacle's position was not finite), the active obstacles' observations, or the true
+// positions of the obstacles that count for contact.
+enum class ObstacleGridHolds { kNothing, kObservations, kTruePositions };
+
 struct Scratch {
   Eigen::ArrayXd mass;             // (n_robots)
   Eigen::ArrayXd moment_x;         // (n_robots)
@@ -165,16 +170,16 @@ struct Scratch {
   // model.index_neighbours), and the indices a query returns.
   kernels::RobotIndex robot_index;
   // From kIndexObstaclesFrom obstacles on, a bucket grid of obstacles with their indices, in
-  // index order, and the entries a query returns: the active obstacles' observed positions for
-  // the threat search (model.index_obstacles; obstacles_indexed while the grid holds this
-  // step's observations, not when one of them is not finite: the loop takes those), then the
-  // true positions of those that count for contact, for the contact check.
+  // index order, and the entries a query returns (engine/obstacle_grid.h): the active
+  // obstacles' observed positions for the threat search (model.index_obstacles), then the true
+  // positions of those that count for contact, for the contact check; obstacle_grid_holds says
+  // which, set by the one function that builds it.
   Eigen::ArrayXd indexed_obstacle_x;  // (n_obstacles) with either index, else empty
   Eigen::ArrayXd indexed_obstacle_y;  // same
   Eigen::ArrayXi indexed_obstacle;    // same
   Eigen::ArrayXi near_obstacle;       // same
   kernels::RobotIndex obstacle_index;
-  bool obstacles_indexed = false;
+  ObstacleGridHolds obstacle_grid_holds = ObstacleGridHolds::kNothing;
   kernels::IndexedScratch indexed;  // the indexed partition's buffers (model.partition_route)
   Eigen::ArrayXi neighbour;         // (n_robots)
   Eigen::ArrayXd obstacle_step;     // (n_obstacles) how far each obstacle moved in the step

@@ -7,6 +7,8 @@
 #include <numbers>
 
 #include "engine/kinematics.h"
+#include "engine/obstacle_grid.h"
+#include "engine/robot_grid.h"
 #include "engine/sensing.h"
 #include "kernels/density.h"
 #include "kernels/partition.h"
@@ -80,18 +82,12 @@ bool FarFromObstacle(const Model& model, const State& state, const Scratch& scra
 // Measure; false without (Measure loops over them).
 bool IndexObstaclesThatCount(const Model& model, const State& state, Scratch& scratch) {
   if (!model.index_obstacle_contacts) return false;
-  scratch.obstacles_indexed = false;  // the grid no longer holds the observations
-  Eigen::Index count = 0;
-  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
-    if (!state.obstacle_active[o] && !model.obstacle_collides_after_exit[o]) continue;
-    scratch.indexed_obstacle_x[count] = state.obstacle_x[o];
-    scratch.indexed_obstacle_y[count] = state.obstacle_y[o];
-    scratch.indexed_obstacle[count] = static_cast<int>(o);
-    ++count;
-  }
-  scratch.obstacle_index.Build(scratch.indexed_obstacle_x.head(count),
-                               scratch.indexed_obstacle_y.head(count));
-  return true;
+  return IndexObstacles(
+      model, scratch, state.obstacle_x, state.obstacle_y,
+      [&](Eigen::Index o) {
+        return state.obstacle_active[o] || model.obstacle_collides_after_exit[o];
+      },
+      0.0, ObstacleGridHolds::kTruePositions);
 }
 
 // Navigation: who is within the goal tolerance at k.
@@ -341,11 +337,9 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
   // Robots are identical discs (robots.radius), so one reach serves every pair.
   const double reach = 2.0 * model.robot_radius[0];
   const bool indexed = model.index_neighbours;
-  // Every robot moved at most v_max dt in the step, so a pair that touched during it is within
-  // reach + 2 v_max dt now (with room for rounding); nothing beyond changes a metric.
-  const double search =
-      std::max(2.0 * reach, (reach + 2.0 * model.speed_max * model.dt) * (1.0 + 1e-9));
-  if (indexed) scratch.robot_index.Build(state.x, state.y, search);
+  // Nothing beyond the search changes a metric.
+  const double search = ContactSearch(model);
+  if (indexed) IndexRobots(model, state, scratch);
   // How far each obstacle moved in the step: with the robot's own move, it bounds how near a
   // pair came during it, so that pairs too far apart to change any metric are skipped.
   double largest_step = 0.0;
