@@ -14,6 +14,7 @@
 #include "engine/sensing.h"
 #include "engine/step.h"
 #include "kernels/robot_index.h"
+#include "kernels/robot_index_rings.h"
 
 namespace mrcov::engine {
 namespace {
@@ -159,14 +160,26 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
     // The nearest max_robots by observed distance, ties to the lower index, chosen before their
     // threats are written: what add_robot would keep, by add's own range test.
     NearestRobots nearest(scratch.nearest_robots, static_cast<size_t>(max_robots));
-    visit_robots(true, [&](Eigen::Index j) {
+    auto offer = [&](Eigen::Index j) {
       if (!sees(j)) return;
       const Seen seen = observe(j);
       const double rx = seen.x - state.x[i];
       const double ry = seen.y - state.y[i];
       const double d2 = rx * rx + ry * ry;
       if (d2 < range2) nearest.Offer(d2, j);
-    });
+    };
+    if (model.index_neighbours && !noisy) {
+      // Observed where they are, the robots nearest first on the grid, until none left could
+      // be kept: beyond the range, or farther than the farthest of a full list.
+      kernels::VisitInRings(
+          scratch.robot_index, state.x[i], state.y[i],
+          [&](Eigen::Index j) {
+            if (j != i) offer(j);
+          },
+          [&](double lower2) { return lower2 >= range2 || nearest.TurnsAwayFrom(lower2); });
+    } else {
+      visit_robots(true, offer);
+    }
     for (const auto& [d2, j] : nearest.Finish(order)) add_robot(j);
   }
   counts.robots = count - counts.obstacles;

@@ -38,10 +38,17 @@ class NearestRobots {
     } else {
       return;
     }
-    // Down to its place from the end: most candidates that get in are far ones.
-    for (auto at = kept_.end() - 1; at != kept_.begin() && entry < *(at - 1); --at) {
-      std::swap(*at, *(at - 1));
-    }
+    // Down to its place from the end (most candidates that get in are far ones), each farther
+    // one it passes moved back by one.
+    auto at = kept_.end() - 1;
+    for (; at != kept_.begin() && entry < *(at - 1); --at) *at = *(at - 1);
+    *at = entry;
+  }
+
+  // Whether every robot at a squared distance of `d2` or more would be turned away: the list
+  // kept by insertion is full and its farthest is nearer than that (none is kept with keep 0).
+  bool TurnsAwayFrom(double d2) const {
+    return insert_ && (keep_ == 0 || (kept_.size() == keep_ && kept_.back().first < d2));
   }
 
   // The kept robots, in `order`.

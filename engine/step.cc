@@ -407,8 +407,9 @@ void Measure(const Model& model, State& state, Scratch& scratch) {
                                       state.previous_y[j] - state.previous_y[i], dx, dy, reach);
     };
     if (indexed) {
-      const Eigen::Index near = kernels::Neighbours(scratch.robot_index, state.x[i], state.y[i],
-                                                    search, i, scratch.neighbour);
+      // A minimum and two ors: the same in any order, so the grid's order does.
+      const Eigen::Index near = kernels::NeighboursInAnyOrder(
+          scratch.robot_index, state.x[i], state.y[i], search, i, scratch.neighbour);
       for (Eigen::Index k = 0; k < near; ++k) visit(scratch.neighbour[k]);
     } else {
       for (Eigen::Index j = 0; j < model.n_robots; ++j) {

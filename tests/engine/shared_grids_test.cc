@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "engine/avoidance.h"
 #include "engine/obstacle_avoidance.h"
 #include "engine/obstacle_grid.h"
 #include "engine/rng.h"
@@ -187,6 +188,40 @@ TEST(ReactiveObstacleOnGrid, SameNearestRobotsAsTheLoop) { ExpectSameChoiceOnGri
 
 TEST(ReactiveObstacleOnGrid, SameNearestRobotsAsTheLoopKeepingMany) {
   ExpectSameChoiceOnGrid(40);  // above NearestRobots::kInsertUpTo: selected at the end
+}
+
+// The threat search's nearest robots, found on the grid ring by ring until no robot left can be
+// kept, against the loop over every robot: the same threats, bit for bit, for every cap and
+// range. Half the robots sit on a lattice of the grid's cell spacing, on the cells' edges, at
+// equal distances from each other.
+TEST(ThreatSearchInRings, SameNearestRobotsAsTheLoop) {
+  Scenario s = Scattered(300, 0, 80.0);
+  for (size_t i = 0; i < 150; ++i) {
+    s.robots.starts[i] = {5.0 * static_cast<double>(i % 15), 5.0 * static_cast<double>(i / 15)};
+  }
+  Rig rig(s);
+  ASSERT_TRUE(rig.model.index_neighbours);
+  Model looped_model = rig.model;
+  looped_model.index_neighbours = false;
+  Scratch looped = MakeScratch(looped_model);
+  for (const double range : {3.0, 15.0, 200.0}) {
+    IndexThreats(rig.model, rig.state, rig.scratch, range);
+    for (const Eigen::Index keep : {1, 3, 10, 16}) {
+      for (Eigen::Index i = 0; i < 300; i += 7) {
+        const ThreatCounts a = GatherThreats(rig.model, rig.state, rig.scratch, i, range, keep,
+                                             RobotOrder::kNearestFirst);
+        const ThreatCounts b = GatherThreats(looped_model, rig.state, looped, i, range, keep,
+                                             RobotOrder::kNearestFirst);
+        ASSERT_EQ(a.robots, b.robots) << "robot " << i << ", range " << range;
+        for (Eigen::Index t = 0; t < a.obstacles + a.robots; ++t) {
+          EXPECT_EQ(rig.scratch.threat_rel_x[t], looped.threat_rel_x[t]);
+          EXPECT_EQ(rig.scratch.threat_rel_y[t], looped.threat_rel_y[t]);
+          EXPECT_EQ(rig.scratch.threat_vel_x[t], looped.threat_vel_x[t]);
+          EXPECT_EQ(rig.scratch.threat_radius[t], looped.threat_radius[t]);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
