@@ -170,11 +170,18 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
     };
     if (model.index_neighbours && !noisy) {
       // Observed where they are, the robots nearest first on the grid, until none left could
-      // be kept: beyond the range, or farther than the farthest of a full list.
+      // be kept: beyond the range, or farther than the farthest of a full list. The grid's
+      // copies of their positions are the state's, so the tests are offer's.
+      const double xi = state.x[i];
+      const double yi = state.y[i];
       kernels::VisitInRings(
-          scratch.robot_index, state.x[i], state.y[i],
-          [&](Eigen::Index j) {
-            if (j != i) offer(j);
+          scratch.robot_index, xi, yi,
+          [&](Eigen::Index j, double xj, double yj) {
+            const double rx = xj - xi;
+            const double ry = yj - yi;
+            if (j == i || (limited && !sight.Sees(rx, ry))) return;
+            const double d2 = rx * rx + ry * ry;
+            if (d2 < range2) nearest.Offer(d2, j);
           },
           [&](double lower2) { return lower2 >= range2 || nearest.TurnsAwayFrom(lower2); });
     } else {

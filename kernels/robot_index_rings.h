@@ -12,7 +12,8 @@
 
 namespace mrcov::kernels {
 
-// Calls visit(j) for the points of `index` ring by ring around the cell of (qx, qy) (ring m: the
+// Calls visit(j, x_j, y_j) (the grid's copies of the point's coordinates, bit for bit the
+// inputs) for the points of `index` ring by ring around the cell of (qx, qy) (ring m: the
 // cells at Chebyshev distance m from it, in no particular order within a ring), and after each
 // ring calls stop(lower2), lower2 a lower bound of dx*dx + dy*dy (dx = x_j - qx, dy = y_j - qy,
 // as computed in doubles) over every point not visited yet; returns when stop says so or every
@@ -34,7 +35,7 @@ void VisitInRings(const RobotIndex& index, double qx, double qy, Visit&& visit, 
   auto visit_range = [&](int row, int c0, int c1) {
     const int end = start[row * stride + c1 + 1];
     for (int e = start[row * stride + c0]; e < end; ++e)
-      visit(static_cast<Eigen::Index>(index.id[e]));
+      visit(static_cast<Eigen::Index>(index.id[e]), index.sorted_x[e], index.sorted_y[e]);
   };
   const double magnitude = std::abs(index.origin_x) + std::abs(index.origin_y) + std::abs(qx) +
                            std::abs(qy) + (index.cells_x + index.cells_y) * index.cell_size;

@@ -45,7 +45,12 @@ TEST(RobotIndexRings, VisitsEveryPointOnceAndBoundsTheRest) {
           const double qy = q == 0 ? p.y[7] : lo - 20.0 + 140.0 * rng.Uniform();
           std::vector<int> visits(400, 0);
           VisitInRings(
-              index, qx, qy, [&](Eigen::Index j) { ++visits[static_cast<size_t>(j)]; },
+              index, qx, qy,
+              [&](Eigen::Index j, double xj, double yj) {
+                ++visits[static_cast<size_t>(j)];
+                EXPECT_EQ(xj, p.x[j]);
+                EXPECT_EQ(yj, p.y[j]);
+              },
               [&](double lower2) {
                 for (Eigen::Index j = 0; j < 400; ++j) {
                   if (visits[static_cast<size_t>(j)] > 0) continue;
