@@ -10,6 +10,7 @@
 
 #include "engine/nearest_robots.h"
 #include "kernels/robot_index.h"
+#include "kernels/robot_index_rings.h"
 
 namespace mrcov::engine {
 
@@ -37,13 +38,20 @@ bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scrat
     const double d2 = rx * rx + ry * ry;
     if (d2 < range2) near.Offer(d2, j);
   };
-  // On the robots' grid (which holds x(k), see the header) the robots the test keeps, by the
-  // test itself, in an order the selection does not depend on; a position the grid cannot
-  // query from takes the loop.
+  // On the robots' grid (which holds x(k), see the header) nearest first, ring by ring, until
+  // none left could be kept: beyond the range, or farther than the farthest of a full list. The
+  // grid's copies of the positions are the state's, so the test is offer's. A position the grid
+  // cannot query from takes the loop.
   if (robots != nullptr && std::isfinite(ox) && std::isfinite(oy)) {
-    const Eigen::Index found =
-        kernels::NeighboursInAnyOrder(*robots, ox, oy, orca.neighbor_dist, -1, scratch.neighbour);
-    for (Eigen::Index k = 0; k < found; ++k) offer(scratch.neighbour[k]);
+    kernels::VisitInRings(
+        *robots, ox, oy,
+        [&](Eigen::Index j, double xj, double yj) {
+          const double rx = xj - ox;
+          const double ry = yj - oy;
+          const double d2 = rx * rx + ry * ry;
+          if (d2 < range2) near.Offer(d2, j);
+        },
+        [&](double lower2) { return lower2 >= range2 || near.TurnsAwayFrom(lower2); });
   } else {
     for (Eigen::Index j = 0; j < model.n_robots; ++j) offer(j);
   }

@@ -19,7 +19,7 @@ namespace mrcov::engine {
 // leaves `chosen` alone, when no robot is in range or `preferred` is 0 (nothing to change).
 // Uses scratch.nearest_robots, orca_lines and orca_projected. `robots`, when not null, is a
 // bucket grid over x(k) (engine/robot_grid.h) that the search queries instead of looping over
-// every robot, with the same choice (and scratch.neighbour for the query's answer).
+// every robot, with the same choice.
 bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scratch,
                           const kernels::RobotIndex* robots, Eigen::Index o,
                           kernels::Vec2d preferred, kernels::Vec2d& chosen);
