@@ -199,7 +199,8 @@ void IndexThreats(const Model& model, const State& state, Scratch& scratch, doub
     scratch.obstacle_grid_holds = ObstacleGridHolds::kNothing;
     return;
   }
-  // Not finite, an observation would pass add's test (a NaN does), so the loop takes it.
+  // The grid needs finite coordinates; add's test would keep a NaN, so then the loop takes
+  // every obstacle.
   IndexObstacles(
       model, scratch, state.observed_x, state.observed_y,
       [&](Eigen::Index o) { return state.obstacle_active[o]; }, range,

@@ -127,12 +127,12 @@ struct State {
   Eigen::ArrayXd min_static_gap;   // (n_robots)
 };
 
-// Buffers reused by every step.
 // What the obstacles' bucket grid of the scratch holds: nothing usable (not built, or a kept
 // obstacle's position was not finite), the active obstacles' observations, or the true
 // positions of the obstacles that count for contact.
 enum class ObstacleGridHolds { kNothing, kObservations, kTruePositions };
 
+// Buffers reused by every step.
 struct Scratch {
   Eigen::ArrayXd mass;             // (n_robots)
   Eigen::ArrayXd moment_x;         // (n_robots)
@@ -166,8 +166,8 @@ struct Scratch {
   // GatherThreats's candidate robots by distance, when it keeps only the nearest.
   std::vector<std::pair<double, Eigen::Index>> nearest_robots;  // (n_robots - 1) at most
   kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
-  // The robots' bucket grid for the threat search and the contact check (when
-  // model.index_neighbours), and the indices a query returns.
+  // The robots' bucket grid for the threat search, the reactive obstacles and the contact check
+  // (when model.index_neighbours; engine/robot_grid.h), and the indices a query returns.
   kernels::RobotIndex robot_index;
   // From kIndexObstaclesFrom obstacles on, a bucket grid of obstacles with their indices, in
   // index order, and the entries a query returns (engine/obstacle_grid.h): the active
