@@ -8,10 +8,13 @@
 #include <utility>
 #include <vector>
 
+#include "engine/obstacle_grid.h"
 #include "engine/rng.h"
+#include "engine/robot_grid.h"
 #include "engine/sensing.h"
 #include "engine/step.h"
 #include "kernels/robot_index.h"
+#include "kernels/robot_index_rings.h"
 
 namespace mrcov::engine {
 namespace {
@@ -88,7 +91,7 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
         model.robot_radius[i] + model.obstacle_radius[o] + model.clearance,
         Share(own, model.obstacle_responsibility[o]));
   };
-  if (scratch.obstacles_indexed) {
+  if (scratch.obstacle_grid_holds == ObstacleGridHolds::kObservations) {
     // The active obstacles observed within range, in index order: the loop's, by add's test.
     const Eigen::Index near = kernels::Neighbours(scratch.obstacle_index, state.x[i], state.y[i],
                                                   range, -1, scratch.near_obstacle);
@@ -157,14 +160,33 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
     // The nearest max_robots by observed distance, ties to the lower index, chosen before their
     // threats are written: what add_robot would keep, by add's own range test.
     NearestRobots nearest(scratch.nearest_robots, static_cast<size_t>(max_robots));
-    visit_robots(true, [&](Eigen::Index j) {
+    auto offer = [&](Eigen::Index j) {
       if (!sees(j)) return;
       const Seen seen = observe(j);
       const double rx = seen.x - state.x[i];
       const double ry = seen.y - state.y[i];
       const double d2 = rx * rx + ry * ry;
       if (d2 < range2) nearest.Offer(d2, j);
-    });
+    };
+    if (model.index_neighbours && !noisy) {
+      // Observed where they are, the robots nearest first on the grid, until none left could
+      // be kept: beyond the range, or farther than the farthest of a full list. The grid's
+      // copies of their positions are the state's, so the tests are offer's.
+      const double xi = state.x[i];
+      const double yi = state.y[i];
+      kernels::VisitInRings(
+          scratch.robot_index, xi, yi,
+          [&](Eigen::Index j, double xj, double yj) {
+            const double rx = xj - xi;
+            const double ry = yj - yi;
+            if (j == i || (limited && !sight.Sees(rx, ry))) return;
+            const double d2 = rx * rx + ry * ry;
+            if (d2 < range2) nearest.Offer(d2, j);
+          },
+          [&](double lower2) { return lower2 >= range2 || nearest.TurnsAwayFrom(lower2); });
+    } else {
+      visit_robots(true, offer);
+    }
     for (const auto& [d2, j] : nearest.Finish(order)) add_robot(j);
   }
   counts.robots = count - counts.obstacles;
@@ -172,24 +194,17 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
 }
 
 void IndexThreats(const Model& model, const State& state, Scratch& scratch, double range) {
-  if (model.robots_are_threats && model.index_neighbours) {
-    scratch.robot_index.Build(state.x, state.y, range);
+  if (model.robots_are_threats && model.index_neighbours) IndexRobots(model, state, scratch);
+  if (!model.index_obstacles) {
+    scratch.obstacle_grid_holds = ObstacleGridHolds::kNothing;
+    return;
   }
-  scratch.obstacles_indexed = false;
-  if (!model.index_obstacles) return;
-  Eigen::Index count = 0;
-  for (Eigen::Index o = 0; o < model.n_obstacles; ++o) {
-    if (!state.obstacle_active[o]) continue;
-    // The grid needs finite coordinates; add's test would keep a NaN, so the loop takes it.
-    if (!std::isfinite(state.observed_x[o]) || !std::isfinite(state.observed_y[o])) return;
-    scratch.indexed_obstacle_x[count] = state.observed_x[o];
-    scratch.indexed_obstacle_y[count] = state.observed_y[o];
-    scratch.indexed_obstacle[count] = static_cast<int>(o);
-    ++count;
-  }
-  scratch.obstacle_index.Build(scratch.indexed_obstacle_x.head(count),
-                               scratch.indexed_obstacle_y.head(count), range);
-  scratch.obstacles_indexed = true;
+  // The grid needs finite coordinates; add's test would keep a NaN, so then the loop takes
+  // every obstacle.
+  IndexObstacles(
+      model, scratch, state.observed_x, state.observed_y,
+      [&](Eigen::Index o) { return state.obstacle_active[o]; }, range,
+      ObstacleGridHolds::kObservations);
 }
 
 void Avoid(const Model& model, State& state, Scratch& scratch) {

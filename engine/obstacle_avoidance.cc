@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "engine/nearest_robots.h"
+#include "kernels/robot_index.h"
+#include "kernels/robot_index_rings.h"
 
 namespace mrcov::engine {
 
@@ -20,7 +22,8 @@ double ObstacleShare(const Model& model, Eigen::Index o, Eigen::Index j) {
   return own > 0.0 ? own / (own + other) : 0.0;
 }
 
-bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scratch, Eigen::Index o,
+bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scratch,
+                          const kernels::RobotIndex* robots, Eigen::Index o,
                           kernels::Vec2d preferred, kernels::Vec2d& chosen) {
   const OrcaDef& orca = model.orca;
   const double speed = std::hypot(preferred.x, preferred.y);
@@ -29,11 +32,28 @@ bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scrat
   const double oy = state.obstacle_y[o];
   const double range2 = orca.neighbor_dist * orca.neighbor_dist;
   NearestRobots near(scratch.nearest_robots, static_cast<size_t>(orca.max_neighbors));
-  for (Eigen::Index j = 0; j < model.n_robots; ++j) {
+  auto offer = [&](Eigen::Index j) {
     const double rx = state.x[j] - ox;
     const double ry = state.y[j] - oy;
     const double d2 = rx * rx + ry * ry;
     if (d2 < range2) near.Offer(d2, j);
+  };
+  // On the robots' grid (which holds x(k), see the header) nearest first, ring by ring, until
+  // none left could be kept: beyond the range, or farther than the farthest of a full list. The
+  // grid's copies of the positions are the state's, so the test is offer's. A position the grid
+  // cannot query from takes the loop.
+  if (robots != nullptr && std::isfinite(ox) && std::isfinite(oy)) {
+    kernels::VisitInRings(
+        *robots, ox, oy,
+        [&](Eigen::Index j, double xj, double yj) {
+          const double rx = xj - ox;
+          const double ry = yj - oy;
+          const double d2 = rx * rx + ry * ry;
+          if (d2 < range2) near.Offer(d2, j);
+        },
+        [&](double lower2) { return lower2 >= range2 || near.TurnsAwayFrom(lower2); });
+  } else {
+    for (Eigen::Index j = 0; j < model.n_robots; ++j) offer(j);
   }
   // Nearest first, ties to the lower index, as the robots' orca orders its neighbours.
   const std::vector<NearestRobots::Entry>& nearest = near.Finish(RobotOrder::kNearestFirst);

@@ -127,6 +127,11 @@ struct State {
   Eigen::ArrayXd min_static_gap;   // (n_robots)
 };
 
+// What the obstacles' bucket grid of the scratch holds: nothing usable (not built, or a kept
+// obstacle's position was not finite), the active obstacles' observations, or the true
+// positions of the obstacles that count for contact.
+enum class ObstacleGridHolds { kNothing, kObservations, kTruePositions };
+
 // Buffers reused by every step.
 struct Scratch {
   Eigen::ArrayXd mass;             // (n_robots)
@@ -161,20 +166,20 @@ struct Scratch {
   // GatherThreats's candidate robots by distance, when it keeps only the nearest.
   std::vector<std::pair<double, Eigen::Index>> nearest_robots;  // (n_robots - 1) at most
   kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
-  // The robots' bucket grid for the threat search and the contact check (when
-  // model.index_neighbours), and the indices a query returns.
+  // The robots' bucket grid for the threat search, the reactive obstacles and the contact check
+  // (when model.index_neighbours; engine/robot_grid.h), and the indices a query returns.
   kernels::RobotIndex robot_index;
   // From kIndexObstaclesFrom obstacles on, a bucket grid of obstacles with their indices, in
-  // index order, and the entries a query returns: the active obstacles' observed positions for
-  // the threat search (model.index_obstacles; obstacles_indexed while the grid holds this
-  // step's observations, not when one of them is not finite: the loop takes those), then the
-  // true positions of those that count for contact, for the contact check.
+  // index order, and the entries a query returns (engine/obstacle_grid.h): the active
+  // obstacles' observed positions for the threat search (model.index_obstacles), then the true
+  // positions of those that count for contact, for the contact check; obstacle_grid_holds says
+  // which, set by the one function that builds it.
   Eigen::ArrayXd indexed_obstacle_x;  // (n_obstacles) with either index, else empty
   Eigen::ArrayXd indexed_obstacle_y;  // same
   Eigen::ArrayXi indexed_obstacle;    // same
   Eigen::ArrayXi near_obstacle;       // same
   kernels::RobotIndex obstacle_index;
-  bool obstacles_indexed = false;
+  ObstacleGridHolds obstacle_grid_holds = ObstacleGridHolds::kNothing;
   kernels::IndexedScratch indexed;  // the indexed partition's buffers (model.partition_route)
   Eigen::ArrayXi neighbour;         // (n_robots)
   Eigen::ArrayXd obstacle_step;     // (n_obstacles) how far each obstacle moved in the step
