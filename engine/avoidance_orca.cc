@@ -2,7 +2,8 @@
 // computeNewVelocity (kernels/orca.h). Each robot builds one half-plane per moving obstacle
 // and per robot among its max_neighbors nearest within neighbor_dist (horizon time_horizon for
 // both: a moving obstacle is an agent with a velocity, as RVO2 would simulate it), robots nearest
-// first as RVO2 orders them, one per static shape (horizon time_horizon_obst, RVO2's obstacles),
+// first as RVO2 orders them, one per static disc and per static polygon, or one per edge of a
+// polygon facing it with polygon_lines "rvo2" (horizon time_horizon_obst, RVO2's obstacles),
 // and takes the velocity of the linear program. The bound's edges come first and are held when
 // the program is infeasible (RVO2's obstacle lines); the obstacles' lines are ordinary lines,
 // relaxed with the robots' when they cannot all be met (an obstacle of responsibility above 0
@@ -15,6 +16,7 @@
 
 #include "engine/avoidance.h"
 #include "kernels/orca.h"
+#include "kernels/orca_obstacle.h"
 #include "kernels/polygon.h"
 #include "kernels/robot_index.h"
 
@@ -49,21 +51,14 @@ void AddBoundLines(const Model& model, const State& state, Eigen::Index i, Scrat
   }
 }
 
-// The static obstacles' half-planes, held like the bound's: a disc as an agent at rest that
-// does not avoid back (its threat's share is 1), and a convex polygon by its supporting line at
-// the surface point nearest the robot: the polygon lies wholly beyond that line, so a velocity
-// that keeps the robot r + clearance short of the line for time_horizon_obst (one step when it
-// is nearer already) keeps it out of the polygon. The line is RVO2's obstacle line without its
-// legs: it forbids more than the polygon's truncated cone near its corners, never less.
-void AddStaticLines(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
-                    const ThreatCounts& threats) {
-  const Eigen::Index first = threats.obstacles - threats.static_obstacles;
-  const Eigen::Index polygons = threats.obstacles - threats.static_polygons;
-  for (Eigen::Index t = first; t < polygons; ++t) {
-    scratch.orca_lines.push_back(
-        LineAgainst(model, state, scratch, i, t, model.orca.time_horizon_obst));
-  }
-  for (Eigen::Index t = polygons; t < threats.obstacles; ++t) {
+// A convex polygon by its supporting line at the surface point nearest the robot: the polygon
+// lies wholly beyond that line, so a velocity that keeps the robot r + clearance short of the
+// line for time_horizon_obst (one step when it is nearer already) keeps it out of the polygon.
+// The line is RVO2's obstacle line without its legs: it forbids more than the polygon's
+// truncated cone near its corners, never less. Threats [polygons, end) are the polygons'.
+void AddSupportingLines(const Model& model, Scratch& scratch, Eigen::Index polygons,
+                        Eigen::Index end) {
+  for (Eigen::Index t = polygons; t < end; ++t) {
     const double px = scratch.threat_rel_x[t];
     const double py = scratch.threat_rel_y[t];
     const double distance = std::hypot(px, py);
@@ -75,6 +70,46 @@ void AddStaticLines(const Model& model, const State& state, Scratch& scratch, Ei
     const double tau = distance > reach ? model.orca.time_horizon_obst : model.dt;
     const double limit = (reach - distance) / tau;
     scratch.orca_lines.push_back({{limit * nx, limit * ny}, {ny, -nx}});
+  }
+}
+
+// Every convex polygon by RVO2's obstacle lines (kernels/orca_obstacle.h): one per edge that
+// faces the robot within its obstacle range, unless the lines before it already cover the
+// edge, so that together they forbid the polygon's truncated cone and no more. The range is
+// RVO2's, time_horizon_obst v_max + r + clearance, within neighbor_dist of the robot as every
+// threat is.
+void AddPolygonObstacleLines(const Model& model, const State& state, Scratch& scratch,
+                             Eigen::Index i) {
+  const double reach = model.robot_radius[i] + model.clearance;
+  const double range =
+      std::min(model.orca.neighbor_dist, model.orca.time_horizon_obst * model.speed_max + reach);
+  const kernels::ObstacleAgent agent{
+      {state.x[i], state.y[i]}, {state.velocity_x[i], state.velocity_y[i]}, reach};
+  const size_t first_line = scratch.orca_lines.size();
+  for (const kernels::ConvexPolygon& polygon : model.static_obstacles.polygons) {
+    kernels::AppendPolygonObstacleLines(polygon, agent, model.orca.time_horizon_obst, range,
+                                        first_line, scratch.orca_lines);
+  }
+}
+
+// The static obstacles' half-planes, held like the bound's: a disc as an agent at rest that
+// does not avoid back (its threat's share is 1), and each convex polygon as
+// model.orca.polygon_lines chooses.
+void AddStaticLines(const Model& model, const State& state, Scratch& scratch, Eigen::Index i,
+                    const ThreatCounts& threats) {
+  const Eigen::Index first = threats.obstacles - threats.static_obstacles;
+  const Eigen::Index polygons = threats.obstacles - threats.static_polygons;
+  for (Eigen::Index t = first; t < polygons; ++t) {
+    scratch.orca_lines.push_back(
+        LineAgainst(model, state, scratch, i, t, model.orca.time_horizon_obst));
+  }
+  switch (model.orca.polygon_lines) {
+    case OrcaPolygonLines::kSupporting:
+      AddSupportingLines(model, scratch, polygons, threats.obstacles);
+      return;
+    case OrcaPolygonLines::kRvo2:
+      AddPolygonObstacleLines(model, state, scratch, i);
+      return;
   }
 }
 

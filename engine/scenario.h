@@ -227,12 +227,20 @@ inline constexpr AvoidanceMethod kEveryAvoidanceMethod[] = {
     AvoidanceMethod::kOptimalReciprocal,
     AvoidanceMethod::kArtificialPotentialField};
 
+// How orca bounds a static convex polygon (docs/avoidance.md, "orca"). One switch in
+// engine/avoidance_orca.cc.
+enum class OrcaPolygonLines {
+  kSupporting,  // "supporting": one line, the polygon's supporting line nearest the robot
+  kRvo2         // "rvo2": RVO2's obstacle lines, edge by edge (kernels/orca_obstacle.h)
+};
+
 // ORCA's parameters, named as RVO2 names them (its examples' values by default).
 struct OrcaDef {
   double neighbor_dist = 15.0;     // robots and obstacles within this centre distance count
   int max_neighbors = 10;          // the nearest this many robots among them
   double time_horizon = 5.0;       // against robots and moving obstacles (reactive ones too)
   double time_horizon_obst = 5.0;  // against static obstacles (RVO2's obstacles)
+  OrcaPolygonLines polygon_lines = OrcaPolygonLines::kSupporting;
 
   bool operator==(const OrcaDef&) const = default;
 };

@@ -197,6 +197,16 @@ Scratch MakeScratch(const Model& model) {
   const auto lines = static_cast<size_t>(threats + model.bound.x.size());
   scratch.orca_lines.reserve(lines);
   scratch.orca_projected.reserve(lines);
+  // orca's "rvo2" polygon lines: one per polygon edge at most, not one per polygon.
+  if (model.avoidance == AvoidanceMethod::kOptimalReciprocal &&
+      model.orca.polygon_lines == OrcaPolygonLines::kRvo2) {
+    size_t edges = 0;
+    for (const kernels::ConvexPolygon& polygon : model.static_obstacles.polygons) {
+      edges += static_cast<size_t>(polygon.x.size());
+    }
+    scratch.orca_lines.reserve(lines + edges);
+    scratch.orca_projected.reserve(lines + edges);
+  }
   if (model.max_neighbors > 0 || model.avoidance == AvoidanceMethod::kOptimalReciprocal) {
     scratch.nearest_robots.reserve(static_cast<size_t>(n));
   }

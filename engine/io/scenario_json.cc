@@ -29,6 +29,8 @@ const std::vector<std::string> kAvoidanceMethods = {"none", "vo", "rvo", "hrvo",
 // Earlier files name the report's method in full; read as "vo", written as "vo".
 const std::vector<std::string> kAvoidanceMethodsRead = {
     "none", "vo", "rvo", "hrvo", "orca", "apf", "velocity_obstacle"};
+// In OrcaPolygonLines's order.
+const std::vector<std::string> kOrcaPolygonLines = {"supporting", "rvo2"};
 const std::vector<std::string> kTaskKinds = {"coverage", "navigation"};
 // In ObstacleMotion's and ObstacleAtBound's orders.
 const std::vector<std::string> kObstacleMotions = {"line_jitter", "random_walk", "unicycle",
@@ -272,6 +274,9 @@ engine::Scenario ScenarioFromJson(const json& node, const std::string& file,
       orca.Read("max_neighbors", s.avoidance.orca.max_neighbors);
       orca.Read("time_horizon", s.avoidance.orca.time_horizon);
       orca.Read("time_horizon_obst", s.avoidance.orca.time_horizon_obst);
+      if (const int l = orca.ReadChoice("polygon_lines", kOrcaPolygonLines); l >= 0) {
+        s.avoidance.orca.polygon_lines = static_cast<engine::OrcaPolygonLines>(l);
+      }
       orca.Finish();
     }
     {
@@ -372,7 +377,8 @@ json ScenarioToJson(const engine::Scenario& s) {
        {{"neighbor_dist", s.avoidance.orca.neighbor_dist},
         {"max_neighbors", s.avoidance.orca.max_neighbors},
         {"time_horizon", s.avoidance.orca.time_horizon},
-        {"time_horizon_obst", s.avoidance.orca.time_horizon_obst}}},
+        {"time_horizon_obst", s.avoidance.orca.time_horizon_obst},
+        {"polygon_lines", kOrcaPolygonLines[static_cast<size_t>(s.avoidance.orca.polygon_lines)]}}},
       {"apf", {{"influence", s.avoidance.apf.influence}, {"gain", s.avoidance.apf.gain}}}};
   if (s.avoidance.max_neighbors > 0) {
     j["avoidance"]["max_neighbors"] = s.avoidance.max_neighbors;

@@ -115,6 +115,11 @@ std::vector<Variant> Variants() {
     disc.radius = 0.8;
     world.static_obstacles = {disc, polygon};
     variants.push_back({"static obstacles, bodies kept inside", world});
+    if (method == AvoidanceMethod::kOptimalReciprocal) {
+      // One line per polygon edge rather than one per polygon.
+      world.avoidance.orca.polygon_lines = OrcaPolygonLines::kRvo2;
+      variants.push_back({"static obstacles, orca's rvo2 polygon lines", world});
+    }
   }
   return variants;
 }

@@ -3,7 +3,7 @@ mrcov_test(engine_test avoidance_methods_test.cc avoidance_test.cc determinism_t
            neighbour_index_test.cc nominal_path_test.cc partition_route_test.cc reference_scenario_test.cc
            obstacle_motion_test.cc rng_test.cc run_test.cc step_test.cc validate_test.cc)
 target_sources(engine_test PRIVATE combinations_test.cc max_neighbors_test.cc static_obstacles_test.cc)
-target_sources(engine_test PRIVATE reactive_obstacles_test.cc)
+target_sources(engine_test PRIVATE orca_polygon_lines_test.cc reactive_obstacles_test.cc)
 
 # The memory estimate against measured allocations: replaces the global allocation functions, a
 # program of its own (not under the sanitizers, which need those functions themselves).

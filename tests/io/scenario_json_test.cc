@@ -126,8 +126,11 @@ engine::Scenario EveryFieldChanged() {
   s.avoidance.headings = 20;
   s.avoidance.robots_are_threats = false;
   s.avoidance.max_neighbors = 7;
-  s.avoidance.orca = {
-      .neighbor_dist = 9, .max_neighbors = 4, .time_horizon = 3, .time_horizon_obst = 2};
+  s.avoidance.orca = {.neighbor_dist = 9,
+                      .max_neighbors = 4,
+                      .time_horizon = 3,
+                      .time_horizon_obst = 2,
+                      .polygon_lines = engine::OrcaPolygonLines::kRvo2};
   s.avoidance.apf = {.influence = 1.5, .gain = 0.2};
   s.coverage.epsilon = 0.08;
   s.task = {.kind = engine::TaskKind::kNavigation,
@@ -294,6 +297,17 @@ TEST(ScenarioJson, WrongTypes) {
   EXPECT_EQ(ErrorOf("[1, 2]"),
             "f.json: (top level): expected an object, found an array of 2 "
             "elements");
+}
+
+// orca's polygon lines: "supporting" by default, "rvo2" read, anything else refused.
+TEST(ScenarioJson, OrcaPolygonLinesAreOneOfTwo) {
+  EXPECT_EQ(Default()["avoidance"]["orca"]["polygon_lines"], "supporting");
+  EXPECT_EQ(FromText(R"({"avoidance": {"orca": {"polygon_lines": "rvo2"}}})")
+                .avoidance.orca.polygon_lines,
+            engine::OrcaPolygonLines::kRvo2);
+  EXPECT_EQ(ErrorOf(R"({"avoidance": {"orca": {"polygon_lines": "legs"}}})"),
+            "f.json: avoidance.orca.polygon_lines: expected one of \"supporting\", \"rvo2\", "
+            "found the string \"legs\"");
 }
 
 // JSON has no infinity: the unlimited range is a string, any other range a number.
