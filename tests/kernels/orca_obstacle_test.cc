@@ -242,6 +242,36 @@ TEST(OrcaObstacleLines, OrientationOfTheInputDoesNotMatter) {
   }
 }
 
+TEST(OrcaObstacleLines, VelocityAtAVertexCutOffCentreGivesFiniteLines) {
+  // RVO2 normalises the velocity's offset from a vertex's cut-off centre when the velocity is
+  // nearest that end's disc, which would divide by zero at the centre itself. The offset is
+  // exactly zero only there, where the cut-off and leg projections are exactly zero too and that
+  // branch is not taken; a last-bit offset normalises finely. From positions all round the square
+  // and triangle, the velocity at each vertex's cut-off centre (the vertex, relative, over the
+  // horizon) gets finite lines.
+  for (const ConvexPolygon& polygon : {Square(), Triangle()}) {
+    for (int a = 0; a < 72; ++a) {
+      const double angle = 2.0 * std::numbers::pi * a / 72.0;
+      for (const double distance : {1.8, 3.0, 12.0}) {
+        const Vec2d p{distance * std::cos(angle), distance * std::sin(angle)};
+        if (Contains(polygon, p.x, p.y)) continue;
+        for (Eigen::Index v = 0; v < polygon.x.size(); ++v) {
+          // As the lines compute it, and rounded differently: a last-bit offset either way.
+          const Vec2d relative{polygon.x[v] - p.x, polygon.y[v] - p.y};
+          for (const Vec2d centre : {Vec2d{(1.0 / kTau) * relative.x, (1.0 / kTau) * relative.y},
+                                     Vec2d{relative.x / kTau, relative.y / kTau}}) {
+            for (const OrcaLine& line : Lines(polygon, p, centre)) {
+              ASSERT_TRUE(std::isfinite(line.point.x) && std::isfinite(line.point.y) &&
+                          std::isfinite(line.direction.x) && std::isfinite(line.direction.y))
+                  << "at (" << p.x << ", " << p.y << "), vertex " << v;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(OrcaObstacleLines, EarlierLinesCoverLaterEdgesAndNothingIsAllocated) {
   // A line already forbidding both ends of edge 1's cut-off (x = -1.8 relative, with 0.1 to
   // spare): counted, edge 1 adds nothing; from after it, edge 1 adds its line.
