@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/io/scenario_json.h"
+#include "engine/metrics.h"
 
 namespace mrcov::io {
 namespace {
@@ -14,6 +15,24 @@ nlohmann::json FiniteAll(const std::vector<double>& values) {
   nlohmann::json list = nlohmann::json::array();
   for (double v : values) list.push_back(Finite(v));
   return list;
+}
+
+// Each per-robot metric of the scenario's runs by its statistics over the robots (those of
+// summary.json's over-robots studies), so that a run of 1000 robots is read at a glance: null
+// where no robot has a value.
+nlohmann::json OverRobotsJson(const engine::RunSummary& s, const engine::Scenario& scenario) {
+  nlohmann::json j = nlohmann::json::object();
+  const auto metrics = engine::Metrics();
+  for (size_t m = 0; m < engine::PerRobotMetricCount(); ++m) {
+    if (!engine::MetricApplies(metrics[m], scenario)) continue;
+    nlohmann::json statistics = nlohmann::json::object();
+    for (int k = 0; k < engine::kOverRobotsStatistics; ++k) {
+      statistics[engine::OverRobotsName(static_cast<engine::OverRobots>(k))] =
+          Finite(s.over_robots.at(m * engine::kOverRobotsStatistics + static_cast<size_t>(k)));
+    }
+    j[metrics[m].name] = std::move(statistics);
+  }
+  return j;
 }
 
 }  // namespace
@@ -63,6 +82,7 @@ nlohmann::json RunSummaryToJson(const engine::RunSummary& s, bool include_timing
 nlohmann::json RunJson(const engine::RunSummary& summary, engine::Algorithm algorithm,
                        const engine::Scenario& scenario) {
   nlohmann::json j = RunSummaryToJson(summary, true);
+  j["over_robots"] = OverRobotsJson(summary, scenario);
   j["algorithm"] = engine::AlgorithmName(algorithm);
   j["scenario"] = ScenarioToJson(scenario);
   return j;

@@ -11,7 +11,9 @@ namespace mrcov::io {
 nlohmann::json RunSummaryToJson(const engine::RunSummary& summary, bool include_timing);
 
 // What `mrcov run --json` writes and the Python module's run returns: the summary with its
-// timing, the algorithm's name and the scenario run.
+// timing, each per-robot metric's statistics over the robots ("over_robots": metric ->
+// sum, mean, min, median, p90, max, as an over-robots study's columns), the algorithm's name
+// and the scenario run. The summary must have been summarised over robots (every Run's is).
 nlohmann::json RunJson(const engine::RunSummary& summary, engine::Algorithm algorithm,
                        const engine::Scenario& scenario);
 

@@ -6,6 +6,8 @@
 
 #include <limits>
 
+#include "engine/metrics.h"
+
 namespace mrcov::io {
 namespace {
 
@@ -54,6 +56,32 @@ TEST(RunSummaryToJson, InfiniteSeparationIsNull) {
   EXPECT_TRUE(j["min_separation"][0].is_null());
   EXPECT_EQ(j["min_separation"][1], -0.25);
   EXPECT_EQ(nlohmann::json::parse(j.dump()), j);
+}
+
+// run --json's statistics over robots: by hand for two robots, one of them never near the
+// obstacle (so the separation has one value), and only the metrics of the scenario's task.
+TEST(RunJson, StatisticsOverRobots) {
+  engine::RunSummary s = Example();
+  s.robot_min_gap = {0.5, 1.5};
+  s.swept_collisions = {0, 3};
+  s.swept_robot_contacts = {2, 2};
+  s.heading_change = {0.0, 0.0};
+  s.mean_squared_acceleration = {0.0, 0.0};
+  engine::SummariseOverRobots(s);
+  const nlohmann::json over =
+      RunJson(s, engine::Algorithm::kModified, engine::Scenario{})["over_robots"];
+  EXPECT_EQ(over["collisions"]["sum"], 3.0);
+  EXPECT_EQ(over["collisions"]["mean"], 1.5);
+  EXPECT_EQ(over["collisions"]["min"], 0.0);
+  EXPECT_EQ(over["collisions"]["median"], 1.5);
+  EXPECT_DOUBLE_EQ(over["collisions"]["p90"].get<double>(), 2.7);
+  EXPECT_EQ(over["collisions"]["max"], 3.0);
+  EXPECT_EQ(over["min_separation"]["min"], -0.25);
+  EXPECT_EQ(over["min_separation"]["max"], -0.25);
+  EXPECT_EQ(over["path_length"]["sum"], 21.5);
+  EXPECT_FALSE(over.contains("path_ratio"));      // a navigation metric
+  EXPECT_FALSE(over.contains("tracking_error"));  // unicycles only
+  EXPECT_EQ(nlohmann::json::parse(over.dump()), over);
 }
 
 }  // namespace

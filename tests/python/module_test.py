@@ -57,6 +57,12 @@ class RunTest(unittest.TestCase):
                 self.assertEqual(set(got), set(expected))
                 for key in set(expected) - TIMING:
                     self.assertEqual(got[key], expected[key], f"{algorithm} seed {seed}: {key}")
+                # The statistics over robots are those of the per-robot lists (the sum to
+                # rounding: newer Pythons compensate their float sums).
+                over = got["over_robots"]["path_length"]
+                self.assertAlmostEqual(over["sum"], sum(got["path_length"]), places=9)
+                self.assertEqual(over["max"], max(got["path_length"]))
+                self.assertEqual(over["median"], float(np.median(got["path_length"])))
                 # A file path reads as the CLI reads it.
                 by_path = mrcov.run(path, seed=seed, algorithm=algorithm)
                 self.assertEqual({k: by_path[k] for k in set(by_path) - TIMING},
