@@ -18,6 +18,13 @@ option(MRCOV_WITH_MPI "Build mrcov with MPI: mpirun spreads a sweep over process
 # Results must not depend on the compiler fusing multiply-adds differently in the scalar
 # reference and the vectorised kernels: contraction off, never -ffast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# Square roots correctly rounded on every instruction set. Eigen's default fast math gives
+# AVX-512 builds a reciprocal-root approximation for vectors of doubles (AVX2 and SSE use the
+# exact instruction); a last-bit difference in the VO's free test (distance >= radius) at the
+# cone's boundary then changed which candidates were free often enough to move statistics: in
+# studies/many_obstacles/waypoints_10.json, robot 3's contacts under vo averaged 15.7 with the
+# approximation and 18.6 without, over the same 1000 seeds.
+add_compile_definitions(EIGEN_FAST_MATH=0)
 # GCC 12 reports false "may be used uninitialized" warnings inside its own AVX-512 intrinsic
 # headers when Eigen vectorises (GCC bug 105593), and false -Wrestrict warnings on ordinary
 # std::string concatenation at -O3 (GCC bug 105329); neither says anything about our code.
