@@ -179,14 +179,16 @@ double Quantile(const std::vector<double>& sorted, double q) {
 }
 
 double Over(const RunSummary& run, const char* metric, OverRobots statistic) {
-  const int m = PerRobotMetricIndex(metric);
-  return run.over_robots.at(static_cast<size_t>(m) * kOverRobotsStatistics +
-                            static_cast<size_t>(statistic));
+  return StatisticOverRobots(run, static_cast<size_t>(PerRobotMetricIndex(metric)), statistic);
 }
 
 }  // namespace
 
 std::span<const MetricDefinition> Metrics() { return TheTable().metrics; }
+
+double StatisticOverRobots(const RunSummary& run, size_t metric, OverRobots statistic) {
+  return run.over_robots.at(metric * kOverRobotsStatistics + static_cast<size_t>(statistic));
+}
 
 bool MetricApplies(const MetricDefinition& metric, const Scenario& scenario) {
   return metric.applies == nullptr || metric.applies(scenario);

@@ -40,6 +40,10 @@ const char* OverRobotsName(OverRobots statistic);
 // read back from a study that keeps no per-robot columns has every whole-run metric.
 void SummariseOverRobots(RunSummary& run);
 
+// The statistic of per-robot metric `metric` (its index in Metrics()) over the robots of `run`,
+// from run.over_robots; fails loudly on a summary never summarised.
+double StatisticOverRobots(const RunSummary& run, size_t metric, OverRobots statistic);
+
 // The index of the per-robot metric `name` in Metrics() (per-robot metrics come first), or -1.
 int PerRobotMetricIndex(const std::string& name);
 // How many per-robot metrics there are: run.over_robots has this many x kOverRobotsStatistics.

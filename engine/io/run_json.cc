@@ -27,8 +27,9 @@ nlohmann::json OverRobotsJson(const engine::RunSummary& s, const engine::Scenari
     if (!engine::MetricApplies(metrics[m], scenario)) continue;
     nlohmann::json statistics = nlohmann::json::object();
     for (int k = 0; k < engine::kOverRobotsStatistics; ++k) {
-      statistics[engine::OverRobotsName(static_cast<engine::OverRobots>(k))] =
-          Finite(s.over_robots.at(m * engine::kOverRobotsStatistics + static_cast<size_t>(k)));
+      const auto statistic = static_cast<engine::OverRobots>(k);
+      statistics[engine::OverRobotsName(statistic)] =
+          Finite(engine::StatisticOverRobots(s, m, statistic));
     }
     j[metrics[m].name] = std::move(statistics);
   }
