@@ -25,9 +25,10 @@ namespace {
 constexpr const char* kSmallStudy = R"({"name": "det", "algorithms": ["existing", "modified"],
   "seeds": {"count": 8, "base": 3}, "overrides": {"iterations": 60}})";
 
-// The reference scenario: 400 runs, interrupted after the 40th by the test hook.
+// The reference scenario shortened to 100 iterations: 120 runs, interrupted after the 40th by the
+// test hook (the point is exact, so the sweep need not be long in time, only in runs).
 constexpr const char* kLongStudy = R"({"name": "long", "algorithms": ["modified"],
-  "seeds": {"count": 400}})";
+  "seeds": {"count": 120}, "overrides": {"iterations": 100}})";
 constexpr size_t kSignalAfter = 40;
 
 size_t Rows(const std::string& csv) {
@@ -254,15 +255,15 @@ int InterruptRerun(const fs::path& dir, const fs::path& out, const std::string& 
 }
 
 TEST_F(OutputTest, AnInterruptedRerunLeavesThePreviousSetAndKeepsItsFinishedRuns) {
-  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 400, "INT"), 130);
+  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 120, "INT"), 130);
 }
 
 TEST_F(OutputTest, SigtermKeepsTheFinishedRunsLikeSigint) {
-  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 400, "TERM"), 143);
+  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 120, "TERM"), 143);
 }
 
 TEST_F(OutputTest, ASecondInterruptEndsAtOnceAndKeepsTheFinishedRuns) {
-  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 400, "INT,INT"), 130);
+  EXPECT_EQ(InterruptRerun(dir_, out_, "long", 120, "INT,INT"), 130);
 }
 
 }  // namespace

@@ -5,7 +5,12 @@ mrcov_test(sweep_cli_test sweep_cli_test.cc)
 set(MRCOV_TEST_TIER cluster)
 mrcov_test(shard_cli_test shard_cli_test.cc)
 set(MRCOV_TEST_TIER unit)
-mrcov_test(golden_runs_test golden_runs_test.cc)
+# The golden hashes compare results, which a sanitizer build only reproduces slowly: its 1 400
+# runs of the report studies took five minutes under AddressSanitizer, the largest single cost of
+# CI. Release checks them; the code they exercise runs under the sanitizers in the other tests.
+if(NOT MRCOV_SANITIZE)
+  mrcov_test(golden_runs_test golden_runs_test.cc)
+endif()
 
 # With MPI: `mpirun -np R mrcov sweep` against the single-process sweep (mpi_sweep_test.py).
 # Open MPI refuses to run as root without the two variables; CI runs as root.

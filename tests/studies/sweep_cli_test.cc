@@ -308,12 +308,13 @@ int WaitFor(pid_t pid, double seconds) {
 }
 
 TEST(SweepCliTest, InterruptKeepsSortedFinishedRunsAndNoSummary) {
-  // 2 algorithms (not in name order) x 100 000 seeds of the reference scenario, minutes of work
-  // on two cores, interrupted by the sweep's test hook (MRCOV_SIGNAL_AFTER_RUNS,
-  // engine/cli/interrupt.h) when its 300th run finishes: an exact point, no timing.
+  // 2 algorithms (not in name order) x 100 000 seeds of the reference scenario shortened to 100
+  // iterations, minutes of work on two cores, interrupted by the sweep's test hook
+  // (MRCOV_SIGNAL_AFTER_RUNS, engine/cli/interrupt.h) when its 300th run finishes: an exact
+  // point, no timing.
   const fs::path dir = TestDir();
   WriteText(dir / "intr.json", R"({"name": "intr", "algorithms": ["modified", "existing"],
-    "seeds": {"count": 100000}})");
+    "seeds": {"count": 100000}, "overrides": {"iterations": 100}})");
   constexpr size_t kTotal = 200000;
   constexpr size_t kSignalAfter = 300;
   const fs::path folder = dir / "out" / "intr";
