@@ -71,6 +71,24 @@ std::string ManyObstaclesSubsection(const std::vector<io::Reference>& suite,
   return md;
 }
 
+// A signed-rank test can hold where the mean difference is negative (differences in favour of a
+// that outrank, but sum to less than, those in favour of b). A reader who sees "holds" beside a
+// negative mean should be told which question was answered.
+std::string NegativeMeansThatHold(const std::vector<Tested>& tests) {
+  std::vector<std::string> studies;
+  for (const Tested& t : tests) {
+    const io::ReferenceComparison& c = *t.comparison;
+    if (t.holds && c.pairs > 0 && c.difference.mean < 0.0) studies.push_back(t.study);
+  }
+  if (studies.empty()) return "";
+  return "\nH1 holds with a negative mean difference a - b in " + Listed(studies) +
+         ": Wilcoxon's signed-rank test asks whether the differences lie above zero by their "
+         "ranks (whether the positive ones outrank the negative ones), not whether their mean "
+         "does. There the differences in favour of a outweigh those in favour of b by rank, "
+         "while those in favour of b are the larger in sum: their rows say that a tends to be "
+         "the larger, not that it is the larger on average.\n";
+}
+
 }  // namespace
 
 std::string WorldSection(const std::string& folder) {
@@ -114,6 +132,7 @@ std::string WorldSection(const std::string& folder) {
       std::to_string(tests.size()) +
       " tests are one family, decided by Holm's step-down procedure at level " +
       Fixed(kFamilyLevel, 2) + "; H1 holds in " + std::to_string(Holding(tests)) + " of them.\n";
+  md += NegativeMeansThatHold(tests);
   for (size_t s = 0; s < references.size(); ++s) {
     const io::Reference& r = references[s];
     md += "\n### " + r.study + "\n\n" + descriptions[s] + " " + std::to_string(r.seed_count) +

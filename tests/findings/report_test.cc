@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "engine/cli/report_scale.h"
 #include "engine/cli/report_world.h"
@@ -129,6 +130,57 @@ TEST(ReportCommand, WorldSectionCountsItsRowsWithAndWithoutTheSuite) {
   const int suite_studies =
       static_cast<int>(std::size(cli::kManyObstaclesModels) * std::size(cli::kManyObstaclesCounts));
   EXPECT_EQ(rows.tests - fewer.tests, suite_studies);
+}
+
+// The cells of a table row "| a | b | ... |", trimmed.
+std::vector<std::string> Cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::istringstream fields(line.substr(1));
+  for (std::string cell; std::getline(fields, cell, '|');) {
+    const size_t b = cell.find_first_not_of(' ');
+    const size_t e = cell.find_last_not_of(' ');
+    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  return cells;
+}
+
+// The studies of the world section whose comparison holds with a negative mean difference are
+// the ones its prose names as such, in row order (none named when there are none).
+TEST(ReportCommand, WorldSectionNamesTheHoldingRowsWithANegativeMean) {
+  const fs::path dir = test::TestDirectory();
+  test::Process p;
+  const std::string section = WorldSection(Report(kReferences, dir, &p));
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  std::vector<std::string> negative;
+  std::string study;
+  std::istringstream lines(section);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("### ")) study = line.substr(4);
+    if (!line.ends_with("| **holds** |")) continue;
+    const std::vector<std::string> cells = Cells(line);
+    ASSERT_GE(cells.size(), 8u) << line;
+    // Rows of the suite's table name their study first; the others are under their heading.
+    const std::string name = cells.size() == 9 ? cells[0] : study;
+    if (std::stod(cells[cells.size() - 4]) < 0.0) negative.push_back(name);
+  }
+  const std::string said = "\nH1 holds with a negative mean difference a - b in ";
+  if (negative.empty()) {
+    EXPECT_EQ(section.find(said), std::string::npos) << section;
+    return;
+  }
+  const size_t at = section.find(said);
+  ASSERT_NE(at, std::string::npos) << section;
+  const size_t from = at + said.size();
+  // "a", "a and b", "a, b and c": the names between the separators, in order.
+  std::string listed = section.substr(from, section.find(": ", from) - from);
+  std::vector<std::string> names;
+  for (size_t cut;
+       (cut = std::min(listed.find(", "), listed.find(" and "))) != std::string::npos;) {
+    names.push_back(listed.substr(0, cut));
+    listed = listed.substr(cut + (listed.compare(cut, 2, ", ") == 0 ? 2 : 5));
+  }
+  names.push_back(listed);
+  EXPECT_EQ(names, negative) << section;
 }
 
 // The section on the scale suite: every size's two comparisons a row, its counts said as its rows
