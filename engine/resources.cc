@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <utility>
 #include <vector>
 
 #include "engine/model.h"
@@ -163,10 +165,18 @@ uint64_t EstimateBytes(const Scenario& scenario, bool trace) {
 
 namespace {
 
+// What one observation of a least-squares window costs in the fit of each iteration, in
+// sample-robot pairs (both slopes: about 8 ns against the fused kernel's 0.17 ns a pair).
+constexpr double kFittedEntryWork = 50.0;
+
 struct Work {
   double total = 0.0;
-  double partition = 0.0;  // per iteration
-  double avoidance = 0.0;  // per iteration
+  // Per iteration:
+  double partition = 0.0;
+  double avoidance = 0.0;  // against the robots and the moving obstacles
+  double statics = 0.0;    // against the static obstacles, a polygon by its edges
+  double sensing = 0.0;    // the velocity estimates: a least-squares fit runs over its window
+  double PerIteration() const { return partition + avoidance + statics + sensing; }
 };
 
 Work WorkOf(const Scenario& s) {
@@ -176,10 +186,22 @@ Work WorkOf(const Scenario& s) {
       s.samples.kind == SampleKind::kGrid ? GridSampleCount(s) : s.samples.uniform_count;
   const double candidates =
       2.0 + static_cast<double>(s.avoidance.speeds) * static_cast<double>(s.avoidance.headings);
+  double static_parts = 0.0;
+  for (const StaticObstacleDef& o : s.static_obstacles) {
+    static_parts += 1.0 + static_cast<double>(o.vertices.size());
+  }
+  const double tracks =
+      obstacles * (s.sensing.obstacle_observation == ObstacleObservation::kPerRobot ? robots : 1);
+  const double fitted =
+      s.sensing.velocity_estimator == VelocityEstimator::kLeastSquares
+          ? std::min(static_cast<double>(s.sensing.window), static_cast<double>(s.iterations) + 1)
+          : 1.0;
   Work w;
   w.partition = samples * robots;
   w.avoidance = robots * candidates * (robots + obstacles);
-  w.total = samples + static_cast<double>(s.iterations) * (w.partition + w.avoidance);
+  w.statics = robots * candidates * static_parts;
+  w.sensing = kFittedEntryWork * tracks * fitted;
+  w.total = samples + static_cast<double>(s.iterations) * w.PerIteration();
   return w;
 }
 
@@ -225,16 +247,24 @@ std::optional<Problem> CheckWork(const Scenario& s, const ResourceLimits& limits
   const Work w = WorkOf(s);
   if (w.total <= limits.work_per_run) return std::nullopt;
   const bool samples = s.samples.kind == SampleKind::kGrid;
-  const char* field = s.iterations > 1000000 ? "iterations"
-                      : w.partition > w.avoidance
-                          ? (samples ? "samples.grid_cells" : "samples.uniform_count")
-                          : "avoidance.speeds";
+  // The field of the largest term, unless the iterations alone are beyond reason.
+  const std::pair<double, const char*> terms[] = {
+      {w.partition, samples ? "samples.grid_cells" : "samples.uniform_count"},
+      {w.avoidance, "avoidance.speeds"},
+      {w.statics, "static_obstacles"},
+      {w.sensing, "sensing.window"}};
+  const char* field =
+      s.iterations > 1000000
+          ? "iterations"
+          : std::max_element(std::begin(terms), std::end(terms), [](const auto& a, const auto& b) {
+              return a.first < b.first;
+            })->second;
   return Problem{field,
                  "a run of at most " + FormatNumber(limits.work_per_run) +
                      " operations (iterations x (samples x robots + candidates x robots x "
-                     "threats))",
+                     "(threats + static obstacles' edges) + 50 x tracks x sensing.window))",
                  "about " + FormatNumber(w.total) + " operations (" + std::to_string(s.iterations) +
-                     " iterations x " + FormatNumber(w.partition + w.avoidance) + ")"};
+                     " iterations x " + FormatNumber(w.PerIteration()) + ")"};
 }
 
 }  // namespace

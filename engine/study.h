@@ -49,11 +49,18 @@ struct Comparison {
   ComparisonSide a, b;
 };
 
+// The most seeds a study runs per point and algorithm (seeds.count, --seeds), and the most points
+// its grid expands to: beyond, a sweep's journal and outputs outgrow any disk, and its points
+// alone (about 1.4 KB each) any memory.
+inline constexpr int kMaxSeedCount = 100000000;
+inline constexpr double kMaxGridPoints = 100000;
+
 struct Study {
   std::string name;
   std::string description;
-  std::string file;         // where it was read from
-  std::string file_sha256;  // of the file's bytes
+  std::string file;           // where it was read from
+  std::string scenario_file;  // the base scenario's file, when the study names one
+  std::string file_sha256;    // of the file's bytes
   std::vector<Algorithm> algorithms;
   uint64_t base_seed = 0;
   int seed_count = 0;

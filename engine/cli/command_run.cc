@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include "engine/cli/arguments.h"
 #include "engine/cli/commands.h"
@@ -69,6 +71,23 @@ void PrintSummary(const std::string& source, const engine::Model& model,
   std::printf("compute time %.2f ms\n", s.compute_seconds * 1e3);
 }
 
+// "a character device": what a file that is neither regular nor a folder is, for messages.
+std::string SpecialFileKind(std::filesystem::file_type type) {
+  using std::filesystem::file_type;
+  switch (type) {
+    case file_type::character:
+      return "a character device";
+    case file_type::block:
+      return "a block device";
+    case file_type::fifo:
+      return "a pipe";
+    case file_type::socket:
+      return "a socket";
+    default:
+      return "not a regular file";
+  }
+}
+
 // Throws InputError unless `path` (given by `option`) can be written: not a folder, in a folder
 // that exists and is writable, or can be made in one that is.
 void CheckOutputFile(const std::string& path, const std::string& option) {
@@ -76,8 +95,15 @@ void CheckOutputFile(const std::string& path, const std::string& option) {
   const std::string where = "command line: " + option + ": ";
   if (path.empty()) throw io::InputError(where + "expected a file name, found \"\"");
   std::error_code error;
-  if (fs::is_directory(path, error)) {
+  const fs::file_status status = fs::status(path, error);
+  if (fs::is_directory(status)) {
     throw io::InputError(where + "expected a file, found the folder \"" + path + "\"");
+  }
+  // An output is written beside its target and renamed over it: over a device, a pipe or a
+  // socket that would replace the special file itself (as root, /dev/null with it).
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    throw io::InputError(where + "expected a regular file or a new one, found \"" + path +
+                         "\", which is " + SpecialFileKind(status.type()));
   }
   // The nearest folder that exists: the file's, or the one its missing folders are made in.
   fs::path folder = fs::path(path).parent_path();
@@ -91,6 +117,15 @@ void CheckOutputFile(const std::string& path, const std::string& option) {
     throw io::InputError(where + "\"" + path + "\" cannot be written: \"" + folder.string() +
                          "\": " + std::strerror(errno));
   }
+}
+
+// Whether two paths name one file (an existing one by its device and inode, through links).
+bool SameFile(const std::string& a, const std::string& b) {
+  std::error_code error, error_a, error_b;
+  if (std::filesystem::equivalent(a, b, error)) return true;
+  const std::filesystem::path canonical_a = std::filesystem::weakly_canonical(a, error_a);
+  const std::filesystem::path canonical_b = std::filesystem::weakly_canonical(b, error_b);
+  return !error_a && !error_b && canonical_a == canonical_b;
 }
 
 // Throws InputError when two outputs are one file.
@@ -142,6 +177,16 @@ int RunCommand(const std::vector<std::string>& args) {
   }
   if (trace_path && json_path) {
     CheckDistinct({{*trace_path, ""}, {*json_path, ""}}, {"--trace", "--json"});
+  }
+  // An output over the scenario read would replace it.
+  if (!a.positional().empty()) {
+    for (const auto& [output, option] : {std::pair{trace_path, "--trace"}, {json_path, "--json"}}) {
+      if (output && SameFile(*output, a.positional()[0])) {
+        throw io::InputError("command line: " + std::string(option) +
+                             ": expected a file other than the scenario read (\"" +
+                             a.positional()[0] + "\"), found the same file \"" + *output + "\"");
+      }
+    }
   }
 
   engine::ResourceLimits limits;

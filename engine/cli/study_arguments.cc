@@ -1,10 +1,32 @@
 #include "engine/cli/study_arguments.h"
 
+#include <filesystem>
+
 #include "engine/batch.h"
 #include "engine/cli/arguments.h"
 #include "engine/io/input_error.h"
+#include "engine/study.h"
 
 namespace mrcov::cli {
+
+namespace {
+
+// Throws InputError unless `out` is a folder or can be made one: it, or the nearest of its
+// parents that exists, is a folder.
+void RequireFolderOrNew(const std::string& out) {
+  namespace fs = std::filesystem;
+  if (out.empty()) throw io::InputError("command line: --out: expected a folder, found \"\"");
+  std::error_code error;
+  fs::path existing = out;
+  while (!existing.empty() && !fs::exists(existing, error)) existing = existing.parent_path();
+  if (existing.empty() || fs::is_directory(existing, error)) return;
+  throw io::InputError("command line: --out: expected a folder or a new one, found \"" + out +
+                       "\"" +
+                       (existing == fs::path(out) ? "" : ", under \"" + existing.string() + "\"") +
+                       ", which is not a folder");
+}
+
+}  // namespace
 
 StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const char* command,
                                    const std::set<std::string>& extra_options,
@@ -30,7 +52,7 @@ StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const c
   }
   if (parsed.file.empty()) throw io::InputError(where + ": expected a study file, found nothing");
   if (const auto seeds = a.Unsigned("--seeds")) {
-    if (*seeds < 1 || *seeds > 100000000) {
+    if (*seeds < 1 || *seeds > static_cast<uint64_t>(engine::kMaxSeedCount)) {
       throw io::InputError("command line: --seeds: expected an integer in [1, 1e8], found " +
                            std::to_string(*seeds));
     }
@@ -43,7 +65,10 @@ StudyArguments ParseStudyArguments(const std::vector<std::string>& args, const c
     }
     parsed.threads = static_cast<int>(*threads);
   }
-  if (const auto out = a.Value("--out")) parsed.out = *out;
+  if (const auto out = a.Value("--out")) {
+    parsed.out = *out;
+    RequireFolderOrNew(parsed.out);
+  }
   parsed.runs = runs;
   if (const auto limit = runs ? a.Value("--memory-limit") : std::nullopt) {
     parsed.limits.memory_bytes = ParseMemoryLimit(*limit);
@@ -84,8 +109,41 @@ uint64_t ParseMemoryLimit(const std::string& text) {
   return value << shift;
 }
 
+namespace {
+
+// Whether `file` lies inside `folder` (both as they resolve, through links).
+bool Inside(const std::string& file, const std::string& folder) {
+  std::error_code error_file, error_folder;
+  const std::filesystem::path f = std::filesystem::weakly_canonical(file, error_file);
+  const std::filesystem::path d = std::filesystem::weakly_canonical(folder, error_folder);
+  if (error_file || error_folder) return false;
+  auto it = f.begin();
+  for (auto part = d.begin(); part != d.end(); ++part, ++it) {
+    if (part->empty()) continue;  // a trailing separator
+    if (it == f.end() || *it != *part) return false;
+  }
+  return it != f.end();
+}
+
+// A study's results replace the folder <out>/<study>: an input inside it would go with them.
+void RefuseInputsInResults(const StudyArguments& a, const std::vector<engine::Study>& studies) {
+  for (const engine::Study& study : studies) {
+    const std::string folder = a.out + "/" + study.name;
+    for (const std::string& input : {a.file, study.file, study.scenario_file}) {
+      if (input.empty() || !Inside(input, folder)) continue;
+      throw io::InputError(
+          "command line: --out: expected a folder whose study folders hold "
+          "none of the files read, found \"" +
+          input + "\" inside \"" + folder + "\", which the results of " + study.name + " replace");
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<engine::Study> LoadStudies(const StudyArguments& a) {
   std::vector<engine::Study> studies = io::LoadSuite(a.file, a.changes);
+  RefuseInputsInResults(a, studies);
   for (const engine::Study& study : studies) {
     if (a.runs) io::RequireStudyFits(study, engine::EffectiveThreadCount(a.threads), a.limits);
   }

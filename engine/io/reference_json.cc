@@ -1,5 +1,8 @@
 #include "engine/io/reference_json.h"
 
+#include <cmath>
+#include <string>
+
 #include "engine/io/files.h"
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
@@ -109,11 +112,35 @@ std::string ParseReferenceLabel(const nlohmann::json& point, const std::string& 
   return Guarded(file, [&] { return point.at("label").get<std::string>(); });
 }
 
+namespace {
+
+// Throws InputError naming the field unless a metric's values are ones a sweep can write: a
+// count of runs >= 0, a finite mean, a finite sd >= 0, a robot numbered from 1, bins of
+// counts >= 0. A changed file would otherwise give a check its verdict from impossible numbers.
+void RequireWritable(const ReferenceMetric& metric, const nlohmann::json& m,
+                     const std::string& file, const std::string& where) {
+  auto fail = [&](const char* field, const std::string& expected) {
+    throw InputError(file, where + "." + field, expected, m.at(field).dump());
+  };
+  if (metric.sample.n < 0) fail("n", "a count of runs >= 0");
+  if (!m.at("robot").is_null() && metric.robot < 0) fail("robot", "null or a robot from 1");
+  if (metric.sample.n > 0 && !std::isfinite(metric.sample.mean)) fail("mean", "a finite mean");
+  if (metric.sample.n > 0 && !(metric.sample.sd >= 0.0 && std::isfinite(metric.sample.sd))) {
+    fail("sd", "a finite standard deviation >= 0");
+  }
+  for (const auto& [value, count] : metric.histogram) {
+    if (count < 0) fail("histogram", "bins [value, count] with counts >= 0");
+  }
+}
+
+}  // namespace
+
 ReferenceCell ParseReferenceCell(const nlohmann::json& r, const std::string& file) {
   return Guarded(file, [&] {
     ReferenceCell cell;
     cell.point = Integer<size_t>(r.at("point"));
     cell.algorithm = r.at("algorithm").get<std::string>();
+    size_t index = 0;
     for (const auto& m : r.at("metrics")) {
       ReferenceMetric metric;
       metric.name = m.at("name").get<std::string>();
@@ -124,6 +151,9 @@ ReferenceCell ParseReferenceCell(const nlohmann::json& r, const std::string& fil
         metric.sample.sd = m.at("sd").get<double>();
       }
       if (m.contains("histogram")) metric.histogram = ParseHistogram(m.at("histogram"));
+      RequireWritable(metric, m, file,
+                      "results[point " + std::to_string(cell.point) + ", " + cell.algorithm +
+                          "].metrics[" + std::to_string(index++) + "]");
       if (m.contains("any_fraction")) {
         metric.nonzero = static_cast<int64_t>(std::llround(m.at("any_fraction").get<double>() *
                                                            static_cast<double>(metric.sample.n)));

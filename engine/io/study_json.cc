@@ -1,6 +1,7 @@
 #include "engine/io/study_json.h"
 
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 
 #include "engine/io/comparison_json.h"
@@ -45,7 +46,8 @@ json* FieldOrFail(json& scenario, const std::string& file, const std::string& wh
   return node;
 }
 
-engine::Scenario BaseScenario(JsonReader& r, const std::string& file) {
+// The study's base scenario; `scenario_file` is set to the file it names, if any.
+engine::Scenario BaseScenario(JsonReader& r, const std::string& file, std::string& scenario_file) {
   if (!r.Has("scenario")) return engine::Scenario{};
   const json& node = r.Raw("scenario");
   if (node.is_string()) {
@@ -58,7 +60,8 @@ engine::Scenario BaseScenario(JsonReader& r, const std::string& file) {
                        Describe(node) + ", but " + base.string() +
                            (missing ? " does not exist" : " is a directory"));
     }
-    return LoadScenario(base.string());
+    scenario_file = base.string();
+    return LoadScenario(scenario_file);
   }
   if (node.is_object()) return ScenarioFromJson(node, file, "scenario");
   r.Fail("scenario", "a file name or an inline scenario object", node);
@@ -177,7 +180,7 @@ engine::Study StudyFromText(const std::string& text, const std::string& file,
   }
   r.Read("description", study.description);
 
-  json scenario = ScenarioToJson(BaseScenario(r, file));
+  json scenario = ScenarioToJson(BaseScenario(r, file, study.scenario_file));
   if (r.Has("overrides")) {
     const json& overrides = r.Raw("overrides");
     if (!overrides.is_object()) r.Fail("overrides", "an object of field paths", overrides);
@@ -233,9 +236,9 @@ engine::Study StudyFromText(const std::string& text, const std::string& file,
     }
     seeds.Finish();
     if (changes.seed_count) count = *changes.seed_count;
-    if (count < 1) {
+    if (count < 1 || count > engine::kMaxSeedCount) {
       throw InputError(changes.seed_count ? kCommandLine : file,
-                       changes.seed_count ? "--seeds" : "seeds.count", "an integer >= 1",
+                       changes.seed_count ? "--seeds" : "seeds.count", "an integer in [1, 1e8]",
                        std::to_string(count));
     }
     if (base < 0) throw InputError(file, "seeds.base", "an integer >= 0", std::to_string(base));
@@ -246,6 +249,19 @@ engine::Study StudyFromText(const std::string& text, const std::string& file,
   const json* comparisons = r.Has("comparisons") ? &r.Raw("comparisons") : nullptr;
   r.Finish();
 
+  // The grid's size before any of it is expanded: a product of axes can be astronomical.
+  double points = 1.0;
+  for (const std::vector<Axis>& group : groups) {
+    points *= static_cast<double>(group.front().values.size());
+  }
+  if (points > engine::kMaxGridPoints) {
+    char found[64];
+    std::snprintf(found, sizeof found, "%.4g points", points);
+    throw InputError(file, "grid",
+                     "a grid of at most 100000 points (the product of its axes' lengths; split "
+                     "a larger one into studies)",
+                     found);
+  }
   // Every axis must name a field no other axis or command-line override covers, and each of
   // its values must make a valid scenario alone.
   std::vector<const Axis*> seen;

@@ -3,6 +3,7 @@
 // nothing on standard output, and no output file created or truncated.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
@@ -434,6 +435,104 @@ TEST_F(BadInput, CandidateSetThatDoesNotFitInMemory) {
 }
 
 // 2^31 - 1 iterations: hours of work per run (and a trace of hundreds of GB).
+// Static obstacles and a least-squares window count in the cap on a run's work: 30 000 small
+// discs over 2e6 iterations, or a window of 2e6 observations per robot and obstacle, would
+// take days.
+TEST_F(BadInput, StaticObstaclesAndWindowsThatTakeForever) {
+  std::string discs;
+  for (int d = 0; d < 30000; ++d) {
+    discs += std::string(d ? "," : "") + R"({"shape": "disc", "centre": [5, 5], "radius": 0.01})";
+  }
+  const Process statics =
+      RunScenario(R"({"iterations": 900000, "static_obstacles": [)" + discs + "]}");
+  ExpectRefusedAt(statics, "static_obstacles");
+  EXPECT_NE(statics.err.find("operations"), std::string::npos) << statics.err;
+  const Process window = RunScenario(
+      R"({"iterations": 900000, "samples": {"grid_cells": [1, 1]}, "avoidance": {"method": "none"},
+          "sensing": {"velocity_estimator": "least_squares", "window": 2000000,
+                      "obstacle_observation": "per_robot"}})");
+  ExpectRefusedAt(window, "sensing.window");
+}
+
+// An output is written beside its target and renamed over it: over a pipe or a device that
+// would replace the special file, and over the scenario it would replace the input.
+TEST_F(BadInput, OutputsThatAreSpecialFilesOrTheInput) {
+  WriteText(scenario_, R"({"iterations": 5})");
+  const fs::path pipe = dir_ / "pipe";
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0644), 0);
+  const Process fifo = RunMrcov({"run", scenario_, "--json", pipe.string()}, dir_);
+  EXPECT_EQ(fifo.exit_code, 2) << fifo.err;
+  EXPECT_EQ(fifo.err,
+            "mrcov: command line: --json: expected a regular file or a new one, found \"" +
+                pipe.string() + "\", which is a pipe\n");
+  EXPECT_TRUE(fs::is_fifo(pipe));
+  const Process device = RunMrcov({"run", scenario_, "--trace", "/dev/null"}, dir_);
+  EXPECT_EQ(device.exit_code, 2) << device.err;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  const Process same = RunMrcov({"run", scenario_, "--json", scenario_}, dir_);
+  EXPECT_EQ(same.exit_code, 2) << same.err;
+  EXPECT_EQ(same.err,
+            "mrcov: command line: --json: expected a file other than the scenario read "
+            "(\"" +
+                scenario_ + "\"), found the same file \"" + scenario_ + "\"\n");
+  EXPECT_EQ(ReadText(scenario_), R"({"iterations": 5})");
+}
+
+// A sweep replaces <out>/<study>: a study or scenario file inside it would go with the old
+// results. And --out must be a folder or a new one.
+TEST_F(BadInput, SweepWhoseResultsWouldReplaceItsInputsOrIntoAFile) {
+  const fs::path inside = dir_ / "out" / "tiny";
+  fs::create_directories(inside);
+  const std::string scenario = R"({"iterations": 5, "samples": {"grid_cells": [10, 10]}})";
+  WriteText(inside / "base.json", scenario);
+  WriteText(inside / "study.json", R"({"name": "tiny", "scenario": "base.json",
+    "algorithms": ["modified"], "seeds": {"count": 2}})");
+  const Process p = RunMrcov({"sweep", (inside / "study.json").string(), "--out",
+                              (dir_ / "out").string(), "--threads", "1"},
+                             dir_);
+  EXPECT_EQ(p.exit_code, 2) << p.err;
+  EXPECT_NE(p.err.find("mrcov: command line: --out: expected a folder whose study folders hold "
+                       "none of the files read, found \""),
+            std::string::npos)
+      << p.err;
+  EXPECT_EQ(ReadText(inside / "base.json"), scenario);
+  EXPECT_EQ(Listing(inside), (std::vector<std::string>{"base.json", "study.json"}));
+  WriteText(dir_ / "afile", "");
+  for (const fs::path& out : {dir_ / "afile", dir_ / "afile" / "sub"}) {
+    const Process q =
+        RunMrcov({"validate", (inside / "study.json").string(), "--out", out.string()}, dir_);
+    EXPECT_EQ(q.exit_code, 2) << q.err;
+    EXPECT_NE(q.err.find("mrcov: command line: --out: expected a folder or a new one, found \"" +
+                         out.string() + "\""),
+              std::string::npos)
+        << q.err;
+  }
+}
+
+// A grid is sized before it is expanded (three axes of 1000 values: 1e9 points), and a study's
+// seeds.count has --seeds' range.
+TEST_F(BadInput, StudyGridOrSeedCountBeyondReason) {
+  std::string values;
+  for (int v = 0; v < 1000; ++v) values += std::string(v ? "," : "") + std::to_string(1 + v);
+  const fs::path grid = dir_ / "grid.json";
+  WriteText(grid, R"({"name": "g", "grid": [{"iterations": [)" + values +
+                      R"(]}, {"robots.gain": [)" + values + R"(]}, {"avoidance.speeds": [)" +
+                      values + "]}]}");
+  const auto start = std::chrono::steady_clock::now();
+  const Process g = RunMrcov({"validate", grid.string()}, dir_);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30);
+  EXPECT_EQ(g.exit_code, 2) << g.err;
+  EXPECT_EQ(g.err, "mrcov: " + grid.string() +
+                       ": grid: expected a grid of at most 100000 points (the product of its "
+                       "axes' lengths; split a larger one into studies), found 1e+09 points\n");
+  const fs::path seeds = dir_ / "seeds.json";
+  WriteText(seeds, R"({"name": "s", "seeds": {"count": 2147483647}})");
+  const Process s = RunMrcov({"validate", seeds.string()}, dir_);
+  EXPECT_EQ(s.exit_code, 2) << s.err;
+  EXPECT_EQ(s.err, "mrcov: " + seeds.string() +
+                       ": seeds.count: expected an integer in [1, 1e8], found 2147483647\n");
+}
+
 TEST_F(BadInput, IterationsThatTakeForever) {
   const Process p = RunScenario(R"({"iterations": 2147483647})");
   ExpectRefusedAt(p, "iterations");

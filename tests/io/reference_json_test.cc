@@ -57,5 +57,32 @@ TEST(ReferenceJson, IntegersThatDoNotFitAreRefused) {
   refused(bad, "a negative point");
 }
 
+// Values a sweep never writes, each refused naming its field: a check would otherwise judge
+// against them (a negative count made the reference's mean read as 0).
+TEST(ReferenceJson, ImpossibleStatisticsAreRefusedNamingTheField) {
+  const nlohmann::json good = SmallSummary();
+  const nlohmann::json& metrics = good["results"][0]["metrics"];
+  size_t per_robot = 0;
+  while (per_robot < metrics.size() && metrics[per_robot]["robot"].is_null()) ++per_robot;
+  ASSERT_LT(per_robot, metrics.size());
+  const auto refused = [&](size_t metric, const char* field, const nlohmann::json& value,
+                           const std::string& expected) {
+    nlohmann::json bad = good;
+    bad["results"][0]["metrics"][metric][field] = value;
+    try {
+      ParseReference(bad, "s.json");
+      ADD_FAILURE() << "accepted " << field << " = " << value.dump();
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "s.json: results[point 0, modified].metrics[" +
+                                           std::to_string(metric) + "]." + field + ": expected " +
+                                           expected + ", found " + value.dump());
+    }
+  };
+  refused(0, "n", -5, "a count of runs >= 0");
+  refused(0, "sd", -1, "a finite standard deviation >= 0");
+  refused(per_robot, "robot", 0, "null or a robot from 1");
+  refused(per_robot, "robot", -1, "null or a robot from 1");
+}
+
 }  // namespace
 }  // namespace mrcov::io
