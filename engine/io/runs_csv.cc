@@ -1,6 +1,7 @@
 #include "engine/io/runs_csv.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <type_traits>
 
@@ -36,6 +37,24 @@ T ReadField(const std::string& field, const std::string& where, const std::strin
                      "\"" + field + "\"");
   }
   return value;
+}
+
+// The integers of a row are counts (>= 0) or iterations (>= 0, or -1 for never): a row that a
+// run cannot have written would otherwise be summarised (a negative collision count among them).
+void RequireCountOrIteration(int value, const std::string& where, const std::string& column) {
+  const bool iteration = column.find("iteration") != std::string::npos;
+  if (value >= 0 || (iteration && value == -1)) return;
+  throw InputError(where, column, iteration ? "an iteration >= 0, or -1 for never" : "a count >= 0",
+                   std::to_string(value));
+}
+
+// A time a run took: finite and >= 0.
+double ReadSeconds(const std::string& field, const std::string& where, const char* column) {
+  const double seconds = ReadField<double>(field, where, column);
+  if (!(seconds >= 0.0 && std::isfinite(seconds))) {
+    throw InputError(where, column, "a time in seconds >= 0", "\"" + field + "\"");
+  }
+  return seconds;
 }
 
 }  // namespace
@@ -216,6 +235,7 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   auto next = [&](auto parsed) {
     using T = decltype(parsed);
     const T value = ReadField<T>(fields[at], where, columns_[at]);
+    if constexpr (std::is_same_v<T, int>) RequireCountOrIteration(value, where, columns_[at]);
     ++at;
     return value;
   };
@@ -283,8 +303,8 @@ engine::JobResult RunsCsv::Parse(size_t job, const std::string& runs_line, const
   if (timing.size() != 5) {
     throw InputError(timing_where, "(row)", "5 fields", std::to_string(timing.size()));
   }
-  s.compute_seconds = ReadField<double>(timing[3], timing_where, "compute_seconds");
-  s.decision_seconds = ReadField<double>(timing[4], timing_where, "decision_seconds");
+  s.compute_seconds = ReadSeconds(timing[3], timing_where, "compute_seconds");
+  s.decision_seconds = ReadSeconds(timing[4], timing_where, "decision_seconds");
   // Everything else in the row, including which job it is, is checked by formatting it again.
   auto job_name = [&] {
     return "job " + std::to_string(job) + " (point " + std::to_string(r.index.point) + ", " +

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -137,6 +138,47 @@ TEST(RunsCsvTest, RefusesRowsThatAreNotTheJobs) {
       ErrorOf(study, 5, extra).find("runs.csv:9: collisions_4: expected \"\" (the row of job 5"),
       std::string::npos)
       << ErrorOf(study, 5, extra);
+}
+
+// Values no run writes: a negative count, an iteration below -1, a negative or non-finite time.
+TEST(RunsCsvTest, RefusesCountsAndTimesNoRunWrites) {
+  const engine::Study study = TwoPointStudy();
+  const RunsCsv csv(study);
+  const std::string row = WithoutNewline(csv.Row(ResultOf(study, 5)));
+  std::vector<std::string> fields = SplitCsvLine(row);
+  auto with = [&](const std::string& column, const std::string& value) {
+    std::vector<std::string> changed = fields;
+    std::vector<std::string> header = SplitCsvLine(WithoutNewline(csv.Header()));
+    const auto at = std::find(header.begin(), header.end(), column) - header.begin();
+    changed[static_cast<size_t>(at)] = value;
+    std::string line;
+    for (size_t f = 0; f < changed.size(); ++f) line += (f ? "," : "") + CsvField(changed[f]);
+    return line;
+  };
+  EXPECT_NE(ErrorOf(study, 5, with("collisions_2", "-5"))
+                .find("runs.csv:9: collisions_2: expected a count >= 0, found -5"),
+            std::string::npos)
+      << ErrorOf(study, 5, with("collisions_2", "-5"));
+  EXPECT_NE(ErrorOf(study, 5, with("obstacle_exit_iteration", "-2"))
+                .find("runs.csv:9: obstacle_exit_iteration: expected an iteration >= 0, or -1 for "
+                      "never, found -2"),
+            std::string::npos);
+  // -1, never, is what the row holds there: read back.
+  EXPECT_EQ(ErrorOf(study, 5, with("obstacle_exit_iteration", "-1")), "no error");
+  const engine::JobResult written = ResultOf(study, 5);
+  std::string timing = WithoutNewline(csv.TimingRow(written));
+  for (const char* bad : {"-1", "inf", "nan"}) {
+    const std::string damaged = timing.substr(0, timing.rfind(',')) + "," + bad;
+    try {
+      csv.Parse(5, row, "runs.csv:9", damaged, "timing.csv:9");
+      ADD_FAILURE() << "accepted decision_seconds " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "timing.csv:9: decision_seconds: expected a time in "
+                "seconds >= 0, found \"" +
+                    std::string(bad) + "\"");
+    }
+  }
 }
 
 }  // namespace
