@@ -131,11 +131,9 @@ bool SameFile(const std::string& a, const std::string& b) {
 // Throws InputError when two outputs are one file.
 void CheckDistinct(const std::vector<std::pair<std::string, std::string>>& files,
                    const std::vector<std::string>& options) {
-  std::error_code error;
   for (size_t i = 0; i < files.size(); ++i) {
     for (size_t j = i + 1; j < files.size(); ++j) {
-      if (std::filesystem::weakly_canonical(files[i].first, error) ==
-          std::filesystem::weakly_canonical(files[j].first, error)) {
+      if (SameFile(files[i].first, files[j].first)) {
         throw io::InputError("command line: " + options[i] + " and " + options[j] +
                              " name the same file \"" + files[j].first +
                              "\": give each output a file of its own");

@@ -255,12 +255,14 @@ engine::Study StudyFromText(const std::string& text, const std::string& file,
     points *= static_cast<double>(group.front().values.size());
   }
   if (points > engine::kMaxGridPoints) {
+    char expected[128];
+    std::snprintf(expected, sizeof expected,
+                  "a grid of at most %.0f points (the product of its axes' lengths; split a "
+                  "larger one into studies)",
+                  engine::kMaxGridPoints);
     char found[64];
     std::snprintf(found, sizeof found, "%.4g points", points);
-    throw InputError(file, "grid",
-                     "a grid of at most 100000 points (the product of its axes' lengths; split "
-                     "a larger one into studies)",
-                     found);
+    throw InputError(file, "grid", expected, found);
   }
   // Every axis must name a field no other axis or command-line override covers, and each of
   // its values must make a valid scenario alone.
