@@ -67,6 +67,25 @@ class Checker {
     Finite(Index(path, 0), v[0]);
     Finite(Index(path, 1), v[1]);
   }
+  // A finite number of magnitude at most kMaxScale: a coordinate, length, speed or noise.
+  void Scale(const std::string& path, double v) {
+    Finite(path, v);
+    if (!problem && !(std::abs(v) <= kMaxScale)) {
+      problem = Problem{path, "a number of magnitude at most 1e150", Format(v)};
+    }
+  }
+  void ScalePoint(const std::string& path, const Vec2& v) {
+    Scale(Index(path, 0), v[0]);
+    Scale(Index(path, 1), v[1]);
+  }
+  void PositiveScale(const std::string& path, double v) {
+    Positive(path, v);
+    Scale(path, v);
+  }
+  void NonNegativeScale(const std::string& path, double v) {
+    NonNegative(path, v);
+    Scale(path, v);
+  }
   void Inside(const std::string& path, const Vec2& v, const kernels::ConvexPolygon& bound) {
     FinitePoint(path, v);
     if (!problem && !kernels::Contains(bound, v[0], v[1])) {
@@ -84,9 +103,9 @@ void CheckSensingLimits(Checker& c, const SensingDef& d) {
   if (!c.problem && !(d.field_of_view > 0 && d.field_of_view <= 360)) {
     c.problem = Problem{"sensing.field_of_view", "degrees in (0, 360]", Format(d.field_of_view)};
   }
-  c.NonNegative("sensing.velocity_noise", d.velocity_noise);
-  c.NonNegative("sensing.kalman_process_noise", d.kalman_process_noise);
-  c.Positive("sensing.kalman_measurement_floor", d.kalman_measurement_floor);
+  c.NonNegativeScale("sensing.velocity_noise", d.velocity_noise);
+  c.NonNegativeScale("sensing.kalman_process_noise", d.kalman_process_noise);
+  c.PositiveScale("sensing.kalman_measurement_floor", d.kalman_measurement_floor);
 }
 
 // The grid's cell centres inside the bound, one by one in GridSamples's order, without storing
@@ -135,8 +154,8 @@ const char* kAtBoundNames[] = {"stop", "bounce", "wrap", "leave"};
 // An obstacle's motion model and its parameters (docs/model.md, section 9).
 void CheckObstacleMotion(Checker& c, const std::string& p, const ObstacleDef& o, const Scenario& s,
                          const kernels::ConvexPolygon& bound) {
-  c.NonNegative(p + ".random_walk.step_std", o.random_walk.step_std);
-  c.Positive(p + ".random_walk.speed_max", o.random_walk.speed_max);
+  c.NonNegativeScale(p + ".random_walk.step_std", o.random_walk.step_std);
+  c.PositiveScale(p + ".random_walk.speed_max", o.random_walk.speed_max);
   c.NonNegative(p + ".unicycle.turn_rate_max", o.unicycle.turn_rate_max);
   if (c.problem) return;
   const char* at_bound = kAtBoundNames[static_cast<size_t>(o.at_bound)];
@@ -202,8 +221,8 @@ std::optional<Problem> ValidateStaticObstacles(const Scenario& s,
     const std::string p = Index("static_obstacles", i);
     const StaticObstacleDef& o = s.static_obstacles[i];
     if (o.shape == StaticShape::kDisc) {
-      c.FinitePoint(p + ".centre", o.centre);
-      c.Positive(p + ".radius", o.radius);
+      c.ScalePoint(p + ".centre", o.centre);
+      c.PositiveScale(p + ".radius", o.radius);
       if (!c.problem && !o.vertices.empty()) {
         return Problem{p + ".vertices", "no vertices for a disc",
                        std::to_string(o.vertices.size()) + " vertices"};
@@ -217,7 +236,7 @@ std::optional<Problem> ValidateStaticObstacles(const Scenario& s,
     Eigen::ArrayXd x(static_cast<Eigen::Index>(o.vertices.size()));
     Eigen::ArrayXd y(x.size());
     for (size_t v = 0; v < o.vertices.size(); ++v) {
-      c.FinitePoint(Index(p + ".vertices", v), o.vertices[v]);
+      c.ScalePoint(Index(p + ".vertices", v), o.vertices[v]);
       x[static_cast<Eigen::Index>(v)] = o.vertices[v][0];
       y[static_cast<Eigen::Index>(v)] = o.vertices[v][1];
     }
@@ -291,7 +310,7 @@ std::optional<Problem> Validate(const Scenario& s) {
   Eigen::ArrayXd bx(s.bound.size());
   Eigen::ArrayXd by(s.bound.size());
   for (size_t v = 0; v < s.bound.size(); ++v) {
-    c.FinitePoint(Index("bound", v), s.bound[v]);
+    c.ScalePoint(Index("bound", v), s.bound[v]);
     bx[static_cast<Eigen::Index>(v)] = s.bound[v][0];
     by[static_cast<Eigen::Index>(v)] = s.bound[v][1];
   }
@@ -312,14 +331,14 @@ std::optional<Problem> Validate(const Scenario& s) {
     const std::string p = Index("density", i);
     const DensityComponent& d = s.density[i];
     c.Positive(p + ".weight", d.weight);
-    c.FinitePoint(p + ".mean", d.mean);
+    c.ScalePoint(p + ".mean", d.mean);
     c.Positive(p + ".sigma[0]", d.sigma[0]);
     c.Positive(p + ".sigma[1]", d.sigma[1]);
     c.Finite(p + ".rho", d.rho);
     if (!c.problem && !(std::abs(d.rho) < 1.0)) {
       return Problem{p + ".rho", "a correlation with |rho| < 1", Format(d.rho)};
     }
-    c.FinitePoint(p + ".mean_velocity", d.mean_velocity);
+    c.ScalePoint(p + ".mean_velocity", d.mean_velocity);
   }
   if (c.problem) return c.problem;
   // The density's mass, its moments and H are sums of phi(q) A / S times 1, q and |q - x|^2:
@@ -395,9 +414,25 @@ std::optional<Problem> Validate(const Scenario& s) {
     }
   }
 
-  c.Positive("robots.radius", s.robots.radius);
-  c.Positive("robots.speed_max", s.robots.speed_max);
+  c.PositiveScale("robots.radius", s.robots.radius);
+  c.PositiveScale("robots.speed_max", s.robots.speed_max);
+  if (!c.problem && !(s.robots.speed_max * s.dt <= kMaxScale)) {
+    return Problem{"robots.speed_max", "a speed whose step speed_max * dt is at most 1e150",
+                   Format(s.robots.speed_max) + " with dt " + Format(s.dt)};
+  }
   c.Positive("robots.gain", s.robots.gain);
+  // u* = gain (C - x) / dt before its clip to speed_max, C and x in the bound.
+  if (!c.problem) {
+    const double diameter = std::hypot(bound.x.maxCoeff() - bound.x.minCoeff(),
+                                       bound.y.maxCoeff() - bound.y.minCoeff());
+    if (!(s.robots.gain * diameter / s.dt <= kMaxScale)) {
+      return Problem{"robots.gain",
+                     "a gain whose preferred velocity before the clip, gain * (the bound's "
+                     "diameter) / dt, is at most 1e150",
+                     Format(s.robots.gain) + " with dt " + Format(s.dt) + " and a diameter of " +
+                         Format(diameter)};
+    }
+  }
   if (!c.problem && s.robots.starts.empty()) {
     return Problem{"robots.starts", "at least one robot", "none"};
   }
@@ -419,40 +454,40 @@ std::optional<Problem> Validate(const Scenario& s) {
   for (size_t i = 0; i < s.obstacles.size(); ++i) {
     const std::string p = Index("obstacles", i);
     const ObstacleDef& o = s.obstacles[i];
-    c.Positive(p + ".radius", o.radius);
+    c.PositiveScale(p + ".radius", o.radius);
     c.Inside(p + ".start", o.start, bound);
-    c.FinitePoint(p + ".velocity", o.velocity);
+    c.ScalePoint(p + ".velocity", o.velocity);
     c.NonNegative(p + ".aggressiveness", o.aggressiveness);
-    c.NonNegative(p + ".noise_per_aggressiveness", o.noise_per_aggressiveness);
+    c.NonNegativeScale(p + ".noise_per_aggressiveness", o.noise_per_aggressiveness);
     c.Between(p + ".responsibility", o.responsibility, 0.0, 1.0, "a share in [0, 1]");
     CheckObstacleMotion(c, p, o, s, bound);
   }
 
-  c.NonNegative("sensing.position_noise", s.sensing.position_noise);
+  c.NonNegativeScale("sensing.position_noise", s.sensing.position_noise);
   c.AtLeast("sensing.window", s.sensing.window, 2);
-  c.NonNegative("sensing.robot_position_noise", s.sensing.robot_position_noise);
-  c.NonNegative("sensing.robot_velocity_noise", s.sensing.robot_velocity_noise);
+  c.NonNegativeScale("sensing.robot_position_noise", s.sensing.robot_position_noise);
+  c.NonNegativeScale("sensing.robot_velocity_noise", s.sensing.robot_velocity_noise);
   CheckSensingLimits(c, s.sensing);
 
-  c.Positive("patrol.radius", s.patrol.radius);
-  c.Positive("patrol.speed", s.patrol.speed);
+  c.PositiveScale("patrol.radius", s.patrol.radius);
+  c.PositiveScale("patrol.speed", s.patrol.speed);
   c.Between("patrol.settle_fraction", s.patrol.settle_fraction, 0.0, 1.0, "a fraction in [0, 1]");
 
-  c.Positive("avoidance.safety_margin", s.avoidance.safety_margin);
-  c.NonNegative("avoidance.clearance", s.avoidance.clearance);
-  c.Positive("avoidance.horizon", s.avoidance.horizon);
-  c.Positive("avoidance.robot_horizon", s.avoidance.robot_horizon);
+  c.PositiveScale("avoidance.safety_margin", s.avoidance.safety_margin);
+  c.NonNegativeScale("avoidance.clearance", s.avoidance.clearance);
+  c.PositiveScale("avoidance.horizon", s.avoidance.horizon);
+  c.PositiveScale("avoidance.robot_horizon", s.avoidance.robot_horizon);
   c.AtLeast("avoidance.speeds", s.avoidance.speeds, 1);
   c.AtLeast("avoidance.headings", s.avoidance.headings, 1);
-  c.Positive("avoidance.orca.neighbor_dist", s.avoidance.orca.neighbor_dist);
+  c.PositiveScale("avoidance.orca.neighbor_dist", s.avoidance.orca.neighbor_dist);
   c.AtLeast("avoidance.orca.max_neighbors", s.avoidance.orca.max_neighbors, 1);
   c.AtLeast("avoidance.max_neighbors", s.avoidance.max_neighbors, 0);  // 0: all
-  c.Positive("avoidance.orca.time_horizon", s.avoidance.orca.time_horizon);
-  c.Positive("avoidance.orca.time_horizon_obst", s.avoidance.orca.time_horizon_obst);
-  c.Positive("avoidance.apf.influence", s.avoidance.apf.influence);
+  c.PositiveScale("avoidance.orca.time_horizon", s.avoidance.orca.time_horizon);
+  c.PositiveScale("avoidance.orca.time_horizon_obst", s.avoidance.orca.time_horizon_obst);
+  c.PositiveScale("avoidance.apf.influence", s.avoidance.apf.influence);
   c.NonNegative("avoidance.apf.gain", s.avoidance.apf.gain);
 
-  c.Positive("coverage.epsilon", s.coverage.epsilon);
+  c.PositiveScale("coverage.epsilon", s.coverage.epsilon);
 
   const TaskDef& task = s.task;
   if (!c.problem && task.kind == TaskKind::kNavigation &&
@@ -468,15 +503,15 @@ std::optional<Problem> Validate(const Scenario& s) {
   for (size_t i = 0; i < task.goals.size(); ++i) {
     c.Inside(Index("task.goals", i), task.goals[i], bound);
   }
-  c.Positive("task.preferred_speed", task.preferred_speed);
-  c.NonNegative("task.goal_tolerance", task.goal_tolerance);
-  c.NonNegative("task.start_noise", task.start_noise);
-  c.NonNegative("task.goal_noise", task.goal_noise);
+  c.PositiveScale("task.preferred_speed", task.preferred_speed);
+  c.NonNegativeScale("task.goal_tolerance", task.goal_tolerance);
+  c.NonNegativeScale("task.start_noise", task.start_noise);
+  c.NonNegativeScale("task.goal_noise", task.goal_noise);
   if (!c.problem && task.kind == TaskKind::kCoverage && task.goal_noise > 0.0) {
     return Problem{"task.goal_noise", "0 with task.kind \"coverage\" (its goals are centroids)",
                    Format(task.goal_noise)};
   }
-  c.NonNegative("task.preferred_jitter", task.preferred_jitter);
+  c.NonNegativeScale("task.preferred_jitter", task.preferred_jitter);
   if (c.problem) return c.problem;
   return ValidateStaticObstacles(s, bound);
 }

@@ -17,6 +17,10 @@ struct Problem {
 // The range of dt: below it the velocity gain (C - x) / dt overflows for ordinary bounds.
 inline constexpr double kMinDt = 1e-9;
 inline constexpr double kMaxDt = 1e9;
+// The largest magnitude of a coordinate, length, speed or noise, and of a robot's step
+// speed_max * dt and its preferred velocity before the clip: twice this, squared, is still a
+// finite double, so distances, relative velocities and their squares cannot overflow.
+inline constexpr double kMaxScale = 1e150;
 // Grids of up to this many cells have their density's mass checked by Validate (a pass over
 // the centres); larger ones when compiled.
 inline constexpr double kMassCheckCells = 1 << 20;

@@ -49,11 +49,33 @@ const Case kCases[] = {
      "a non-convex or degenerate polygon"},
     {"BoundVertexNotFinite", [](Scenario& s) { s.bound[2][1] = kInf; }, "bound[2][1]",
      "a finite number", "inf"},
+    // Squared differences of 1e300 overflowed: the convexity test called it degenerate.
+    {"BoundVertexHuge", [](Scenario& s) { s.bound[2][0] = 1e300; }, "bound[2][0]",
+     "a number of magnitude at most 1e150", "1e+300"},
     {"DtZero", [](Scenario& s) { s.dt = 0; }, "dt", "a number in [1e-9, 1e9]", "0"},
     // A subnormal dt made (C - x) / dt infinite and every position NaN.
     {"DtSubnormal", [](Scenario& s) { s.dt = 1e-310; }, "dt", "a number in [1e-9, 1e9]", "1e-310"},
     {"DtHuge", [](Scenario& s) { s.dt = 1e10; }, "dt", "a number in [1e-9, 1e9]", "1e+10"},
     {"DtNaN", [](Scenario& s) { s.dt = kNaN; }, "dt", "a finite number", "nan"},
+    // A speed or a gain near the largest double made the step or u* infinite: the run's
+    // backstop caught it, naming no field.
+    {"SpeedMaxHuge", [](Scenario& s) { s.robots.speed_max = 5e307; }, "robots.speed_max",
+     "a number of magnitude at most 1e150", "5e+307"},
+    {"SpeedMaxStepHuge",
+     [](Scenario& s) {
+       s.robots.speed_max = 1e145;
+       s.dt = 1e9;
+     },
+     "robots.speed_max", "a speed whose step speed_max * dt is at most 1e150",
+     "1e+145 with dt 1e+09"},
+    {"GainHuge", [](Scenario& s) { s.robots.gain = 1e150; }, "robots.gain",
+     "a gain whose preferred velocity before the clip, gain * (the bound's diameter) / dt, is at "
+     "most 1e150",
+     "1e+150 with dt 1 and a diameter of 14.142135623730951"},
+    {"ObstacleVelocityHuge", [](Scenario& s) { s.obstacles[0].velocity[1] = -1e200; },
+     "obstacles[0].velocity[1]", "a number of magnitude at most 1e150", "-1e+200"},
+    {"HorizonHuge", [](Scenario& s) { s.avoidance.horizon = 1e151; }, "avoidance.horizon",
+     "a number of magnitude at most 1e150", "1e+151"},
     {"IterationsZero", [](Scenario& s) { s.iterations = 0; }, "iterations", "an integer >= 1", "0"},
     {"NoDensity", [](Scenario& s) { s.density.clear(); }, "density", "at least one component",
      "none"},
