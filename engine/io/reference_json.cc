@@ -7,6 +7,7 @@
 #include "engine/io/input_error.h"
 #include "engine/io/json_reader.h"
 #include "engine/io/scenario_json.h"
+#include "engine/metrics.h"
 
 namespace mrcov::io {
 
@@ -43,6 +44,14 @@ auto Guarded(const std::string& file, Read read) {
     throw InputError(file + ": expected a summary.json written by mrcov sweep, found " +
                      "a file that is not one (" + e.what() + ")");
   }
+}
+
+// What a JSON exception says, without its "[json.exception.type_error.302] " prefix.
+std::string JsonProblem(const nlohmann::json::exception& e) {
+  const std::string what = e.what();
+  const size_t end = what.find("] ");
+  if (!what.starts_with("[json.exception.") || end == std::string::npos) return what;
+  return what.substr(end + 2);
 }
 
 engine::Histogram ParseHistogram(const nlohmann::json& bins) {
@@ -142,21 +151,35 @@ ReferenceCell ParseReferenceCell(const nlohmann::json& r, const std::string& fil
     cell.algorithm = r.at("algorithm").get<std::string>();
     size_t index = 0;
     for (const auto& m : r.at("metrics")) {
+      const std::string where = "results[point " + std::to_string(cell.point) + ", " +
+                                cell.algorithm + "].metrics[" + std::to_string(index++) + "]";
       ReferenceMetric metric;
-      metric.name = m.at("name").get<std::string>();
-      metric.robot = m.at("robot").is_null() ? -1 : Integer<int>(m.at("robot")) - 1;
-      metric.sample.n = Integer<int64_t>(m.at("n"));
-      if (metric.sample.n > 0) {
-        metric.sample.mean = m.at("mean").get<double>();
-        metric.sample.sd = m.at("sd").get<double>();
+      try {
+        metric.name = m.at("name").get<std::string>();
+        metric.robot = m.at("robot").is_null() ? -1 : Integer<int>(m.at("robot")) - 1;
+        metric.sample.n = Integer<int64_t>(m.at("n"));
+        if (metric.sample.n > 0) {
+          metric.sample.mean = m.at("mean").get<double>();
+          metric.sample.sd = m.at("sd").get<double>();
+        }
+        if (m.contains("histogram")) metric.histogram = ParseHistogram(m.at("histogram"));
+        if (m.contains("any_fraction")) {
+          metric.nonzero = static_cast<int64_t>(std::llround(m.at("any_fraction").get<double>() *
+                                                             static_cast<double>(metric.sample.n)));
+        }
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(file, where,
+                         "a metric as mrcov sweep writes it (a name, a robot or null, a count n, "
+                         "and with n > 0 a mean and an sd)",
+                         JsonProblem(e));
       }
-      if (m.contains("histogram")) metric.histogram = ParseHistogram(m.at("histogram"));
-      RequireWritable(metric, m, file,
-                      "results[point " + std::to_string(cell.point) + ", " + cell.algorithm +
-                          "].metrics[" + std::to_string(index++) + "]");
-      if (m.contains("any_fraction")) {
-        metric.nonzero = static_cast<int64_t>(std::llround(m.at("any_fraction").get<double>() *
-                                                           static_cast<double>(metric.sample.n)));
+      RequireWritable(metric, m, file, where);
+      // A name check never looks up would leave its statistics untested without a word.
+      if (!engine::FindMetric(metric.name, metric.robot >= 0)) {
+        throw InputError(file, where + ".name",
+                         metric.robot >= 0 ? "a per-robot metric of mrcov's metric table"
+                                           : "a whole-run metric of mrcov's metric table",
+                         m.at("name").dump());
       }
       cell.metrics.push_back(metric);
     }

@@ -86,3 +86,47 @@ TEST(ReferenceJson, ImpossibleStatisticsAreRefusedNamingTheField) {
 
 }  // namespace
 }  // namespace mrcov::io
+
+namespace mrcov::io {
+namespace {
+
+// A metric whose field has the wrong type is refused naming the metric; a metric that is not in
+// the metric table (check would never look it up, leaving it untested without a word) is
+// refused naming its name.
+TEST(ReferenceJson, MetricsOfTheWrongTypeOrUnknownAreRefusedNamingThem) {
+  const nlohmann::json good = SmallSummary();
+  const auto message = [](const nlohmann::json& bad) {
+    try {
+      ParseReference(bad, "s.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const nlohmann::json& metrics = good["results"][0]["metrics"];
+  size_t whole = 0;  // the first whole-run metric
+  while (whole < metrics.size() && !metrics[whole]["robot"].is_null()) ++whole;
+  ASSERT_LT(whole, metrics.size());
+  const std::string at =
+      "s.json: results[point 0, modified].metrics[" + std::to_string(whole) + "]";
+  nlohmann::json bad = good;
+  bad["results"][0]["metrics"][whole]["mean"] = "x";
+  EXPECT_EQ(message(bad),
+            at + ": expected a metric as mrcov sweep "
+                 "writes it (a name, a robot or null, a count n, and with n > 0 a mean and an sd), "
+                 "found type must be number, but is string");
+  bad = good;
+  bad["results"][0]["metrics"][whole]["name"] = "colisions";
+  EXPECT_EQ(message(bad), at + ".name: expected a whole-run metric of mrcov's metric table, "
+                               "found \"colisions\"");
+  // A whole-run metric's name given a robot.
+  bad = good;
+  const std::string name = metrics[whole]["name"];
+  bad["results"][0]["metrics"][whole]["robot"] = 1;
+  EXPECT_EQ(
+      message(bad),
+      at + ".name: expected a per-robot metric of mrcov's metric table, found \"" + name + "\"");
+}
+
+}  // namespace
+}  // namespace mrcov::io
