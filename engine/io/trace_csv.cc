@@ -1,5 +1,6 @@
 #include "engine/io/trace_csv.h"
 
+#include <cmath>
 #include <string_view>
 #include <vector>
 
@@ -103,10 +104,22 @@ class RowReader {
             const std::vector<std::string_view>& fields)
       : file_(file), line_(line), columns_(columns), fields_(fields) {}
 
-  double Number() {
+  // A position, goal, error or heading: finite in every trace a run writes.
+  double Finite() {
     const std::string_view text = fields_[next_];
     double value = 0.0;
-    if (!ParseWhole(text, value)) Fail("a number", Shown(text));
+    if (!ParseWhole(text, value) || !std::isfinite(value)) Fail("a finite number", Shown(text));
+    ++next_;
+    return value;
+  }
+
+  // The objective: finite, or nan where the run did not compute it; never infinite.
+  double FiniteOrNaN() {
+    const std::string_view text = fields_[next_];
+    double value = 0.0;
+    if (!ParseWhole(text, value) || std::isinf(value)) {
+      Fail("a finite number or nan (not computed)", Shown(text));
+    }
     ++next_;
     return value;
   }
@@ -201,22 +214,22 @@ engine::Trace TraceFromCsv(const std::string& text, const std::string& file) {
     }
     t.iteration.push_back(k);
     for (size_t i = 0; i < n; ++i) {
-      t.robot_x.push_back(row.Number());
-      t.robot_y.push_back(row.Number());
-      t.goal_x.push_back(row.Number());
-      t.goal_y.push_back(row.Number());
+      t.robot_x.push_back(row.Finite());
+      t.robot_y.push_back(row.Finite());
+      t.goal_x.push_back(row.Finite());
+      t.goal_y.push_back(row.Finite());
       t.in_collision.push_back(row.Flag());
     }
     for (size_t j = 0; j < m; ++j) {
-      t.obstacle_x.push_back(row.Number());
-      t.obstacle_y.push_back(row.Number());
-      t.observed_x.push_back(row.Number());
-      t.observed_y.push_back(row.Number());
+      t.obstacle_x.push_back(row.Finite());
+      t.obstacle_y.push_back(row.Finite());
+      t.observed_x.push_back(row.Finite());
+      t.observed_y.push_back(row.Finite());
       t.obstacle_active.push_back(row.Flag());
     }
-    t.position_error.push_back(row.Number());
-    t.objective.push_back(row.Number());
-    for (size_t i = 0; headings && i < n; ++i) t.heading.push_back(row.Number());
+    t.position_error.push_back(row.Finite());
+    t.objective.push_back(row.FiniteOrNaN());
+    for (size_t i = 0; headings && i < n; ++i) t.heading.push_back(row.Finite());
   }
   if (t.iteration.empty()) {
     throw InputError(file, "line 2", "at least one row after the header", "none");

@@ -65,10 +65,22 @@ TEST(TraceFromCsv, NoObstaclesAndCrLfLineEnds) {
   EXPECT_EQ(t.objective, (std::vector<double>{2, 1.5}));
 }
 
-TEST(TraceFromCsv, NonFiniteNumbersAsTheWriterWritesThem) {
-  const engine::Trace t = TraceFromCsv(kHeader + "0,1,2,3,4,0,inf,-inf,nan,4,1,0.5,2\n", "t.csv");
-  EXPECT_TRUE(std::isinf(t.obstacle_x[0]));
-  EXPECT_TRUE(std::isnan(t.observed_x[0]));
+// A run writes nan for an objective it did not compute, and no other non-finite number: a
+// position that is not finite would leave a point out of the plot without a word.
+TEST(TraceFromCsv, OnlyTheObjectiveMayBeNaN) {
+  const engine::Trace t = TraceFromCsv(kHeader + "0,1,2,3,4,0,1,4,1,4,1,0.5,nan\n", "t.csv");
+  EXPECT_TRUE(std::isnan(t.objective[0]));
+  EXPECT_EQ(ErrorOf(kHeader + "0,nan,2,3,4,0,1,4,1,4,1,0.5,2\n"),
+            "t.csv: line 2, column x_1: expected a finite number, found \"nan\"");
+  EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,inf,4,1,4,1,0.5,2\n"),
+            "t.csv: line 2, column obstacle_x_1: expected a finite number, found \"inf\"");
+  EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,1,4,-inf,4,1,0.5,2\n"),
+            "t.csv: line 2, column observed_x_1: expected a finite number, found \"-inf\"");
+  EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,1,4,1,4,1,nan,2\n"),
+            "t.csv: line 2, column position_error: expected a finite number, found \"nan\"");
+  EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,1,4,1,4,1,0.5,inf\n"),
+            "t.csv: line 2, column objective: expected a finite number or nan (not computed), "
+            "found \"inf\"");
 }
 
 TEST(TraceFromCsv, ErrorsNameTheFileLineAndColumn) {
@@ -83,17 +95,19 @@ TEST(TraceFromCsv, ErrorsNameTheFileLineAndColumn) {
   EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,1,4,1,4,1,0.5,2\n0,1,2\n"),
             "t.csv: line 3: expected 13 comma-separated fields, found 3");
   EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,1,4,1,4,1,0.5,2\n1,1,2,3,abc,0,1,4,1,4,1,0.5,2\n"),
-            "t.csv: line 3, column goal_y_1: expected a number, found \"abc\"");
+            "t.csv: line 3, column goal_y_1: expected a finite number, found \"abc\"");
   EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,2,1,4,1,4,1,0.5,2\n"),
             "t.csv: line 2, column collision_1: expected 0 or 1, found \"2\"");
   EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,1,4,1,4,1,0.5,\n"),
-            "t.csv: line 2, column objective: expected a number, found \"\"");
+            "t.csv: line 2, column objective: expected a finite number or nan (not computed), "
+            "found \"\"");
   EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,1,4,1,4,1,0.5,2\n5,1,2,3,4,0,1,4,1,4,1,0.5,2\n"),
             "t.csv: line 3, column k: expected iteration 1, found 5");
   EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,1,4,1,4,1,0.5,2\n\n1,1,2,3,4,0,1,4,1,4,1,0.5,2\n"),
             "t.csv: line 3: expected a row of the trace, found an empty line");
   EXPECT_EQ(ErrorOf(kHeader + "0,1,2,3,4,0,1,4,1,4,1,0.5,2 \n"),
-            "t.csv: line 2, column objective: expected a number, found \"2 \"");
+            "t.csv: line 2, column objective: expected a finite number or nan (not computed), "
+            "found \"2 \"");
 }
 
 }  // namespace
