@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "kernels/partition_simd.h"
+#include "kernels/partition_simd.h"  // and <immintrin.h> with AVX2
 
 namespace mrcov::kernels {
 namespace {
@@ -163,6 +163,38 @@ Index FindCandidates(const SampleTiles& tiles, Index t, const RobotIndex& grid,
   return k;
 }
 
+// The squared distances from a robot to the four corners of a box, one lane per corner where
+// AVX2 holds them: the same operations in the same order as the scalar form, so the same values.
+struct CornerDistances {
+#if defined(__AVX2__)
+  __m256d d2;
+  void Measure(const double (&corner_x)[4], const double (&corner_y)[4], double rx, double ry) {
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(corner_x), _mm256_set1_pd(rx));
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(corner_y), _mm256_set1_pd(ry));
+    d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+  }
+  // Whether at some corner this robot is within `tolerance` of `other`'s squared distance.
+  bool SomeCornerWithin(const CornerDistances& other, double tolerance) const {
+    const __m256d limit = _mm256_add_pd(other.d2, _mm256_set1_pd(tolerance));
+    return _mm256_movemask_pd(_mm256_cmp_pd(d2, limit, _CMP_LE_OQ)) != 0;
+  }
+#else
+  double d2[4];
+  void Measure(const double (&corner_x)[4], const double (&corner_y)[4], double rx, double ry) {
+    for (int c = 0; c < 4; ++c) {
+      const double dx = corner_x[c] - rx;
+      const double dy = corner_y[c] - ry;
+      d2[c] = dx * dx + dy * dy;
+    }
+  }
+  bool SomeCornerWithin(const CornerDistances& other, double tolerance) const {
+    bool within = false;  // all four corners, without branches
+    for (int c = 0; c < 4; ++c) within = within | (d2[c] <= other.d2[c] + tolerance);
+    return within;
+  }
+#endif
+};
+
 // FindCandidates for at most kFewRobots robots, without the grid: every robot's distances to
 // the box, and the second test against every robot instead of only the one achieving U. Any
 // robot a gives a valid second test (the header's argument holds for every a, with max_a for
@@ -177,10 +209,13 @@ Index FindCandidatesAmongAll(const SampleTiles& tiles, Index t,
   const double bx1 = tiles.max_x[t];
   const double by0 = tiles.min_y[t];
   const double by1 = tiles.max_y[t];
+  const double corner_x[4] = {bx0, bx1, bx0, bx1};
+  const double corner_y[4] = {by0, by0, by1, by1};
   const Index n = robot_x.size();
-  double* min_d2 = scratch.gathered_min_d2.data();
-  double* max_d2 = scratch.gathered_max_d2.data();
-  double corner_d2[4][kFewRobots];
+  eigen_assert(n <= kFewRobots);
+  double min_d2[kFewRobots];
+  double max_d2[kFewRobots];
+  CornerDistances corners[kFewRobots];
   double u = std::numeric_limits<double>::infinity();
   for (Index j = 0; j < n; ++j) {
     const double rx = robot_x[j];
@@ -192,13 +227,7 @@ Index FindCandidatesAmongAll(const SampleTiles& tiles, Index t,
     const double fy = std::max(std::abs(ry - by0), std::abs(ry - by1));
     max_d2[j] = fx * fx + fy * fy;
     u = std::min(u, max_d2[j]);
-    const double corner_x[4] = {bx0, bx1, bx0, bx1};
-    const double corner_y[4] = {by0, by0, by1, by1};
-    for (int c = 0; c < 4; ++c) {
-      const double dx = corner_x[c] - rx;
-      const double dy = corner_y[c] - ry;
-      corner_d2[c][j] = dx * dx + dy * dy;
-    }
+    corners[j].Measure(corner_x, corner_y, rx, ry);
   }
   const double bound = Bound(u);
   Index k = 0;
@@ -206,10 +235,7 @@ Index FindCandidatesAmongAll(const SampleTiles& tiles, Index t,
     bool keep = min_d2[j] <= bound;
     for (Index a = 0; a < n && keep; ++a) {
       const double tolerance = kRelativeMargin * (max_d2[j] + max_d2[a]) + kAbsoluteMargin;
-      bool reaches = false;
-      for (int c = 0; c < 4; ++c)
-        reaches = reaches | (corner_d2[c][j] <= corner_d2[c][a] + tolerance);
-      keep = reaches;
+      keep = corners[j].SomeCornerWithin(corners[a], tolerance);
     }
     if (!keep) continue;
     scratch.candidate[k] = static_cast<int>(j);
