@@ -52,7 +52,8 @@ try:
     from sklearn.cluster import KMeans
 except ImportError:
     KMeans = None
-    SKIPPED.append("scikit-learn is not installed (Debian: python3-sklearn): skipped")
+    SKIPPED.append("scikit-learn is not installed (Debian: python3-sklearn, "
+                   "scripts/setup --with-peers): skipped")
     print("peers: " + SKIPPED[-1])
 
 try:
