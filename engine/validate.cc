@@ -71,8 +71,25 @@ class Checker {
   void Scale(const std::string& path, double v) {
     Finite(path, v);
     if (!problem && !(std::abs(v) <= kMaxScale)) {
-      problem = Problem{path, "a number of magnitude at most 1e150", Format(v)};
+      problem = Problem{path, "a number of magnitude at most " + Format(kMaxScale), Format(v)};
     }
+  }
+  // A speed whose step, speed * dt (times `steps` for a drift over the whole run), is at most
+  // kMaxScale.
+  void Step(const std::string& path, double speed, double dt, double steps = 1.0) {
+    if (!problem && !(std::abs(speed) * dt * steps <= kMaxScale)) {
+      problem =
+          Problem{path,
+                  steps == 1.0 ? "a speed whose step, it times dt, is at most " + Format(kMaxScale)
+                               : "a drift whose displacement over the run, it times dt "
+                                 "times iterations, is at most " +
+                                     Format(kMaxScale),
+                  Format(speed) + " with dt " + Format(dt)};
+    }
+  }
+  void StepPoint(const std::string& path, const Vec2& v, double dt, double steps = 1.0) {
+    Step(Index(path, 0), v[0], dt, steps);
+    Step(Index(path, 1), v[1], dt, steps);
   }
   void ScalePoint(const std::string& path, const Vec2& v) {
     Scale(Index(path, 0), v[0]);
@@ -156,6 +173,7 @@ void CheckObstacleMotion(Checker& c, const std::string& p, const ObstacleDef& o,
                          const kernels::ConvexPolygon& bound) {
   c.NonNegativeScale(p + ".random_walk.step_std", o.random_walk.step_std);
   c.PositiveScale(p + ".random_walk.speed_max", o.random_walk.speed_max);
+  c.Step(p + ".random_walk.speed_max", o.random_walk.speed_max, s.dt);
   c.NonNegative(p + ".unicycle.turn_rate_max", o.unicycle.turn_rate_max);
   if (c.problem) return;
   const char* at_bound = kAtBoundNames[static_cast<size_t>(o.at_bound)];
@@ -339,6 +357,7 @@ std::optional<Problem> Validate(const Scenario& s) {
       return Problem{p + ".rho", "a correlation with |rho| < 1", Format(d.rho)};
     }
     c.ScalePoint(p + ".mean_velocity", d.mean_velocity);
+    c.StepPoint(p + ".mean_velocity", d.mean_velocity, s.dt, static_cast<double>(s.iterations));
   }
   if (c.problem) return c.problem;
   // The density's mass, its moments and H are sums of phi(q) A / S times 1, q and |q - x|^2:
@@ -416,21 +435,21 @@ std::optional<Problem> Validate(const Scenario& s) {
 
   c.PositiveScale("robots.radius", s.robots.radius);
   c.PositiveScale("robots.speed_max", s.robots.speed_max);
-  if (!c.problem && !(s.robots.speed_max * s.dt <= kMaxScale)) {
-    return Problem{"robots.speed_max", "a speed whose step speed_max * dt is at most 1e150",
-                   Format(s.robots.speed_max) + " with dt " + Format(s.dt)};
-  }
+  c.Step("robots.speed_max", s.robots.speed_max, s.dt);
   c.Positive("robots.gain", s.robots.gain);
-  // u* = gain (C - x) / dt before its clip to speed_max, C and x in the bound.
+  // u* = gain (C - x) / dt before its clip to speed_max, C and x in the bound, and the patrol's
+  // radial correction gain (r_patrol - d) / dt.
   if (!c.problem) {
     const double diameter = std::hypot(bound.x.maxCoeff() - bound.x.minCoeff(),
                                        bound.y.maxCoeff() - bound.y.minCoeff());
-    if (!(s.robots.gain * diameter / s.dt <= kMaxScale)) {
-      return Problem{"robots.gain",
-                     "a gain whose preferred velocity before the clip, gain * (the bound's "
-                     "diameter) / dt, is at most 1e150",
-                     Format(s.robots.gain) + " with dt " + Format(s.dt) + " and a diameter of " +
-                         Format(diameter)};
+    const double reach = std::max(diameter, s.patrol.radius);  // a NaN radius: refused below
+    if (!(s.robots.gain * reach / s.dt <= kMaxScale)) {
+      return Problem{
+          "robots.gain",
+          "a gain whose preferred velocity before the clip, gain * (the bound's "
+          "diameter or patrol.radius, the larger) / dt, is at most " +
+              Format(kMaxScale),
+          Format(s.robots.gain) + " with dt " + Format(s.dt) + " and a length of " + Format(reach)};
     }
   }
   if (!c.problem && s.robots.starts.empty()) {
@@ -457,8 +476,17 @@ std::optional<Problem> Validate(const Scenario& s) {
     c.PositiveScale(p + ".radius", o.radius);
     c.Inside(p + ".start", o.start, bound);
     c.ScalePoint(p + ".velocity", o.velocity);
+    c.StepPoint(p + ".velocity", o.velocity, s.dt);
     c.NonNegative(p + ".aggressiveness", o.aggressiveness);
     c.NonNegativeScale(p + ".noise_per_aggressiveness", o.noise_per_aggressiveness);
+    if (!c.problem && !(o.aggressiveness * o.noise_per_aggressiveness <= kMaxScale)) {
+      return Problem{p + ".aggressiveness",
+                     "an aggressiveness whose noise, it times noise_per_aggressiveness, is at "
+                     "most " +
+                         Format(kMaxScale),
+                     Format(o.aggressiveness) + " with noise_per_aggressiveness " +
+                         Format(o.noise_per_aggressiveness)};
+    }
     c.Between(p + ".responsibility", o.responsibility, 0.0, 1.0, "a share in [0, 1]");
     CheckObstacleMotion(c, p, o, s, bound);
   }

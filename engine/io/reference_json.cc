@@ -46,13 +46,39 @@ auto Guarded(const std::string& file, Read read) {
   }
 }
 
-// What a JSON exception says, without its "[json.exception.type_error.302] " prefix.
-std::string JsonProblem(const nlohmann::json::exception& e) {
-  const std::string what = e.what();
-  const size_t end = what.find("] ");
-  if (!what.starts_with("[json.exception.") || end == std::string::npos) return what;
-  return what.substr(end + 2);
-}
+// The fields of one metric of a reference, each read or refused naming it
+// ("results[point P, ALG].metrics[i].FIELD").
+struct MetricFields {
+  const nlohmann::json& metric;
+  const std::string& file;
+  const std::string& where;
+
+  const nlohmann::json& At(const char* key, const char* expected) const {
+    if (!metric.is_object()) throw InputError(file, where, "an object", Describe(metric));
+    if (!metric.contains(key)) throw InputError(file, where + "." + key, expected, "none");
+    return metric.at(key);
+  }
+  bool Null(const char* key) const { return At(key, "null or a robot from 1").is_null(); }
+  std::string String(const char* key) const {
+    const nlohmann::json& v = At(key, "a string");
+    if (!v.is_string()) throw InputError(file, where + "." + key, "a string", Describe(v));
+    return v.get<std::string>();
+  }
+  double Number(const char* key) const {
+    const nlohmann::json& v = At(key, "a number");
+    if (!v.is_number()) throw InputError(file, where + "." + key, "a number", Describe(v));
+    return v.get<double>();
+  }
+  template <typename T>
+  T Int(const char* key) const {
+    const nlohmann::json& v = At(key, "an integer");
+    try {
+      return Integer<T>(v);
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(file, where + "." + key, "an integer that fits its field", Describe(v));
+    }
+  }
+};
 
 engine::Histogram ParseHistogram(const nlohmann::json& bins) {
   engine::Histogram histogram;
@@ -154,24 +180,23 @@ ReferenceCell ParseReferenceCell(const nlohmann::json& r, const std::string& fil
       const std::string where = "results[point " + std::to_string(cell.point) + ", " +
                                 cell.algorithm + "].metrics[" + std::to_string(index++) + "]";
       ReferenceMetric metric;
+      const MetricFields fields{m, file, where};
+      metric.name = fields.String("name");
+      metric.robot = fields.Null("robot") ? -1 : fields.Int<int>("robot") - 1;
+      metric.sample.n = fields.Int<int64_t>("n");
+      if (metric.sample.n > 0) {
+        metric.sample.mean = fields.Number("mean");
+        metric.sample.sd = fields.Number("sd");
+      }
       try {
-        metric.name = m.at("name").get<std::string>();
-        metric.robot = m.at("robot").is_null() ? -1 : Integer<int>(m.at("robot")) - 1;
-        metric.sample.n = Integer<int64_t>(m.at("n"));
-        if (metric.sample.n > 0) {
-          metric.sample.mean = m.at("mean").get<double>();
-          metric.sample.sd = m.at("sd").get<double>();
-        }
         if (m.contains("histogram")) metric.histogram = ParseHistogram(m.at("histogram"));
-        if (m.contains("any_fraction")) {
-          metric.nonzero = static_cast<int64_t>(std::llround(m.at("any_fraction").get<double>() *
-                                                             static_cast<double>(metric.sample.n)));
-        }
-      } catch (const nlohmann::json::exception& e) {
-        throw InputError(file, where,
-                         "a metric as mrcov sweep writes it (a name, a robot or null, a count n, "
-                         "and with n > 0 a mean and an sd)",
-                         JsonProblem(e));
+      } catch (const nlohmann::json::exception&) {
+        throw InputError(file, where + ".histogram", "bins [value, count] of integers",
+                         Describe(m.at("histogram")));
+      }
+      if (m.contains("any_fraction")) {
+        metric.nonzero = static_cast<int64_t>(
+            std::llround(fields.Number("any_fraction") * static_cast<double>(metric.sample.n)));
       }
       RequireWritable(metric, m, file, where);
       // A name check never looks up would leave its statistics untested without a word.

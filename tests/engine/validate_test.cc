@@ -51,7 +51,7 @@ const Case kCases[] = {
      "a finite number", "inf"},
     // Squared differences of 1e300 overflowed: the convexity test called it degenerate.
     {"BoundVertexHuge", [](Scenario& s) { s.bound[2][0] = 1e300; }, "bound[2][0]",
-     "a number of magnitude at most 1e150", "1e+300"},
+     "a number of magnitude at most 1e+150", "1e+300"},
     {"DtZero", [](Scenario& s) { s.dt = 0; }, "dt", "a number in [1e-9, 1e9]", "0"},
     // A subnormal dt made (C - x) / dt infinite and every position NaN.
     {"DtSubnormal", [](Scenario& s) { s.dt = 1e-310; }, "dt", "a number in [1e-9, 1e9]", "1e-310"},
@@ -60,22 +60,54 @@ const Case kCases[] = {
     // A speed or a gain near the largest double made the step or u* infinite: the run's
     // backstop caught it, naming no field.
     {"SpeedMaxHuge", [](Scenario& s) { s.robots.speed_max = 5e307; }, "robots.speed_max",
-     "a number of magnitude at most 1e150", "5e+307"},
+     "a number of magnitude at most 1e+150", "5e+307"},
     {"SpeedMaxStepHuge",
      [](Scenario& s) {
        s.robots.speed_max = 1e145;
        s.dt = 1e9;
      },
-     "robots.speed_max", "a speed whose step speed_max * dt is at most 1e150",
+     "robots.speed_max", "a speed whose step, it times dt, is at most 1e+150",
      "1e+145 with dt 1e+09"},
     {"GainHuge", [](Scenario& s) { s.robots.gain = 1e150; }, "robots.gain",
-     "a gain whose preferred velocity before the clip, gain * (the bound's diameter) / dt, is at "
-     "most 1e150",
-     "1e+150 with dt 1 and a diameter of 14.142135623730951"},
+     "a gain whose preferred velocity before the clip, gain * (the bound's diameter or "
+     "patrol.radius, the larger) / dt, is at most 1e+150",
+     "1e+150 with dt 1 and a length of 14.142135623730951"},
+    {"GainTimesPatrolRadiusHuge",
+     [](Scenario& s) {
+       s.robots.gain = 1e10;
+       s.patrol.radius = 1e145;
+     },
+     "robots.gain",
+     "a gain whose preferred velocity before the clip, gain * (the bound's diameter or "
+     "patrol.radius, the larger) / dt, is at most 1e+150",
+     "1e+10 with dt 1 and a length of 1e+145"},
+    {"ObstacleStepHuge",
+     [](Scenario& s) {
+       s.obstacles[0].velocity = {1e145, 0};
+       s.dt = 1e9;
+     },
+     "obstacles[0].velocity[0]", "a speed whose step, it times dt, is at most 1e+150",
+     "1e+145 with dt 1e+09"},
+    {"DensityDriftHuge",
+     [](Scenario& s) {
+       s.density[0].mean_velocity = {0, 1e149};
+     },
+     "density[0].mean_velocity[1]",
+     "a drift whose displacement over the run, it times dt times iterations, is at most 1e+150",
+     "1e+149 with dt 1"},
+    // The noise aggressiveness * noise_per_aggressiveness overflowed: an obstacle at infinity.
+    {"ObstacleNoiseHuge",
+     [](Scenario& s) {
+       s.obstacles[0].aggressiveness = 1e300;
+       s.obstacles[0].noise_per_aggressiveness = 1e150;
+     },
+     "obstacles[0].aggressiveness",
+     "an aggressiveness whose noise, it times noise_per_aggressiveness, is at most 1e+150",
+     "1e+300 with noise_per_aggressiveness 1e+150"},
     {"ObstacleVelocityHuge", [](Scenario& s) { s.obstacles[0].velocity[1] = -1e200; },
-     "obstacles[0].velocity[1]", "a number of magnitude at most 1e150", "-1e+200"},
+     "obstacles[0].velocity[1]", "a number of magnitude at most 1e+150", "-1e+200"},
     {"HorizonHuge", [](Scenario& s) { s.avoidance.horizon = 1e151; }, "avoidance.horizon",
-     "a number of magnitude at most 1e150", "1e+151"},
+     "a number of magnitude at most 1e+150", "1e+151"},
     {"IterationsZero", [](Scenario& s) { s.iterations = 0; }, "iterations", "an integer >= 1", "0"},
     {"NoDensity", [](Scenario& s) { s.density.clear(); }, "density", "at least one component",
      "none"},

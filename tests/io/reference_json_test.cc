@@ -84,15 +84,9 @@ TEST(ReferenceJson, ImpossibleStatisticsAreRefusedNamingTheField) {
   refused(per_robot, "robot", -1, "null or a robot from 1");
 }
 
-}  // namespace
-}  // namespace mrcov::io
-
-namespace mrcov::io {
-namespace {
-
-// A metric whose field has the wrong type is refused naming the metric; a metric that is not in
-// the metric table (check would never look it up, leaving it untested without a word) is
-// refused naming its name.
+// A metric's field of the wrong type, or missing, is refused naming the field; a metric that is not
+// in the metric table (check would never look it up, leaving it untested without a word) is refused
+// naming its name.
 TEST(ReferenceJson, MetricsOfTheWrongTypeOrUnknownAreRefusedNamingThem) {
   const nlohmann::json good = SmallSummary();
   const auto message = [](const nlohmann::json& bad) {
@@ -111,10 +105,13 @@ TEST(ReferenceJson, MetricsOfTheWrongTypeOrUnknownAreRefusedNamingThem) {
       "s.json: results[point 0, modified].metrics[" + std::to_string(whole) + "]";
   nlohmann::json bad = good;
   bad["results"][0]["metrics"][whole]["mean"] = "x";
-  EXPECT_EQ(message(bad),
-            at + ": expected a metric as mrcov sweep "
-                 "writes it (a name, a robot or null, a count n, and with n > 0 a mean and an sd), "
-                 "found type must be number, but is string");
+  EXPECT_EQ(message(bad), at + ".mean: expected a number, found the string \"x\"");
+  bad = good;
+  bad["results"][0]["metrics"][whole].erase("n");
+  EXPECT_EQ(message(bad), at + ".n: expected an integer, found none");
+  bad = good;
+  bad["results"][0]["metrics"][whole]["n"] = 1.5;
+  EXPECT_EQ(message(bad), at + ".n: expected an integer that fits its field, found 1.5");
   bad = good;
   bad["results"][0]["metrics"][whole]["name"] = "colisions";
   EXPECT_EQ(message(bad), at + ".name: expected a whole-run metric of mrcov's metric table, "
