@@ -30,6 +30,7 @@ struct ScalarLanes {
   using T = Scalar;
   using V = Scalar;
   using M = bool;
+  static constexpr bool kVectorMasks = false;
   static constexpr int kWidth = 1;
   static V Load(const T* p) { return *p; }
   static V Set1(T a) { return a; }
@@ -55,6 +56,7 @@ struct Avx512Double {
   using T = double;
   using V = __m512d;
   using M = __mmask8;
+  static constexpr bool kVectorMasks = false;
   static constexpr int kWidth = 8;
   static V Load(const T* p) { return _mm512_loadu_pd(p); }
   static V Set1(T a) { return _mm512_set1_pd(a); }
@@ -83,6 +85,7 @@ struct Avx512Float {
   using T = float;
   using V = __m512;
   using M = __mmask16;
+  static constexpr bool kVectorMasks = false;
   static constexpr int kWidth = 16;
   static V Load(const T* p) { return _mm512_loadu_ps(p); }
   static V Set1(T a) { return _mm512_set1_ps(a); }
@@ -117,6 +120,7 @@ struct Avx2Double {
   using T = double;
   using V = __m256d;
   using M = __m256d;
+  static constexpr bool kVectorMasks = true;
   static constexpr int kWidth = 4;
   static V Load(const T* p) { return _mm256_loadu_pd(p); }
   static V Set1(T a) { return _mm256_set1_pd(a); }
@@ -129,6 +133,7 @@ struct Avx2Double {
   static M Greater(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
   static M Equal(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
   static M EqualWhere(M m, V a, V b) { return _mm256_and_pd(m, Equal(a, b)); }
+  static M AndNot(M not_these, M these) { return _mm256_andnot_pd(not_these, these); }
   static V Select(M m, V if_true, V if_false) { return _mm256_blendv_pd(if_false, if_true, m); }
   static V AddMasked(V acc, M m, V v) { return _mm256_add_pd(acc, _mm256_and_pd(m, v)); }
   static V AddProductMasked(V acc, M m, V a, V b) { return AddMasked(acc, m, Mul(a, b)); }
@@ -146,6 +151,7 @@ struct Avx2Float {
   using T = float;
   using V = __m256;
   using M = __m256;
+  static constexpr bool kVectorMasks = true;
   static constexpr int kWidth = 8;
   static V Load(const T* p) { return _mm256_loadu_ps(p); }
   static V Set1(T a) { return _mm256_set1_ps(a); }
@@ -158,6 +164,7 @@ struct Avx2Float {
   static M Greater(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
   static M Equal(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
   static M EqualWhere(M m, V a, V b) { return _mm256_and_ps(m, Equal(a, b)); }
+  static M AndNot(M not_these, M these) { return _mm256_andnot_ps(not_these, these); }
   static V Select(M m, V if_true, V if_false) { return _mm256_blendv_ps(if_false, if_true, m); }
   static V AddMasked(V acc, M m, V v) { return _mm256_add_ps(acc, _mm256_and_ps(m, v)); }
   static V AddProductMasked(V acc, M m, V a, V b) { return AddMasked(acc, m, Mul(a, b)); }
@@ -251,11 +258,15 @@ inline void NearestGroup(const Problem<typename L::T>& p, Index s, typename L::V
 // prefix minima pre[j] = min(d2[0..j]); best = pre[N - 1]. Robot j owns the lanes where no
 // lower robot reaches the minimum (pre[j - 1] > best) and its own distance does (d2[j] ==
 // best): the first robot reaching the minimum, ties to the lowest index, as the strict running
-// minimum of the scalar loop. The last robot needs no equality test, and the others one
-// compare under the mask of the first: two compares per robot and no mask arithmetic, which
-// on this hardware costs as much as the compares themselves. Then three masked adds per robot
-// (w, and w * x, w * y as fused multiply-adds: one rounding instead of two). Without
-// kObjective the objective is left out; the cells' sums are the same either way.
+// minimum of the scalar loop. The last robot needs no equality test. With AVX-512 the others
+// take one compare under the mask of the first: two compares per robot, as a mask operation
+// costs about as much as a compare there. With AVX2, where a mask is a vector and combining two
+// costs an operation as well, a robot j between the first and the last owns the lanes where
+// pre[j] reaches the minimum and pre[j - 1] did not (the same lanes, NaNs included: neither
+// reaches a NaN minimum): one compare and one and-not instead of two compares and an and. Then
+// three masked adds per robot (w, and w * x, w * y as fused multiply-adds with AVX-512: one
+// rounding instead of two). Without kObjective the objective is left out; the cells' sums are
+// the same either way.
 template <class L, int N, bool kObjective>
 void FusedFewRobots(const Problem<typename L::T>& p, Index begin, Index end, Sums& out) {
   using V = typename L::V;
@@ -289,13 +300,20 @@ void FusedFewRobots(const Problem<typename L::T>& p, Index begin, Index end, Sum
       for (int j = 1; j < N; ++j) pre[j] = L::Min(d2[j], pre[j - 1]);
       const V best = pre[N - 1];
       if constexpr (kObjective) objective = L::AddProduct(objective, w, best);
+      M reached{};  // AVX2: the lanes where pre[j - 1] reaches the minimum
       for (int j = 0; j < N; ++j) {
         M mine;
         if (j == 0) {
           mine = L::Equal(d2[0], best);
+          reached = mine;
+        } else if (j + 1 == N) {
+          mine = L::Greater(pre[j - 1], best);
+        } else if constexpr (L::kVectorMasks) {
+          const M now = L::Equal(pre[j], best);
+          mine = L::AndNot(reached, now);
+          reached = now;
         } else {
-          const M unclaimed = L::Greater(pre[j - 1], best);
-          mine = j + 1 < N ? L::EqualWhere(unclaimed, d2[j], best) : unclaimed;
+          mine = L::EqualWhere(L::Greater(pre[j - 1], best), d2[j], best);
         }
         mass[j] = L::AddMasked(mass[j], mine, w);
         moment_x[j] = L::AddProductMasked(moment_x[j], mine, w, x);
