@@ -176,25 +176,21 @@ def main():
     # Where the peak and the kernel were timed in turn, each alternation's own ratio: the
     # median of the alternations, instead of a peak measured minutes before the kernel.
     paired = (load(folder, "roofline_pairs.json") or {}).get("rows", [])
-    if paired:
-        by_kernel = {}
-        for row in paired:
-            kernel, _, size = split(row["kernel"])
-            by_kernel.setdefault((kernel, size), []).append(row["fraction"])
-        key_rows = [(kernel, size, "FMA peak", sorted(f)[len(f) // 2])
-                    for (kernel, size), f in by_kernel.items()]
+    by_kernel = {}
+    for row in paired:
+        kernel, _, size = split(row["kernel"])
+        by_kernel.setdefault((kernel, size), []).append(row["fraction"])
+    if by_kernel:
         print("  fused assignment + accumulation at S = 1e5, the FMA peak and the kernel timed in turn "
               "(median of %d alternations; target: at least 25%% of the FMA-bound pair rate):" %
               len({row["alternation"] for row in paired}))
-        for kernel, size, kind, f in key_rows:
-            fs = sorted(row["fraction"] for row in paired if split(row["kernel"])[0] == kernel
-                        and split(row["kernel"])[2] == size)
-            line = "    %-24s %-14s %5.1f%% of the %s (alternations %s)" % (
-                kernel, size, 100 * f, kind, ", ".join("%.1f%%" % (100 * x) for x in fs))
+        for (kernel, size), fs in by_kernel.items():
+            fs = sorted(fs)
+            line = "    %-24s %-14s %5.1f%% of the FMA peak (alternations %s)" % (
+                kernel, size, 100 * fs[len(fs) // 2], ", ".join("%.1f%%" % (100 * x) for x in fs))
             print(line)
             rl.append(line.strip())
-        key_rows = []
-    if key_rows:
+    elif key_rows:
         print("  fused assignment + accumulation at S = 1e5 (target: at least 25% of the FMA-bound pair rate):")
         for kernel, size, kind, f in key_rows:
             # The samples stream from L2/L3 (S = 1e5: 2.4 MB in float64): at few robots the
