@@ -11,6 +11,10 @@
 
 #include "kernels/partition_simd.h"  // and <immintrin.h> with AVX2
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace mrcov::kernels {
 namespace {
 
@@ -49,119 +53,56 @@ void SortIndices(int* index, Index k, int lowest, int highest, uint64_t* mark) {
   }
 }
 
-// The robots that can own a point of tile t, in increasing index order, with their coordinates,
-// into scratch.candidate*; returns their count. `seed` is a robot near the previous tile (tiles
-// come in k-d order, so neighbours follow each other); on return, the robot achieving U here.
-//
-// The gathering is conservative: a robot with min_j <= bound has a rounded distance to B along
-// x, e = fl(x_j - max_x) say, with fl(e * e) <= bound, so e < reach = fl(sqrt(bound))
-// (1 + 1e-9) rounded (else fl(e * e) >= fl(reach^2) > bound, the bound being normal), so
-// x_j - max_x < reach exactly (reach is a double) and x_j <= fl(max_x + reach) by monotone
-// rounding; CellX is monotone, so the gathered columns include x_j's. Likewise on every side.
-Index FindCandidates(const SampleTiles& tiles, Index t, const RobotIndex& grid,
-                     const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
-                     const Eigen::Ref<const Eigen::ArrayXd>& robot_y, IndexedScratch& scratch,
-                     int& seed) {
-  const double bx0 = tiles.min_x[t];
-  const double bx1 = tiles.max_x[t];
-  const double by0 = tiles.min_y[t];
-  const double by1 = tiles.max_y[t];
-  // Largest and smallest squared distance from a robot to the box.
-  auto max_d2 = [&](double rx, double ry) {
-    const double fx = std::max(std::abs(rx - bx0), std::abs(rx - bx1));
-    const double fy = std::max(std::abs(ry - by0), std::abs(ry - by1));
-    return fx * fx + fy * fy;
-  };
-  auto min_d2 = [&](double rx, double ry) {
-    const double ex = std::max(std::max(bx0 - rx, rx - bx1), 0.0);
-    const double ey = std::max(std::max(by0 - ry, ry - by1), 0.0);
-    return ex * ex + ey * ey;
-  };
-  const int* start = grid.cell_start.data();
-  const int stride = grid.cells_x;
+// The squared distances from a robot to the nearest and to the farthest point of a box:
+// ex * ex + ey * ey with ex = max(max(x0 - rx, rx - x1), 0) (likewise ey), and fx * fx + fy * fy
+// with fx = max(|rx - x0|, |rx - x1|). Where SSE2 holds x and y in one vector's two lanes, the
+// same values without branches: a branch on the robot's side of the box mispredicts about as
+// often as not, and compilers branch on the scalar form's max with 0. The vector max may return
+// the other of two equal arguments, which differ at most in the sign of a zero, and every
+// result is squared.
+struct BoxDistances {
+  double min_d2;
+  double max_d2;
+};
 
-  // A first U: the seed and the robots in the cells the box covers.
-  double u = max_d2(grid.x[seed], grid.y[seed]);
-  int best = seed;
-  {
-    const int cx0 = grid.CellX(bx0);
-    const int cx1 = grid.CellX(bx1);
-    for (int cy = grid.CellY(by0); cy <= grid.CellY(by1); ++cy) {
-      const int end = start[cy * stride + cx1 + 1];
-      for (int e = start[cy * stride + cx0]; e < end; ++e) {
-        const double d = max_d2(grid.sorted_x[e], grid.sorted_y[e]);
-        if (d < u) {
-          u = d;
-          best = grid.id[e];
-        }
-      }
-    }
+#if defined(__SSE2__)
+class Box {
+ public:
+  Box(double x0, double x1, double y0, double y1)
+      : low_(_mm_set_pd(y0, x0)), high_(_mm_set_pd(y1, x1)) {}
+  BoxDistances To(double rx, double ry) const {
+    const __m128d r = _mm_set_pd(ry, rx);
+    const __m128d below = _mm_sub_pd(low_, r);   // x0 - rx, y0 - ry
+    const __m128d above = _mm_sub_pd(r, high_);  // rx - x1, ry - y1
+    const __m128d gap = _mm_max_pd(_mm_max_pd(below, above), _mm_setzero_pd());
+    const __m128d sign = _mm_set1_pd(-0.0);
+    const __m128d far = _mm_max_pd(_mm_andnot_pd(sign, below), _mm_andnot_pd(sign, above));
+    return {SumOfLanes(_mm_mul_pd(gap, gap)), SumOfLanes(_mm_mul_pd(far, far))};
   }
 
-  // Every robot with min_j <= Bound(u) lies in the box widened by `reach`: gather those, and
-  // tighten U on the way.
-  const double first_bound = Bound(u);
-  const double reach = std::sqrt(first_bound) * (1.0 + 1e-9);
-  const int cx0 = grid.CellX(bx0 - reach);
-  const int cx1 = grid.CellX(bx1 + reach);
-  const int cy0 = grid.CellY(by0 - reach);
-  const int cy1 = grid.CellY(by1 + reach);
-  int* candidate = scratch.candidate.data();
-  double* gathered_min = scratch.gathered_min_d2.data();
-  double* gathered_max = scratch.gathered_max_d2.data();
-  // Branch-free: most robots of the rectangle fail the test, unpredictably.
-  Index gathered = 0;
-  for (int cy = cy0; cy <= cy1; ++cy) {
-    const int end = start[cy * stride + cx1 + 1];
-    for (int e = start[cy * stride + cx0]; e < end; ++e) {
-      const double m = min_d2(grid.sorted_x[e], grid.sorted_y[e]);
-      const double d = max_d2(grid.sorted_x[e], grid.sorted_y[e]);
-      candidate[gathered] = grid.id[e];
-      gathered_min[gathered] = m;
-      gathered_max[gathered] = d;
-      gathered += m <= first_bound ? 1 : 0;
-      best = d < u ? grid.id[e] : best;
-      u = std::min(d, u);
-    }
+ private:
+  static double SumOfLanes(__m128d v) {
+    return _mm_cvtsd_f64(_mm_add_sd(v, _mm_unpackhi_pd(v, v)));
+  }
+  __m128d low_;
+  __m128d high_;
+};
+#else
+class Box {
+ public:
+  Box(double x0, double x1, double y0, double y1) : x0_(x0), x1_(x1), y0_(y0), y1_(y1) {}
+  BoxDistances To(double rx, double ry) const {
+    const double ex = std::max(std::max(x0_ - rx, rx - x1_), 0.0);
+    const double ey = std::max(std::max(y0_ - ry, ry - y1_), 0.0);
+    const double fx = std::max(std::abs(rx - x0_), std::abs(rx - x1_));
+    const double fy = std::max(std::abs(ry - y0_), std::abs(ry - y1_));
+    return {ex * ex + ey * ey, fx * fx + fy * fy};
   }
 
-  // Keep those within the tightened bound whose half-plane against robot `best` reaches a
-  // corner of the box (the second filter of the header comment).
-  const double bound = Bound(u);
-  const double corner_x[4] = {bx0, bx1, bx0, bx1};
-  const double corner_y[4] = {by0, by0, by1, by1};
-  double best_d2[4];
-  for (int c = 0; c < 4; ++c) {
-    const double dx = corner_x[c] - grid.x[best];
-    const double dy = corner_y[c] - grid.y[best];
-    best_d2[c] = dx * dx + dy * dy;
-  }
-  Index k = 0;
-  int lowest = static_cast<int>(grid.n_points);
-  int highest = 0;
-  for (Index g = 0; g < gathered; ++g) {
-    const int j = candidate[g];
-    const double tolerance = kRelativeMargin * (gathered_max[g] + u) + kAbsoluteMargin;
-    bool reaches = false;  // all four corners, without branches
-    for (int c = 0; c < 4; ++c) {
-      const double dx = corner_x[c] - grid.x[j];
-      const double dy = corner_y[c] - grid.y[j];
-      reaches = reaches | (dx * dx + dy * dy <= best_d2[c] + tolerance);
-    }
-    const bool keep = reaches && gathered_min[g] <= bound;
-    candidate[k] = j;
-    k += keep ? 1 : 0;
-    lowest = keep ? std::min(lowest, j) : lowest;
-    highest = keep ? std::max(highest, j) : highest;
-  }
-  SortIndices(candidate, k, lowest, highest, scratch.mark.data());
-  for (Index c = 0; c < k; ++c) {
-    scratch.candidate_x[c] = robot_x[candidate[c]];
-    scratch.candidate_y[c] = robot_y[candidate[c]];
-  }
-  seed = best;
-  return k;
-}
+ private:
+  double x0_, x1_, y0_, y1_;
+};
+#endif
 
 // The squared distances from a robot to the four corners of a box, one lane per corner where
 // AVX2 holds them: the same operations in the same order as the scalar form, so the same values.
@@ -195,6 +136,102 @@ struct CornerDistances {
 #endif
 };
 
+// The robots that can own a point of tile t, in increasing index order, with their coordinates,
+// into scratch.candidate*; returns their count. `seed` is a robot near the previous tile (tiles
+// come in k-d order, so neighbours follow each other); on return, the robot achieving U here.
+//
+// The gathering is conservative: a robot with min_j <= bound has a rounded distance to B along
+// x, e = fl(x_j - max_x) say, with fl(e * e) <= bound, so e < reach = fl(sqrt(bound))
+// (1 + 1e-9) rounded (else fl(e * e) >= fl(reach^2) > bound, the bound being normal), so
+// x_j - max_x < reach exactly (reach is a double) and x_j <= fl(max_x + reach) by monotone
+// rounding; CellX is monotone, so the gathered columns include x_j's. Likewise on every side.
+Index FindCandidates(const SampleTiles& tiles, Index t, const RobotIndex& grid,
+                     const Eigen::Ref<const Eigen::ArrayXd>& robot_x,
+                     const Eigen::Ref<const Eigen::ArrayXd>& robot_y, IndexedScratch& scratch,
+                     int& seed) {
+  const double bx0 = tiles.min_x[t];
+  const double bx1 = tiles.max_x[t];
+  const double by0 = tiles.min_y[t];
+  const double by1 = tiles.max_y[t];
+  const Box box(bx0, bx1, by0, by1);
+  const int* start = grid.cell_start.data();
+  const int stride = grid.cells_x;
+
+  // A first U: the seed and the robots in the cells the box covers.
+  double u = box.To(grid.x[seed], grid.y[seed]).max_d2;
+  int best = seed;
+  {
+    const int cx0 = grid.CellX(bx0);
+    const int cx1 = grid.CellX(bx1);
+    for (int cy = grid.CellY(by0); cy <= grid.CellY(by1); ++cy) {
+      const int end = start[cy * stride + cx1 + 1];
+      for (int e = start[cy * stride + cx0]; e < end; ++e) {
+        const double d = box.To(grid.sorted_x[e], grid.sorted_y[e]).max_d2;
+        if (d < u) {
+          u = d;
+          best = grid.id[e];
+        }
+      }
+    }
+  }
+
+  // Every robot with min_j <= Bound(u) lies in the box widened by `reach`: gather those, and
+  // tighten U on the way.
+  const double first_bound = Bound(u);
+  const double reach = std::sqrt(first_bound) * (1.0 + 1e-9);
+  const int cx0 = grid.CellX(bx0 - reach);
+  const int cx1 = grid.CellX(bx1 + reach);
+  const int cy0 = grid.CellY(by0 - reach);
+  const int cy1 = grid.CellY(by1 + reach);
+  int* candidate = scratch.candidate.data();
+  double* gathered_min = scratch.gathered_min_d2.data();
+  double* gathered_max = scratch.gathered_max_d2.data();
+  // Branch-free: most robots of the rectangle fail the test, unpredictably.
+  Index gathered = 0;
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    const int end = start[cy * stride + cx1 + 1];
+    for (int e = start[cy * stride + cx0]; e < end; ++e) {
+      const auto [m, d] = box.To(grid.sorted_x[e], grid.sorted_y[e]);
+      candidate[gathered] = grid.id[e];
+      gathered_min[gathered] = m;
+      gathered_max[gathered] = d;
+      gathered += m <= first_bound ? 1 : 0;
+      best = d < u ? grid.id[e] : best;
+      u = std::min(d, u);
+    }
+  }
+
+  // Keep those within the tightened bound whose half-plane against robot `best` reaches a
+  // corner of the box (the second filter of the header comment).
+  const double bound = Bound(u);
+  const double corner_x[4] = {bx0, bx1, bx0, bx1};
+  const double corner_y[4] = {by0, by0, by1, by1};
+  CornerDistances best_corners;
+  best_corners.Measure(corner_x, corner_y, grid.x[best], grid.y[best]);
+  Index k = 0;
+  int lowest = static_cast<int>(grid.n_points);
+  int highest = 0;
+  for (Index g = 0; g < gathered; ++g) {
+    const int j = candidate[g];
+    const double tolerance = kRelativeMargin * (gathered_max[g] + u) + kAbsoluteMargin;
+    CornerDistances corners;
+    corners.Measure(corner_x, corner_y, grid.x[j], grid.y[j]);
+    const bool keep =
+        corners.SomeCornerWithin(best_corners, tolerance) & (gathered_min[g] <= bound);
+    candidate[k] = j;
+    k += keep ? 1 : 0;
+    lowest = keep ? std::min(lowest, j) : lowest;
+    highest = keep ? std::max(highest, j) : highest;
+  }
+  SortIndices(candidate, k, lowest, highest, scratch.mark.data());
+  for (Index c = 0; c < k; ++c) {
+    scratch.candidate_x[c] = robot_x[candidate[c]];
+    scratch.candidate_y[c] = robot_y[candidate[c]];
+  }
+  seed = best;
+  return k;
+}
+
 // FindCandidates for at most kFewRobots robots, without the grid: every robot's distances to
 // the box, and the second test against every robot instead of only the one achieving U. Any
 // robot a gives a valid second test (the header's argument holds for every a, with max_a for
@@ -211,6 +248,7 @@ Index FindCandidatesAmongAll(const SampleTiles& tiles, Index t,
   const double by1 = tiles.max_y[t];
   const double corner_x[4] = {bx0, bx1, bx0, bx1};
   const double corner_y[4] = {by0, by0, by1, by1};
+  const Box box(bx0, bx1, by0, by1);
   const Index n = robot_x.size();
   eigen_assert(n <= kFewRobots);
   double min_d2[kFewRobots];
@@ -220,12 +258,9 @@ Index FindCandidatesAmongAll(const SampleTiles& tiles, Index t,
   for (Index j = 0; j < n; ++j) {
     const double rx = robot_x[j];
     const double ry = robot_y[j];
-    const double ex = std::max(std::max(bx0 - rx, rx - bx1), 0.0);
-    const double ey = std::max(std::max(by0 - ry, ry - by1), 0.0);
-    min_d2[j] = ex * ex + ey * ey;
-    const double fx = std::max(std::abs(rx - bx0), std::abs(rx - bx1));
-    const double fy = std::max(std::abs(ry - by0), std::abs(ry - by1));
-    max_d2[j] = fx * fx + fy * fy;
+    const BoxDistances to_box = box.To(rx, ry);
+    min_d2[j] = to_box.min_d2;
+    max_d2[j] = to_box.max_d2;
     u = std::min(u, max_d2[j]);
     corners[j].Measure(corner_x, corner_y, rx, ry);
   }
