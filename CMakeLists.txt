@@ -18,6 +18,13 @@ option(MRCOV_WITH_MPI "Build mrcov with MPI: mpirun spreads a sweep over process
 # Results must not depend on the compiler fusing multiply-adds differently in the scalar
 # reference and the vectorised kernels: contraction off, never -ffast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# GCC's SLP vectoriser fuses anyway: it turned AgentLine's leg direction, a product minus a
+# product beside a product plus a product, into one vfmaddsub with contraction off (GCC 12.2),
+# so that orca's lines depended on how GCC packed the code around them. Without SLP every
+# scalar operation is rounded as written; bench_run and bench_scale measured no difference.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
 # Square roots correctly rounded on every instruction set. Eigen's default fast math gives
 # AVX-512 builds a reciprocal-root approximation for vectors of doubles (AVX2 and SSE use the
 # exact instruction); a last-bit difference in the VO's free test (distance >= radius) at the
