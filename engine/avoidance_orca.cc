@@ -126,17 +126,16 @@ void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
     const int bound_lines = static_cast<int>(scratch.orca_lines.size());
     AddStaticLines(model, state, scratch, i, threats);
     const int fixed_lines = static_cast<int>(scratch.orca_lines.size());
-    for (Eigen::Index t = 0; t < threats.obstacles - threats.static_obstacles; ++t) {
-      if (scratch.threat_share[t] > 0.0) {
-        scratch.orca_lines.push_back(LineAgainst(model, state, scratch, i, t, orca.time_horizon));
-      }
-    }
-    // The max_neighbors nearest robots, nearest first (ties in index order).
-    for (Eigen::Index t = threats.obstacles; t < threats.obstacles + threats.robots; ++t) {
-      if (scratch.threat_share[t] > 0.0) {
-        scratch.orca_lines.push_back(LineAgainst(model, state, scratch, i, t, orca.time_horizon));
-      }
-    }
+    // The moving obstacles, then the max_neighbors nearest robots, nearest first (ties in index
+    // order), each that avoids with a share above 0.
+    const kernels::AgentNeighbours neighbours{
+        scratch.threat_rel_x.data(), scratch.threat_rel_y.data(),  scratch.threat_vel_x.data(),
+        scratch.threat_vel_y.data(), scratch.threat_radius.data(), scratch.threat_share.data()};
+    const kernels::Vec2d velocity{state.velocity_x[i], state.velocity_y[i]};
+    kernels::AppendAgentLines(neighbours, 0, threats.obstacles - threats.static_obstacles, velocity,
+                              orca.time_horizon, model.dt, scratch.orca_lines);
+    kernels::AppendAgentLines(neighbours, threats.obstacles, threats.obstacles + threats.robots,
+                              velocity, orca.time_horizon, model.dt, scratch.orca_lines);
     if (scratch.orca_lines.size() == static_cast<size_t>(bound_lines)) continue;
     const kernels::Vec2d chosen = kernels::SolveOrca(
         scratch.orca_lines, fixed_lines, model.speed_max,

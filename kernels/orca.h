@@ -5,6 +5,7 @@
 // RVO2 2.0's Agent::computeNewVelocity (its agent lines, linearProgram1/2/3 and RVO_EPSILON),
 // computed in double where RVO2 uses float: results agree to float rounding, not bit for bit.
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -43,6 +44,26 @@ struct AgentPair {
 // step. As in RVO2, an overlapping pair whose relative velocity is exactly
 // (p_B - p_A) / time_step has no direction to push in, and its line is NaN.
 OrcaLine AgentLine(const AgentPair& pair, double time_horizon, double time_step);
+
+// Agent A's neighbours as structure-of-arrays, entry t one neighbour B: what AgentPair holds of
+// B, each array indexed by t.
+struct AgentNeighbours {
+  const double* rel_x;  // p_B - p_A
+  const double* rel_y;
+  const double* velocity_x;  // B's current velocity
+  const double* velocity_y;
+  const double* combined_radius;
+  const double* share;
+};
+
+// AgentLine of A (velocity `velocity_a`) against each neighbour in [begin, end) whose share is
+// above 0, in order, appended to `lines`: the same lines bit for bit. With AVX2 four neighbours
+// take the lanes of one vector, each lane every operation of AgentLine's branch for it (both
+// branches are computed and each lane keeps its own), so that no branch mispredicts on which of
+// the cut-off circle and the legs is nearer. Allocates nothing when `lines` has the capacity.
+void AppendAgentLines(const AgentNeighbours& neighbours, std::ptrdiff_t begin, std::ptrdiff_t end,
+                      Vec2d velocity_a, double time_horizon, double time_step,
+                      std::vector<OrcaLine>& lines);
 
 struct Program2Result {
   Vec2d velocity;

@@ -1,5 +1,5 @@
 # Kernel tests: closed forms and brute-force references, one file per kernel source.
-mrcov_test(kernels_test density_test.cc orca_obstacle_test.cc orca_test.cc
+mrcov_test(kernels_test density_test.cc orca_agent_lines_test.cc orca_obstacle_test.cc orca_test.cc
            partition_indexed_test.cc partition_test.cc polygon_test.cc robot_index_rings_test.cc
            robot_index_test.cc samples_test.cc velocity_obstacle_test.cc)
 
