@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/hypot_exceeds.h"
 #include "engine/kinematics.h"
 #include "engine/obstacle_grid.h"
 #include "engine/robot_grid.h"
@@ -19,11 +20,10 @@ namespace mrcov::engine {
 namespace {
 
 void ClipToSpeed(double speed_max, double& vx, double& vy) {
+  if (!HypotExceeds(vx, vy, speed_max)) return;  // only a clip needs the speed itself
   const double speed = std::hypot(vx, vy);
-  if (speed > speed_max) {
-    vx *= speed_max / speed;
-    vy *= speed_max / speed;
-  }
+  vx *= speed_max / speed;
+  vy *= speed_max / speed;
 }
 
 bool AnyObstacleActive(const State& state) { return state.obstacle_active.any(); }
@@ -37,7 +37,7 @@ void AccumulateSmoothness(const Model& model, State& state, Eigen::Index i, doub
   const double ay = (vy - oy) / model.dt;
   state.squared_acceleration[i] += ax * ax + ay * ay;
   const double still = 1e-9 * model.speed_max;
-  if (std::hypot(ox, oy) > still && std::hypot(vx, vy) > still) {
+  if (HypotExceeds(ox, oy, still) && HypotExceeds(vx, vy, still)) {
     // The angle between the two, in [0, pi].
     state.heading_change_sum[i] += std::abs(std::atan2(ox * vy - oy * vx, ox * vx + oy * vy));
     ++state.heading_steps[i];
@@ -273,8 +273,8 @@ void Patrol(const Model& model, State& state, Scratch& scratch) {
   for (Eigen::Index i = 0; i < model.n_robots; ++i) {
     const double ex = state.x[i] - state.goal_x[i];
     const double ey = state.y[i] - state.goal_y[i];
+    if (HypotExceeds(ex, ey, model.patrol_radius)) continue;
     const double distance = std::hypot(ex, ey);
-    if (distance > model.patrol_radius) continue;
     if (model.patrol_requires_sight && !SeesActiveObstacle(model, state, i)) continue;
     // Unit radial direction; a robot exactly on its goal starts its circle along +x.
     const double rx = distance > 0.0 ? ex / distance : 1.0;

@@ -4,6 +4,7 @@ mrcov_test(engine_test avoidance_methods_test.cc avoidance_test.cc determinism_t
            obstacle_motion_test.cc rng_test.cc run_test.cc step_test.cc validate_test.cc)
 target_sources(engine_test PRIVATE combinations_test.cc max_neighbors_test.cc static_obstacles_test.cc)
 target_sources(engine_test PRIVATE orca_polygon_lines_test.cc reactive_obstacles_test.cc)
+target_sources(engine_test PRIVATE hypot_exceeds_test.cc)
 
 # The memory estimate against measured allocations: replaces the global allocation functions, a
 # program of its own (not under the sanitizers, which need those functions themselves).
