@@ -174,9 +174,11 @@ ThreatCounts GatherThreats(const Model& model, const State& state, Scratch& scra
       // copies of their positions are the state's, so the tests are offer's.
       const double xi = state.x[i];
       const double yi = state.y[i];
+      // The scalars by value: a store into the list could alias them by type, and would make
+      // the compiler load them again for every robot visited.
       kernels::VisitInRings(
           scratch.robot_index, xi, yi,
-          [&](Eigen::Index j, double xj, double yj) {
+          [&nearest, &sight, i, xi, yi, range2, limited](Eigen::Index j, double xj, double yj) {
             const double rx = xj - xi;
             const double ry = yj - yi;
             if (j == i || (limited && !sight.Sees(rx, ry))) return;
