@@ -157,47 +157,70 @@ Index FindCandidates(const SampleTiles& tiles, Index t, const RobotIndex& grid,
   const int* start = grid.cell_start.data();
   const int stride = grid.cells_x;
 
-  // A first U: the seed and the robots in the cells the box covers.
+  int* candidate = scratch.candidate.data();
+  double* gathered_min = scratch.gathered_min_d2.data();
+  double* gathered_max = scratch.gathered_max_d2.data();
+  // per_robot(e) for the grid's entries in cells c0 ... c1 of one row: one contiguous range.
+  auto visit = [&](int row, int c0, int c1, auto&& per_robot) {
+    const int end = start[row * stride + c1 + 1];
+    for (int e = start[row * stride + c0]; e < end; ++e) per_robot(e);
+  };
+
+  // A first U: the seed and the robots in the cells the box covers, whose distances are kept
+  // for the gathering below. Without branches, as there: the first strictly smaller wins.
   double u = box.To(grid.x[seed], grid.y[seed]).max_d2;
   int best = seed;
-  {
-    const int cx0 = grid.CellX(bx0);
-    const int cx1 = grid.CellX(bx1);
-    for (int cy = grid.CellY(by0); cy <= grid.CellY(by1); ++cy) {
-      const int end = start[cy * stride + cx1 + 1];
-      for (int e = start[cy * stride + cx0]; e < end; ++e) {
-        const double d = box.To(grid.sorted_x[e], grid.sorted_y[e]).max_d2;
-        if (d < u) {
-          u = d;
-          best = grid.id[e];
-        }
-      }
-    }
+  const int box_x0 = grid.CellX(bx0);
+  const int box_x1 = grid.CellX(bx1);
+  const int box_y0 = grid.CellY(by0);
+  const int box_y1 = grid.CellY(by1);
+  Index in_box = 0;
+  for (int cy = box_y0; cy <= box_y1; ++cy) {
+    visit(cy, box_x0, box_x1, [&](int e) {
+      const auto [m, d] = box.To(grid.sorted_x[e], grid.sorted_y[e]);
+      candidate[in_box] = grid.id[e];
+      gathered_min[in_box] = m;
+      gathered_max[in_box] = d;
+      ++in_box;
+      best = d < u ? grid.id[e] : best;
+      u = d < u ? d : u;
+    });
   }
 
-  // Every robot with min_j <= Bound(u) lies in the box widened by `reach`: gather those, and
-  // tighten U on the way.
+  // Every robot with min_j <= Bound(u) lies in the box widened by `reach`: gather those, the
+  // box's cells' from above and the rest of the widened rectangle's, and tighten U on the way.
+  // The box's cells, visited a second time, could not tighten U (none is below it), and the
+  // candidates are sorted by index below, so the result is a visit of the whole rectangle's.
   const double first_bound = Bound(u);
+  Index gathered = 0;
+  for (Index g = 0; g < in_box; ++g) {
+    const bool near = gathered_min[g] <= first_bound;
+    candidate[gathered] = candidate[g];
+    gathered_min[gathered] = gathered_min[g];
+    gathered_max[gathered] = gathered_max[g];
+    gathered += near ? 1 : 0;
+  }
   const double reach = std::sqrt(first_bound) * (1.0 + 1e-9);
   const int cx0 = grid.CellX(bx0 - reach);
   const int cx1 = grid.CellX(bx1 + reach);
   const int cy0 = grid.CellY(by0 - reach);
   const int cy1 = grid.CellY(by1 + reach);
-  int* candidate = scratch.candidate.data();
-  double* gathered_min = scratch.gathered_min_d2.data();
-  double* gathered_max = scratch.gathered_max_d2.data();
   // Branch-free: most robots of the rectangle fail the test, unpredictably.
-  Index gathered = 0;
+  auto gather = [&](int e) {
+    const auto [m, d] = box.To(grid.sorted_x[e], grid.sorted_y[e]);
+    candidate[gathered] = grid.id[e];
+    gathered_min[gathered] = m;
+    gathered_max[gathered] = d;
+    gathered += m <= first_bound ? 1 : 0;
+    best = d < u ? grid.id[e] : best;
+    u = std::min(d, u);
+  };
   for (int cy = cy0; cy <= cy1; ++cy) {
-    const int end = start[cy * stride + cx1 + 1];
-    for (int e = start[cy * stride + cx0]; e < end; ++e) {
-      const auto [m, d] = box.To(grid.sorted_x[e], grid.sorted_y[e]);
-      candidate[gathered] = grid.id[e];
-      gathered_min[gathered] = m;
-      gathered_max[gathered] = d;
-      gathered += m <= first_bound ? 1 : 0;
-      best = d < u ? grid.id[e] : best;
-      u = std::min(d, u);
+    if (cy < box_y0 || cy > box_y1) {
+      visit(cy, cx0, cx1, gather);
+    } else {
+      visit(cy, cx0, box_x0 - 1, gather);
+      visit(cy, box_x1 + 1, cx1, gather);
     }
   }
 
