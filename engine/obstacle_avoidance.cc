@@ -6,6 +6,7 @@
 #include "engine/obstacle_avoidance.h"
 
 #include <cmath>
+#include <span>
 #include <vector>
 
 #include "engine/nearest_robots.h"
@@ -56,7 +57,7 @@ bool ObstacleAvoidsRobots(const Model& model, const State& state, Scratch& scrat
     for (Eigen::Index j = 0; j < model.n_robots; ++j) offer(j);
   }
   // Nearest first, ties to the lower index, as the robots' orca orders its neighbours.
-  const std::vector<NearestRobots::Entry>& nearest = near.Finish(RobotOrder::kNearestFirst);
+  const std::span<const NearestRobots::Entry> nearest = near.Finish(RobotOrder::kNearestFirst);
   if (nearest.empty()) return false;
   const ObstacleMotionState& s = state.obstacle_motion;
   scratch.orca_lines.clear();

@@ -230,14 +230,10 @@ Scratch MakeScratch(const Model& model) {
     scratch.orca_lines.reserve(lines + edges);
     scratch.orca_projected.reserve(lines + edges);
   }
-  if (model.max_neighbors > 0 || model.avoidance == AvoidanceMethod::kOptimalReciprocal) {
-    scratch.nearest_robots.reserve(static_cast<size_t>(n));
-  }
-  // Reactive obstacles choose their nearest robots in the same buffer, and their lines (at most
-  // one per robot, fewer than the threats above) in orca_lines.
-  if ((model.obstacle_responsibility > 0.0).any()) {
-    scratch.nearest_robots.reserve(static_cast<size_t>(n));
-  }
+  // NearestRobots's buffer, an entry per robot, for every caller of GatherThreats whatever
+  // cap it passes. Reactive obstacles choose their nearest robots in the same buffer, and
+  // their lines (at most one per robot, fewer than the threats above) in orca_lines.
+  scratch.nearest_robots.resize(static_cast<size_t>(n));
   scratch.density_now = model.density;
   if (model.index_neighbours) scratch.robot_index.Reserve(n);
   if (model.index_obstacles || model.index_obstacle_contacts) {

@@ -164,7 +164,7 @@ struct Scratch {
   std::vector<kernels::OrcaLine> orca_lines;      // threats and bound edges at most
   std::vector<kernels::OrcaLine> orca_projected;  // same
   // GatherThreats's candidate robots by distance, when it keeps only the nearest.
-  std::vector<std::pair<double, Eigen::Index>> nearest_robots;  // (n_robots - 1) at most
+  std::vector<std::pair<double, Eigen::Index>> nearest_robots;  // (n_robots)
   kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
   // The robots' bucket grid for the threat search, the reactive obstacles and the contact check
   // (when model.index_neighbours; engine/robot_grid.h), and the indices a query returns.
