@@ -212,9 +212,10 @@ Scratch MakeScratch(const Model& model) {
   scratch.robot_free.setConstant(c, false);
   scratch.robot_gap.setZero(c);
   scratch.robot_first_contact.setZero(c);
+  // orca's agent lines read a vector's worth past the last threat.
   for (Eigen::ArrayXd* a : {&scratch.threat_rel_x, &scratch.threat_rel_y, &scratch.threat_vel_x,
                             &scratch.threat_vel_y, &scratch.threat_radius, &scratch.threat_share}) {
-    a->setZero(threats);
+    a->setZero(threats + kernels::kAgentLinesPadding);
   }
   // Every threat and every edge of the bound.
   const auto lines = static_cast<size_t>(threats + model.bound.x.size());

@@ -154,12 +154,12 @@ struct Scratch {
   Eigen::Array<bool, Eigen::Dynamic, 1> robot_free;  // (n_candidates)
   Eigen::ArrayXd robot_gap;                          // (n_candidates)
   Eigen::ArrayXd robot_first_contact;                // (n_candidates)
-  Eigen::ArrayXd threat_rel_x;                       // (n_robots - 1 + n_obstacles) at most
-  Eigen::ArrayXd threat_rel_y;                       // same
-  Eigen::ArrayXd threat_vel_x;                       // same
-  Eigen::ArrayXd threat_vel_y;                       // same
-  Eigen::ArrayXd threat_radius;                      // same
-  Eigen::ArrayXd threat_share;                       // same
+  Eigen::ArrayXd threat_rel_x;   // (n_robots - 1 + n_obstacles + statics + kAgentLinesPadding)
+  Eigen::ArrayXd threat_rel_y;   // same
+  Eigen::ArrayXd threat_vel_x;   // same
+  Eigen::ArrayXd threat_vel_y;   // same
+  Eigen::ArrayXd threat_radius;  // same
+  Eigen::ArrayXd threat_share;   // same
   // orca: the half-planes of one robot, the fallback's projected lines.
   std::vector<kernels::OrcaLine> orca_lines;      // threats and bound edges at most
   std::vector<kernels::OrcaLine> orca_projected;  // same

@@ -60,7 +60,10 @@ struct AgentNeighbours {
 // above 0, in order, appended to `lines`: the same lines bit for bit. With AVX2 four neighbours
 // take the lanes of one vector, each lane every operation of AgentLine's branch for it (both
 // branches are computed and each lane keeps its own), so that no branch mispredicts on which of
-// the cut-off circle and the legs is nearer. Allocates nothing when `lines` has the capacity.
+// the cut-off circle and the legs is nearer; the last vector reads up to kAgentLinesPadding
+// entries past `end`, which the arrays must hold (any values: their lanes are dropped).
+// Allocates nothing when `lines` has the capacity.
+inline constexpr std::ptrdiff_t kAgentLinesPadding = 3;
 void AppendAgentLines(const AgentNeighbours& neighbours, std::ptrdiff_t begin, std::ptrdiff_t end,
                       Vec2d velocity_a, double time_horizon, double time_step,
                       std::vector<OrcaLine>& lines);

@@ -95,21 +95,23 @@ void AppendAgentLines(const AgentNeighbours& neighbours, std::ptrdiff_t begin, s
 #if defined(__AVX2__)
   const double inv_horizon = 1.0 / time_horizon;
   const double inv_step = 1.0 / time_step;
-  for (; t + 4 <= end; t += 4) {
+  static_assert(kAgentLinesPadding >= 3, "the last vector's lanes past `end`");
+  for (; t < end; t += 4) {
     const FourLines four = FourAgentLines(neighbours, t, velocity_a, inv_horizon, inv_step);
     alignas(32) double point_x[4], point_y[4], direction_x[4], direction_y[4];
     _mm256_store_pd(point_x, four.point_x);
     _mm256_store_pd(point_y, four.point_y);
     _mm256_store_pd(direction_x, four.direction_x);
     _mm256_store_pd(direction_y, four.direction_y);
-    for (int lane = 0; lane < 4; ++lane) {
+    const int lanes = end - t < 4 ? static_cast<int>(end - t) : 4;
+    for (int lane = 0; lane < lanes; ++lane) {
       if (neighbours.share[t + lane] > 0.0) {
         lines.push_back({{point_x[lane], point_y[lane]}, {direction_x[lane], direction_y[lane]}});
       }
     }
   }
 #endif
-  for (; t < end; ++t) {
+  for (; t < end; ++t) {  // without AVX2
     if (!(neighbours.share[t] > 0.0)) continue;
     AgentPair pair;
     pair.rel_position = {neighbours.rel_x[t], neighbours.rel_y[t]};

@@ -37,7 +37,7 @@ TEST(AppendAgentLines, EqualsAgentLineBitForBit) {
   for (int trial = 0; trial < 400; ++trial) {
     Neighbours n;
     const int count = trial % 13;
-    for (int t = 0; t < count + 3; ++t) {
+    for (int t = 0; t < count + 2 + kAgentLinesPadding; ++t) {  // the offset, the padding
       const int kind = static_cast<int>(rng.Uniform() * 6.0);
       double radius = 0.5 + 2.0 * rng.Uniform();
       const double angle = 6.283185307179586 * rng.Uniform();
