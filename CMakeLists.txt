@@ -20,8 +20,9 @@ option(MRCOV_WITH_MPI "Build mrcov with MPI: mpirun spreads a sweep over process
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 # GCC's SLP vectoriser fuses anyway: it turned AgentLine's leg direction, a product minus a
 # product beside a product plus a product, into one vfmaddsub with contraction off (GCC 12.2),
-# so that orca's lines depended on how GCC packed the code around them. Without SLP every
-# scalar operation is rounded as written; bench_run and bench_scale measured no difference.
+# so that orca's lines depended on how GCC packed the code around them; bench_run and
+# bench_scale measured no difference without it. Its loop vectoriser can fuse alike (a loop
+# over interleaved x and y): the NoFusedMultiplyAdd test scans the compiled kernels and engine.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-fno-tree-slp-vectorize)
 endif()

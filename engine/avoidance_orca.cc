@@ -23,15 +23,10 @@
 namespace mrcov::engine {
 namespace {
 
-kernels::OrcaLine LineAgainst(const Model& model, const State& state, const Scratch& scratch,
-                              Eigen::Index i, Eigen::Index t, double time_horizon) {
-  kernels::AgentPair pair;
-  pair.rel_position = {scratch.threat_rel_x[t], scratch.threat_rel_y[t]};
-  pair.velocity_a = {state.velocity_x[i], state.velocity_y[i]};
-  pair.velocity_b = {scratch.threat_vel_x[t], scratch.threat_vel_y[t]};
-  pair.combined_radius = scratch.threat_radius[t];
-  pair.share = scratch.threat_share[t];
-  return kernels::AgentLine(pair, time_horizon, model.dt);
+// The robot's threats, as GatherThreats wrote them, for its agent lines.
+kernels::AgentNeighbours Threats(const Scratch& scratch) {
+  return {scratch.threat_rel_x.data(), scratch.threat_rel_y.data(),  scratch.threat_vel_x.data(),
+          scratch.threat_vel_y.data(), scratch.threat_radius.data(), scratch.threat_share.data()};
 }
 
 // The bound's edges that robot i could cross within one step, as half-planes that keep its
@@ -99,10 +94,9 @@ void AddStaticLines(const Model& model, const State& state, Scratch& scratch, Ei
                     const ThreatCounts& threats) {
   const Eigen::Index first = threats.obstacles - threats.static_obstacles;
   const Eigen::Index polygons = threats.obstacles - threats.static_polygons;
-  for (Eigen::Index t = first; t < polygons; ++t) {
-    scratch.orca_lines.push_back(
-        LineAgainst(model, state, scratch, i, t, model.orca.time_horizon_obst));
-  }
+  kernels::AppendAgentLines(Threats(scratch), first, polygons,
+                            {state.velocity_x[i], state.velocity_y[i]},
+                            model.orca.time_horizon_obst, model.dt, scratch.orca_lines);
   switch (model.orca.polygon_lines) {
     case OrcaPolygonLines::kSupporting:
       AddSupportingLines(model, scratch, polygons, threats.obstacles);
@@ -128,9 +122,7 @@ void AvoidOrca(const Model& model, State& state, Scratch& scratch) {
     const int fixed_lines = static_cast<int>(scratch.orca_lines.size());
     // The moving obstacles, then the max_neighbors nearest robots, nearest first (ties in index
     // order), each that avoids with a share above 0.
-    const kernels::AgentNeighbours neighbours{
-        scratch.threat_rel_x.data(), scratch.threat_rel_y.data(),  scratch.threat_vel_x.data(),
-        scratch.threat_vel_y.data(), scratch.threat_radius.data(), scratch.threat_share.data()};
+    const kernels::AgentNeighbours neighbours = Threats(scratch);
     const kernels::Vec2d velocity{state.velocity_x[i], state.velocity_y[i]};
     kernels::AppendAgentLines(neighbours, 0, threats.obstacles - threats.static_obstacles, velocity,
                               orca.time_horizon, model.dt, scratch.orca_lines);

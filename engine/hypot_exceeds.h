@@ -7,7 +7,7 @@
 
 namespace mrcov::engine {
 
-// Exactly std::hypot(x, y) > limit. When limit^2 is a normal number below 1e290, a sum of
+// Exactly std::hypot(x, y) > limit. When limit > 0 and 1e-290 <= limit^2 <= 1e290, a sum of
 // squares x^2 + y^2 more than 1e-6 below or above it settles the comparison: its rounding
 // (a few units in the last place, and no underflow that matters at that size) and hypot's
 // (under one) are nine orders of magnitude smaller. A sum within that band, an overflowing

@@ -163,7 +163,8 @@ struct Scratch {
   // orca: the half-planes of one robot, the fallback's projected lines.
   std::vector<kernels::OrcaLine> orca_lines;      // threats and bound edges at most
   std::vector<kernels::OrcaLine> orca_projected;  // same
-  // GatherThreats's candidate robots by distance, when it keeps only the nearest.
+  // NearestRobots's buffer: GatherThreats's candidate robots by distance, when it keeps only
+  // the nearest, and a reactive obstacle's; sized for every robot whatever the method.
   std::vector<std::pair<double, Eigen::Index>> nearest_robots;  // (n_robots)
   kernels::GaussianMixture density_now;  // the mixture at the current time, drifting density
   // The robots' bucket grid for the threat search, the reactive obstacles and the contact check

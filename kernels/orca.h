@@ -57,7 +57,9 @@ struct AgentNeighbours {
 };
 
 // AgentLine of A (velocity `velocity_a`) against each neighbour in [begin, end) whose share is
-// above 0, in order, appended to `lines`: the same lines bit for bit. With AVX2 four neighbours
+// above 0, in order, appended to `lines`: the same lines bit for bit (but for the sign of a
+// NaN that infinite or overflowing positions give, the compiler's operand order for a sum of
+// two NaNs being its own). With AVX2 four neighbours
 // take the lanes of one vector, each lane every operation of AgentLine's branch for it (both
 // branches are computed and each lane keeps its own), so that no branch mispredicts on which of
 // the cut-off circle and the legs is nearer; the last vector reads up to kAgentLinesPadding

@@ -59,7 +59,8 @@ void SortIndices(int* index, Index k, int lowest, int highest, uint64_t* mark) {
 // same values without branches: a branch on the robot's side of the box mispredicts about as
 // often as not, and compilers branch on the scalar form's max with 0. The vector max may return
 // the other of two equal arguments, which differ at most in the sign of a zero, and every
-// result is squared.
+// result is squared. Robots' coordinates are finite (the grid's too): the forms differ only
+// with a NaN coordinate, whose max with 0 is 0 here, and such a robot fails the corner test.
 struct BoxDistances {
   double min_d2;
   double max_d2;
